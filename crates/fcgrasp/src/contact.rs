@@ -1,0 +1,182 @@
+//! Contact points on a polygon's boundary and their frames (edge, parameter, normal, tangent).
+
+use crate::error::{short, Error, Result};
+use crate::polygon::Polygon;
+use nalgebra::{Point2, Vector2};
+
+/// Contacts closer than this fraction of the edge length to a vertex have no normal.
+pub const VERTEX_TOLERANCE: f64 = 1e-9;
+/// A user-given contact may lie at most this fraction of `rho` off the boundary.
+pub const BOUNDARY_TOLERANCE: f64 = 1e-6;
+
+/// A point contact on an edge, with its frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    /// Index of the edge in the caller's vertex order.
+    pub edge: usize,
+    /// Parameter along the edge, strictly inside `(0, 1)`.
+    pub t: f64,
+    /// Perimeter coordinate in `[0, 1)`.
+    pub s: f64,
+    /// The contact point on the boundary.
+    pub point: Point2<f64>,
+    /// Unit inward normal `n`.
+    pub normal: Vector2<f64>,
+    /// Unit edge direction `tau`.
+    pub tangent: Vector2<f64>,
+}
+
+impl Contact {
+    /// The contact at parameter `t` of edge `edge`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidContact`] when `edge` is out of range or `t` is not finite,
+    /// outside `[0, 1]`, or within `1e-9` of an edge length of a vertex.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{Contact, Polygon};
+    /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let c = Contact::on_edge(&square, 0, 0.5).unwrap();
+    /// assert_eq!((c.point.x, c.point.y, c.s), (0.5, 0.0, 0.125));
+    /// assert!(Contact::on_edge(&square, 0, 0.0).is_err());
+    /// ```
+    pub fn on_edge(polygon: &Polygon, edge: usize, t: f64) -> Result<Contact> {
+        let n = polygon.n_edges();
+        if edge >= n {
+            return Err(Error::InvalidContact(format!(
+                "edge {edge} does not exist; the polygon has {n} edges"
+            )));
+        }
+        if !(0.0..=1.0).contains(&t) {
+            return Err(Error::InvalidContact(format!(
+                "parameter t = {t} on edge {edge} is outside [0, 1]"
+            )));
+        }
+        if t < VERTEX_TOLERANCE || t > 1.0 - VERTEX_TOLERANCE {
+            let vertex = if t < 0.5 { edge } else { (edge + 1) % n };
+            return Err(Error::InvalidContact(format!(
+                "the contact on edge {edge} at t = {t} is at vertex {vertex}, where the normal is undefined"
+            )));
+        }
+        Ok(Contact {
+            edge,
+            t,
+            s: polygon.perimeter_coordinate(edge, t),
+            point: polygon.point_on_edge(edge, t),
+            normal: polygon.inward_normal(edge),
+            tangent: polygon.edge_direction(edge),
+        })
+    }
+
+    /// The contact at perimeter coordinate `s` (wrapped into `[0, 1)`).
+    ///
+    /// # Errors
+    /// [`Error::InvalidContact`] when `s` is not finite or falls on a vertex.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{Contact, Polygon};
+    /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(Contact::at_perimeter(&square, 0.375).unwrap().edge, 1);
+    /// ```
+    pub fn at_perimeter(polygon: &Polygon, s: f64) -> Result<Contact> {
+        if !s.is_finite() {
+            return Err(Error::InvalidContact(format!(
+                "perimeter coordinate {s} is not a finite number"
+            )));
+        }
+        let (edge, t) = polygon.locate(s);
+        Contact::on_edge(polygon, edge, t)
+    }
+
+    /// The contact at a user-given point, which must lie on the boundary.
+    ///
+    /// `index` is the contact's position in the caller's list, used in messages.
+    ///
+    /// # Errors
+    /// [`Error::InvalidContact`] when the point is not finite, lies farther than
+    /// `1e-6 rho` from the boundary, or sits on a vertex.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{Contact, Polygon};
+    /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let c = Contact::at_point(&square, 0, [1.0, 0.25]).unwrap();
+    /// assert_eq!((c.edge, c.t), (1, 0.25));
+    /// let err = Contact::at_point(&square, 2, [0.5, 0.5]).unwrap_err();
+    /// assert!(err.to_string().contains("contact 2 at (0.5, 0.5) is 0.5 from the boundary"));
+    /// ```
+    pub fn at_point(polygon: &Polygon, index: usize, point: [f64; 2]) -> Result<Contact> {
+        let [x, y] = point;
+        if !x.is_finite() || !y.is_finite() {
+            return Err(Error::InvalidContact(format!(
+                "contact {index} is ({x}, {y}); coordinates must be finite numbers"
+            )));
+        }
+        let proj = polygon.project(Point2::new(x, y));
+        if proj.distance > BOUNDARY_TOLERANCE * polygon.rho() {
+            return Err(Error::InvalidContact(format!(
+                "contact {index} at ({x}, {y}) is {} from the boundary (tolerance {})",
+                short(proj.distance),
+                short(BOUNDARY_TOLERANCE * polygon.rho())
+            )));
+        }
+        Contact::on_edge(polygon, proj.edge, proj.t).map_err(|err| match err {
+            Error::InvalidContact(msg) => {
+                Error::InvalidContact(format!("contact {index} at ({x}, {y}): {msg}"))
+            }
+            other => other,
+        })
+    }
+}
+
+/// Contacts for a list of user-given points (see [`Contact::at_point`]).
+///
+/// # Errors
+/// The first contact's error, naming its index.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{contact::contacts_at_points, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let cs = contacts_at_points(&square, &[[0.5, 0.0], [0.5, 1.0]]).unwrap();
+/// assert_eq!(cs[1].edge, 2);
+/// ```
+pub fn contacts_at_points(polygon: &Polygon, points: &[[f64; 2]]) -> Result<Vec<Contact>> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| Contact::at_point(polygon, i, p))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> Polygon {
+        Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap()
+    }
+
+    #[test]
+    fn contact_at_vertex_is_rejected() {
+        let err = Contact::at_point(&square(), 1, [1.0, 0.0]).unwrap_err();
+        assert!(err.to_string().contains("vertex"), "{err}");
+    }
+
+    #[test]
+    fn contact_slightly_off_boundary_is_snapped() {
+        let c = Contact::at_point(&square(), 0, [0.3, -1e-8]).unwrap();
+        assert_eq!(c.point, Point2::new(0.3, 0.0));
+        assert_eq!(c.normal, Vector2::new(0.0, 1.0));
+    }
+
+    #[test]
+    fn perimeter_wraps_around() {
+        let a = Contact::at_perimeter(&square(), 0.3).unwrap();
+        let b = Contact::at_perimeter(&square(), 2.3).unwrap();
+        let c = Contact::at_perimeter(&square(), -0.7).unwrap();
+        assert!((a.point - b.point).norm() < 1e-12 && (a.point - c.point).norm() < 1e-12);
+    }
+}

@@ -1,0 +1,37 @@
+//! fcgrasp: force-closure point grasps on 2D polygons.
+//!
+//! The core of the fcgrasp Python package, usable from Rust on its own:
+//!
+//! * [`Polygon`]: validated simple polygons, their centroid, `rho`, perimeter
+//!   coordinates and boundary projection;
+//! * [`Contact`]: contacts with their inward normal and tangent;
+//! * [`wrench`]: primitive wrenches of Coulomb friction cones;
+//! * [`closure`]: equilibrium, force closure and the Ferrari–Canny epsilon;
+//! * [`quality`]: required friction, equilibrium forces, focus, the paper's three
+//!   stability measures and the empirical measures Q1–Q3.
+//!
+//! # Example
+//! ```
+//! use fcgrasp::{analyze, contact::contacts_at_points, Polygon, QualityOptions};
+//! let h = 3f64.sqrt() / 2.0;
+//! let triangle = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap();
+//! let mids = [[0.5, 0.0], [0.75, h / 2.0], [0.25, h / 2.0]];
+//! let contacts = contacts_at_points(&triangle, &mids).unwrap();
+//! let grasp = analyze(&triangle, &contacts, 0.3, &QualityOptions::default()).unwrap();
+//! assert!(grasp.force_closure);
+//! assert!(grasp.epsilon > 0.0);
+//! ```
+#![warn(missing_docs)]
+
+pub mod closure;
+pub mod contact;
+pub mod error;
+pub mod polygon;
+pub mod quality;
+pub mod wrench;
+
+pub use contact::Contact;
+pub use error::{Error, Result};
+pub use polygon::Polygon;
+pub use quality::{analyze, Analysis, QualityOptions};
+pub use wrench::{primitive_wrenches, WrenchFrame};

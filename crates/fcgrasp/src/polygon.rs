@@ -1,0 +1,489 @@
+//! A validated simple polygon with its mass properties, boundary coordinates and projection.
+
+use crate::error::{Error, Result};
+use nalgebra::{Point2, Vector2};
+use parry2d_f64::query::PointQueryWithLocation;
+use parry2d_f64::shape::{Polyline, SegmentPointLocation};
+
+/// A simple polygon (no self-intersections), in the caller's vertex order.
+///
+/// Edge `i` joins `vertices[i]` and `vertices[(i + 1) % n]`. Either orientation is
+/// accepted; normals always point into the polygon.
+#[derive(Debug, Clone)]
+pub struct Polygon {
+    vertices: Vec<Point2<f64>>,
+    /// Arc length from vertex 0 to vertex i (len n + 1; the last entry is the perimeter).
+    cumulative: Vec<f64>,
+    signed_area: f64,
+    centroid: Point2<f64>,
+    rho: f64,
+    convex: bool,
+    boundary: Polyline,
+}
+
+/// Where a point of the plane projects onto the polygon's boundary.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BoundaryProjection {
+    /// The edge holding the projected point.
+    pub edge: usize,
+    /// The parameter along that edge, in `[0, 1]`.
+    pub t: f64,
+    /// The projected point.
+    pub point: Point2<f64>,
+    /// Distance from the query point to the boundary.
+    pub distance: f64,
+}
+
+fn orient(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
+    robust::orient2d(
+        robust::Coord { x: a.x, y: a.y },
+        robust::Coord { x: b.x, y: b.y },
+        robust::Coord { x: c.x, y: c.y },
+    )
+}
+
+/// Whether `q`, known to be collinear with segment `a b`, lies within its bounding box.
+fn within_box(a: &Point2<f64>, b: &Point2<f64>, q: &Point2<f64>) -> bool {
+    q.x >= a.x.min(b.x) && q.x <= a.x.max(b.x) && q.y >= a.y.min(b.y) && q.y <= a.y.max(b.y)
+}
+
+/// Exact test whether closed segments `a b` and `c d` share any point.
+fn segments_touch(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>, d: &Point2<f64>) -> bool {
+    let d1 = orient(a, b, c);
+    let d2 = orient(a, b, d);
+    let d3 = orient(c, d, a);
+    let d4 = orient(c, d, b);
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    (d1 == 0.0 && within_box(a, b, c))
+        || (d2 == 0.0 && within_box(a, b, d))
+        || (d3 == 0.0 && within_box(c, d, a))
+        || (d4 == 0.0 && within_box(c, d, b))
+}
+
+impl Polygon {
+    /// Validates `vertices` and builds the polygon.
+    ///
+    /// A closing vertex equal to the first one is dropped. Collinear consecutive edges
+    /// are allowed.
+    ///
+    /// # Errors
+    /// [`Error::InvalidPolygon`] naming the vertex or edges at fault for: a
+    /// non-finite coordinate, fewer than 3 vertices, a zero-length edge, a repeated
+    /// vertex, (nearly) collinear vertices enclosing no area, or two edges that cross,
+    /// touch or overlap.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::Polygon;
+    /// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+    /// assert_eq!(square.area(), 4.0);
+    /// assert!(Polygon::new(&[[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]).is_err());
+    /// ```
+    pub fn new(vertices: &[[f64; 2]]) -> Result<Polygon> {
+        let bad = |msg: String| Err(Error::InvalidPolygon(msg));
+        for (i, v) in vertices.iter().enumerate() {
+            if !v[0].is_finite() || !v[1].is_finite() {
+                return bad(format!(
+                    "vertex {i} is ({}, {}); coordinates must be finite numbers",
+                    v[0], v[1]
+                ));
+            }
+        }
+        let mut pts: Vec<Point2<f64>> = vertices.iter().map(|v| Point2::new(v[0], v[1])).collect();
+        if pts.len() >= 2 && pts[pts.len() - 1] == pts[0] {
+            pts.pop();
+        }
+        let n = pts.len();
+        if n < 3 {
+            return bad(format!("a polygon needs at least 3 distinct vertices, got {n}"));
+        }
+        for i in 0..n {
+            let j = (i + 1) % n;
+            if pts[i] == pts[j] {
+                return bad(format!(
+                    "edge {i} has zero length: vertex {i} and vertex {j} are both ({}, {})",
+                    pts[i].x, pts[i].y
+                ));
+            }
+        }
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&a, &b| {
+            (pts[a].x, pts[a].y)
+                .partial_cmp(&(pts[b].x, pts[b].y))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
+        for w in order.windows(2) {
+            if pts[w[0]] == pts[w[1]] {
+                let (a, b) = (w[0].min(w[1]), w[0].max(w[1]));
+                return bad(format!(
+                    "vertex {a} and vertex {b} are the same point ({}, {}); each vertex must appear once",
+                    pts[a].x, pts[a].y
+                ));
+            }
+        }
+        let mut lo = pts[0];
+        let mut hi = pts[0];
+        for p in &pts {
+            lo = lo.inf(p);
+            hi = hi.sup(p);
+        }
+        let diagonal = (hi - lo).norm();
+        let twice_area = Self::twice_signed_area(&pts);
+        let far = (1..n)
+            .max_by(|&a, &b| {
+                (pts[a] - pts[0])
+                    .norm_squared()
+                    .partial_cmp(&(pts[b] - pts[0]).norm_squared())
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            })
+            .unwrap_or(1);
+        let all_collinear = (1..n).all(|i| orient(&pts[0], &pts[far], &pts[i]) == 0.0);
+        let zero_area = || {
+            bad(format!(
+                "the polygon has zero area: its {n} vertices are (nearly) collinear"
+            ))
+        };
+        if all_collinear {
+            return zero_area();
+        }
+        Self::check_simple(&pts)?;
+        if twice_area.abs() <= 1e-12 * diagonal * diagonal {
+            return zero_area();
+        }
+        let ccw = twice_area > 0.0;
+        let signed_area = 0.5 * twice_area;
+        let centroid = Self::area_centroid(&pts, lo);
+        let rho = pts.iter().map(|p| (p - centroid).norm()).fold(0.0, f64::max);
+        let mut cumulative = Vec::with_capacity(n + 1);
+        cumulative.push(0.0);
+        for i in 0..n {
+            let len = (pts[(i + 1) % n] - pts[i]).norm();
+            cumulative.push(cumulative[i] + len);
+        }
+        let convex = (0..n).all(|i| {
+            let o = orient(&pts[i], &pts[(i + 1) % n], &pts[(i + 2) % n]);
+            if ccw {
+                o >= 0.0
+            } else {
+                o <= 0.0
+            }
+        });
+        let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
+        let boundary = Polyline::new(pts.clone(), Some(indices));
+        Ok(Polygon {
+            vertices: pts,
+            cumulative,
+            signed_area,
+            centroid,
+            rho,
+            convex,
+            boundary,
+        })
+    }
+
+    fn twice_signed_area(pts: &[Point2<f64>]) -> f64 {
+        let n = pts.len();
+        let o = pts[0];
+        (1..n - 1)
+            .map(|i| (pts[i] - o).perp(&(pts[i + 1] - o)))
+            .sum()
+    }
+
+    /// Area centroid, computed relative to `origin` to avoid cancellation far from zero.
+    fn area_centroid(pts: &[Point2<f64>], origin: Point2<f64>) -> Point2<f64> {
+        let n = pts.len();
+        let (mut a2, mut cx, mut cy) = (0.0, 0.0, 0.0);
+        for i in 0..n {
+            let p = pts[i] - origin;
+            let q = pts[(i + 1) % n] - origin;
+            let cross = p.perp(&q);
+            a2 += cross;
+            cx += (p.x + q.x) * cross;
+            cy += (p.y + q.y) * cross;
+        }
+        origin + Vector2::new(cx / (3.0 * a2), cy / (3.0 * a2))
+    }
+
+    /// Rejects touching or crossing edges with a sweep over the edges' x-extents.
+    fn check_simple(pts: &[Point2<f64>]) -> Result<()> {
+        let n = pts.len();
+        for i in 0..n {
+            let (a, b, c) = (&pts[i], &pts[(i + 1) % n], &pts[(i + 2) % n]);
+            if orient(a, b, c) == 0.0 && (b - a).dot(&(c - b)) < 0.0 {
+                let j = (i + 1) % n;
+                return Err(Error::InvalidPolygon(format!(
+                    "edges {i} and {j} overlap: the boundary folds back on itself at vertex {j}"
+                )));
+            }
+        }
+        let edge = |i: usize| (&pts[i], &pts[(i + 1) % n]);
+        let mut order: Vec<usize> = (0..n).collect();
+        let min_x = |i: usize| pts[i].x.min(pts[(i + 1) % n].x);
+        let max_x = |i: usize| pts[i].x.max(pts[(i + 1) % n].x);
+        order.sort_by(|&a, &b| min_x(a).partial_cmp(&min_x(b)).unwrap_or(std::cmp::Ordering::Equal));
+        let mut active: Vec<usize> = Vec::new();
+        for &i in &order {
+            let x = min_x(i);
+            active.retain(|&j| max_x(j) >= x);
+            let (a, b) = edge(i);
+            for &j in &active {
+                let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+                if adjacent {
+                    continue;
+                }
+                let (c, d) = edge(j);
+                if segments_touch(a, b, c, d) {
+                    let (e1, e2) = (i.min(j), i.max(j));
+                    return Err(Error::InvalidPolygon(format!(
+                        "edges {e1} and {e2} intersect; the polygon must be simple (no crossing or touching edges)"
+                    )));
+                }
+            }
+            active.push(i);
+        }
+        Ok(())
+    }
+
+    /// The vertices, without a closing duplicate.
+    pub fn vertices(&self) -> &[Point2<f64>] {
+        &self.vertices
+    }
+    /// Number of edges (equal to the number of vertices).
+    pub fn n_edges(&self) -> usize {
+        self.vertices.len()
+    }
+    /// Enclosed area (positive).
+    pub fn area(&self) -> f64 {
+        self.signed_area.abs()
+    }
+    /// Whether the vertices run counter-clockwise.
+    pub fn is_ccw(&self) -> bool {
+        self.signed_area > 0.0
+    }
+    /// Whether every interior angle is at most 180 degrees.
+    pub fn is_convex(&self) -> bool {
+        self.convex
+    }
+    /// Area centroid `c`.
+    pub fn centroid(&self) -> Point2<f64> {
+        self.centroid
+    }
+    /// Torque scale `rho = max_i |v_i - c|`.
+    pub fn rho(&self) -> f64 {
+        self.rho
+    }
+    /// Total boundary length.
+    pub fn perimeter(&self) -> f64 {
+        self.cumulative[self.vertices.len()]
+    }
+    /// Endpoints of edge `i` (taken modulo the number of edges).
+    pub fn edge(&self, i: usize) -> (Point2<f64>, Point2<f64>) {
+        let n = self.vertices.len();
+        (self.vertices[i % n], self.vertices[(i + 1) % n])
+    }
+    /// Length of edge `i`.
+    pub fn edge_length(&self, i: usize) -> f64 {
+        let (a, b) = self.edge(i);
+        (b - a).norm()
+    }
+    /// Unit direction `tau` of edge `i`, from its first to its second vertex.
+    pub fn edge_direction(&self, i: usize) -> Vector2<f64> {
+        let (a, b) = self.edge(i);
+        (b - a).normalize()
+    }
+    /// Unit normal of edge `i` pointing into the polygon.
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(square.inward_normal(0), nalgebra::Vector2::new(0.0, 1.0));
+    /// ```
+    pub fn inward_normal(&self, i: usize) -> Vector2<f64> {
+        let tau = self.edge_direction(i);
+        if self.is_ccw() {
+            Vector2::new(-tau.y, tau.x)
+        } else {
+            Vector2::new(tau.y, -tau.x)
+        }
+    }
+    /// The point at parameter `t` of edge `i`: `v[i] + t (v[i+1] - v[i])`.
+    pub fn point_on_edge(&self, i: usize, t: f64) -> Point2<f64> {
+        let (a, b) = self.edge(i);
+        a + (b - a) * t
+    }
+    /// Perimeter coordinate `s in [0, 1)` of parameter `t` on edge `i`.
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(square.perimeter_coordinate(1, 0.5), 0.375);
+    /// ```
+    pub fn perimeter_coordinate(&self, i: usize, t: f64) -> f64 {
+        let i = i % self.n_edges();
+        let s = (self.cumulative[i] + t * self.edge_length(i)) / self.perimeter();
+        s.rem_euclid(1.0)
+    }
+    /// Edge index and parameter of perimeter coordinate `s` (wrapped into `[0, 1)`).
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(square.locate(1.125), (0, 0.5));
+    /// ```
+    pub fn locate(&self, s: f64) -> (usize, f64) {
+        let n = self.n_edges();
+        let s = s.rem_euclid(1.0);
+        let arc = s * self.perimeter();
+        // First vertex whose arc length exceeds `arc`, minus one.
+        let upper = self.cumulative[1..=n].partition_point(|&c| c <= arc);
+        let edge = upper.min(n - 1);
+        let len = self.cumulative[edge + 1] - self.cumulative[edge];
+        let t = ((arc - self.cumulative[edge]) / len).clamp(0.0, 1.0);
+        (edge, t)
+    }
+    /// The boundary point at perimeter coordinate `s`.
+    pub fn point_at(&self, s: f64) -> Point2<f64> {
+        let (edge, t) = self.locate(s);
+        self.point_on_edge(edge, t)
+    }
+    /// Projects `p` onto the boundary (parry's polyline projection).
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let proj = square.project(nalgebra::Point2::new(0.25, -0.5));
+    /// assert_eq!((proj.edge, proj.t, proj.distance), (0, 0.25, 0.5));
+    /// ```
+    pub fn project(&self, p: Point2<f64>) -> BoundaryProjection {
+        let (proj, (segment, location)) =
+            self.boundary.project_local_point_and_get_location(&p, false);
+        let edge = segment as usize;
+        let t = match location {
+            SegmentPointLocation::OnVertex(0) => 0.0,
+            SegmentPointLocation::OnVertex(_) => 1.0,
+            SegmentPointLocation::OnEdge(bary) => bary[1],
+        };
+        BoundaryProjection {
+            edge,
+            t,
+            point: proj.point,
+            distance: (proj.point - p).norm(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn message(result: Result<Polygon>) -> String {
+        match result {
+            Err(Error::InvalidPolygon(m)) => m,
+            other => panic!("expected an invalid polygon, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn unit_square_properties() {
+        let sq = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        assert_eq!(sq.area(), 1.0);
+        assert_eq!(sq.perimeter(), 4.0);
+        assert_eq!(sq.centroid(), Point2::new(0.5, 0.5));
+        assert!((sq.rho() - 0.5f64.sqrt()).abs() < 1e-15);
+        assert!(sq.is_convex() && sq.is_ccw());
+    }
+
+    #[test]
+    fn clockwise_input_has_inward_normals() {
+        let sq = Polygon::new(&[[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]]).unwrap();
+        assert!(!sq.is_ccw());
+        // Edge 0 runs up the left side; inward is +x.
+        assert_eq!(sq.inward_normal(0), Vector2::new(1.0, 0.0));
+    }
+
+    #[test]
+    fn centroid_of_l_shape_is_area_weighted() {
+        // Two unit squares side by side plus one on top of the left: area 3.
+        let l = Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [1., 1.], [1., 2.], [0., 2.]]).unwrap();
+        assert_eq!(l.area(), 3.0);
+        let c = l.centroid();
+        // Squares centred at (0.5,0.5), (1.5,0.5), (0.5,1.5).
+        assert!((c.x - 2.5 / 3.0).abs() < 1e-15 && (c.y - 2.5 / 3.0).abs() < 1e-15);
+        assert!(!l.is_convex());
+    }
+
+    #[test]
+    fn closing_vertex_is_dropped() {
+        let p = Polygon::new(&[[0., 0.], [1., 0.], [0., 1.], [0., 0.]]).unwrap();
+        assert_eq!(p.n_edges(), 3);
+    }
+
+    #[test]
+    fn collinear_consecutive_edges_are_valid() {
+        let p = Polygon::new(&[[0., 0.], [1., 0.], [2., 0.], [2., 1.], [0., 1.]]).unwrap();
+        assert_eq!(p.area(), 2.0);
+        assert!(p.is_convex());
+    }
+
+    #[test]
+    fn invalid_polygons_name_the_fault() {
+        assert!(message(Polygon::new(&[[0., 0.], [1., 0.]])).contains("at least 3"));
+        assert!(message(Polygon::new(&[[0., 0.], [f64::NAN, 0.], [0., 1.]])).contains("vertex 1"));
+        assert!(message(Polygon::new(&[[0., 0.], [1., 0.], [1., 0.], [0., 1.]]))
+            .contains("edge 1 has zero length"));
+        let repeated = message(Polygon::new(&[[0., 0.], [2., 0.], [1., 1.], [2., 2.], [0., 2.], [1., 1.]]));
+        assert!(repeated.contains("vertex 2 and vertex 5"), "{repeated}");
+        assert!(message(Polygon::new(&[[0., 0.], [1., 1.], [3., 3.]])).contains("zero area"));
+        let bowtie = message(Polygon::new(&[[0., 0.], [1., 1.], [1., 0.], [0., 1.]]));
+        assert!(bowtie.contains("edges 0 and 2 intersect"), "{bowtie}");
+        let spike = message(Polygon::new(&[[0., 0.], [4., 0.], [4., 4.], [2., 4.], [2., -1.], [0., 4.]]));
+        assert!(spike.contains("intersect"), "{spike}");
+        let fold = message(Polygon::new(&[[0., 0.], [2., 0.], [1., 0.], [1., 1.]]));
+        assert!(fold.contains("fold"), "{fold}");
+    }
+
+    #[test]
+    fn touching_vertex_is_rejected() {
+        // Vertex 3 touches edge 0 at its midpoint.
+        let msg = message(Polygon::new(&[[0., 0.], [2., 0.], [2., 2.], [1., 0.], [0., 2.]]));
+        assert!(msg.contains("intersect"), "{msg}");
+    }
+
+    #[test]
+    fn perimeter_coordinates_round_trip() {
+        let p = Polygon::new(&[[0., 0.], [3., 0.], [3., 1.], [0., 1.]]).unwrap();
+        for &s in &[0.0, 0.1, 0.374, 0.5, 0.62, 0.99] {
+            let (e, t) = p.locate(s);
+            assert!((p.perimeter_coordinate(e, t) - s).abs() < 1e-15);
+        }
+        assert_eq!(p.locate(0.5), (2, 0.0));
+        assert_eq!(p.point_at(0.125), Point2::new(1.0, 0.0));
+    }
+
+    #[test]
+    fn projection_finds_edge_and_parameter() {
+        let p = Polygon::new(&[[0., 0.], [4., 0.], [4., 2.], [0., 2.]]).unwrap();
+        let proj = p.project(Point2::new(5.0, 1.5));
+        assert_eq!(proj.edge, 1);
+        assert!((proj.t - 0.75).abs() < 1e-15);
+        assert!((proj.distance - 1.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn tiny_and_huge_scales_are_valid() {
+        for scale in [1e-9, 1e9] {
+            let p = Polygon::new(&[[0., 0.], [scale, 0.], [scale, scale], [0., scale]]).unwrap();
+            assert!((p.area() / (scale * scale) - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn sliver_is_valid() {
+        let p = Polygon::new(&[[0., 0.], [1e6, 0.], [1e6, 1.], [0., 1.]]).unwrap();
+        assert_eq!(p.area(), 1e6);
+    }
+}
