@@ -23,6 +23,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod closure;
 pub mod contact;
 pub mod error;

@@ -305,9 +305,9 @@ impl Polygon {
     pub fn inward_normal(&self, i: usize) -> Vector2<f64> {
         let tau = self.edge_direction(i);
         if self.is_ccw() {
-            Vector2::new(-tau.y, tau.x)
+            Vector2::new(-tau.y + 0.0, tau.x + 0.0)
         } else {
-            Vector2::new(tau.y, -tau.x)
+            Vector2::new(tau.y + 0.0, -tau.x + 0.0)
         }
     }
     /// The point at parameter `t` of edge `i`: `v[i] + t (v[i+1] - v[i])`.

@@ -90,11 +90,11 @@ pub struct Analysis {
     /// Per finger grasping margin `|2 t - 1|`.
     pub margins: Vec<f64>,
     /// Paper measure 1: every force can stay inside its friction cone (equilibrium at `mu`).
-    pub force_arrangement: bool,
+    pub force_arrangement_fit: bool,
     /// Paper measure 2: mean grasping margin.
     pub grasping_margin: f64,
     /// Paper measure 3: origin in the interior of the wrench hull (force closure).
-    pub focus_deviation: bool,
+    pub real_focus_fit: bool,
     /// The paper's fitness `U_s [1 unfit] + U_s [3 unfit] + U_d mean(m_i)`.
     pub paper_fitness: f64,
     /// Q1, the empirical grasping margin `sum q_i`.
@@ -381,9 +381,9 @@ pub fn analyze(
         focus,
         focus_offset,
         margins,
-        force_arrangement: equilibrium,
+        force_arrangement_fit: equilibrium,
         grasping_margin,
-        focus_deviation: force_closure,
+        real_focus_fit: force_closure,
         paper_fitness,
         q1,
         q2,

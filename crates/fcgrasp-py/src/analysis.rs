@@ -1,0 +1,314 @@
+//! Wrenches, the batched tests and `analyze` with its `GraspAnalysis` result class.
+
+use crate::error::IntoPyResult;
+use crate::polygon::{array_of, points_of, PyPolygon};
+use fcgrasp::{batch, closure, contact::contacts_at_points, quality, Analysis, QualityOptions};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// `(B, k, 2)` contacts as a flat list of points and the number of fingers `k`.
+fn batch_of(contacts: &PyReadonlyArray3<'_, f64>) -> (Vec<[f64; 2]>, usize) {
+    let view = contacts.as_array();
+    let fingers = view.shape()[1];
+    let points = view
+        .outer_iter()
+        .flat_map(|grasp| grasp.rows().into_iter().map(|r| [r[0], r[1]]).collect::<Vec<_>>())
+        .collect();
+    (points, fingers)
+}
+
+/// Runs a measure over a batch with the GIL released and returns a 1-D array.
+fn run_batch<'py, T, F>(
+    py: Python<'py>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray3<'_, f64>,
+    mu: f64,
+    measure: F,
+) -> PyResult<Bound<'py, PyArray1<T>>>
+where
+    T: numpy::Element + Send,
+    F: Fn(&[nalgebra::Vector3<f64>]) -> T + Sync + Send,
+{
+    let (points, fingers) = batch_of(&contacts);
+    if fingers == 0 {
+        return Ok(PyArray1::from_vec(py, Vec::new()));
+    }
+    let values = py
+        .detach(|| batch::evaluate(&polygon.inner, &points, fingers, mu, measure))
+        .py(py)?;
+    Ok(PyArray1::from_vec(py, values))
+}
+
+/// The `(3, m)` wrench matrix of one grasp.
+#[pyfunction]
+pub fn wrenches<'py>(
+    py: Python<'py>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray2<'_, f64>,
+    mu: f64,
+) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    fcgrasp::error::check_mu(mu).py(py)?;
+    let points = points_of(&contacts);
+    let cs = contacts_at_points(&polygon.inner, &points).py(py)?;
+    let w = fcgrasp::primitive_wrenches(&polygon.inner, &cs, mu);
+    let m = w.len();
+    let mut flat = Vec::with_capacity(3 * m);
+    for row in 0..3 {
+        flat.extend(w.iter().map(|x| x[row]));
+    }
+    PyArray1::from_vec(py, flat).reshape([3, m])
+}
+
+/// Force closure of each grasp in a `(B, k, 2)` batch.
+#[pyfunction]
+pub fn is_force_closure<'py>(
+    py: Python<'py>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray3<'_, f64>,
+    mu: f64,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    run_batch(py, polygon, contacts, mu, closure::is_force_closure)
+}
+
+/// Equilibrium of each grasp in a `(B, k, 2)` batch.
+#[pyfunction]
+pub fn is_equilibrium<'py>(
+    py: Python<'py>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray3<'_, f64>,
+    mu: f64,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    run_batch(py, polygon, contacts, mu, closure::is_equilibrium)
+}
+
+/// Epsilon (or signed epsilon) of each grasp in a `(B, k, 2)` batch.
+#[pyfunction]
+pub fn epsilon<'py>(
+    py: Python<'py>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray3<'_, f64>,
+    mu: f64,
+    signed: bool,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    if signed {
+        run_batch(py, polygon, contacts, mu, closure::signed_epsilon)
+    } else {
+        run_batch(py, polygon, contacts, mu, closure::epsilon)
+    }
+}
+
+/// Required friction of each grasp in a `(B, k, 2)` batch.
+#[pyfunction]
+pub fn required_friction<'py>(
+    py: Python<'py>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray3<'_, f64>,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let (points, fingers) = batch_of(&contacts);
+    if fingers == 0 {
+        return Ok(PyArray1::from_vec(py, Vec::new()));
+    }
+    let inner = &polygon.inner;
+    let values = py
+        .detach(|| {
+            batch::evaluate_contacts(inner, &points, fingers, |c| quality::required_friction(inner, c).0)
+        })
+        .py(py)?;
+    Ok(PyArray1::from_vec(py, values))
+}
+
+/// Full analysis of one grasp.
+#[pyfunction]
+#[pyo3(signature = (polygon, contacts, mu, static_penalty, dynamic_penalty, margin_threshold, finger_extension=None))]
+#[allow(clippy::too_many_arguments)]
+pub fn analyze(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray2<'_, f64>,
+    mu: f64,
+    static_penalty: f64,
+    dynamic_penalty: f64,
+    margin_threshold: f64,
+    finger_extension: Option<f64>,
+) -> PyResult<PyGraspAnalysis> {
+    let points = points_of(&contacts);
+    let options = QualityOptions {
+        static_penalty,
+        dynamic_penalty,
+        margin_threshold,
+        finger_extension,
+    };
+    let inner = &polygon.inner;
+    let analysis = py
+        .detach(|| {
+            fcgrasp::quality::check_finger_count(points.len())?;
+            let cs = contacts_at_points(inner, &points)?;
+            fcgrasp::analyze(inner, &cs, mu, &options)
+        })
+        .py(py)?;
+    Ok(PyGraspAnalysis { inner: analysis })
+}
+
+fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// The analysis of one grasp (immutable).
+#[pyclass(name = "GraspAnalysis", module = "fcgrasp._core", frozen)]
+pub struct PyGraspAnalysis {
+    pub inner: Analysis,
+}
+
+impl PyGraspAnalysis {
+    fn forces_rows(&self) -> Vec<[f64; 2]> {
+        match &self.inner.forces {
+            Some(f) => f.iter().map(|v| [v.x, v.y]).collect(),
+            None => vec![[f64::NAN, f64::NAN]; self.inner.contacts.len()],
+        }
+    }
+}
+
+#[pymethods]
+impl PyGraspAnalysis {
+    #[getter]
+    fn contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        array_of(py, self.inner.contacts.iter().map(|c| [c.point.x, c.point.y]))
+    }
+    #[getter]
+    fn edges<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
+        PyArray1::from_vec(py, self.inner.contacts.iter().map(|c| c.edge as i64).collect())
+    }
+    #[getter]
+    fn t<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.inner.contacts.iter().map(|c| c.t).collect())
+    }
+    #[getter]
+    fn s<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.inner.contacts.iter().map(|c| c.s).collect())
+    }
+    #[getter]
+    fn normals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        array_of(py, self.inner.contacts.iter().map(|c| [c.normal.x, c.normal.y]))
+    }
+    #[getter]
+    fn forces<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        array_of(py, self.forces_rows().into_iter())
+    }
+    #[getter]
+    fn n_fingers(&self) -> usize {
+        self.inner.contacts.len()
+    }
+    #[getter]
+    fn mu(&self) -> f64 {
+        self.inner.mu
+    }
+    #[getter]
+    fn force_closure(&self) -> bool {
+        self.inner.force_closure
+    }
+    #[getter]
+    fn equilibrium(&self) -> bool {
+        self.inner.equilibrium
+    }
+    #[getter]
+    fn epsilon(&self) -> f64 {
+        self.inner.epsilon
+    }
+    #[getter]
+    fn signed_epsilon(&self) -> f64 {
+        self.inner.signed_epsilon
+    }
+    #[getter]
+    fn required_friction(&self) -> f64 {
+        self.inner.required_friction
+    }
+    #[getter]
+    fn force_arrangement_fit(&self) -> bool {
+        self.inner.force_arrangement_fit
+    }
+    #[getter]
+    fn grasping_margin(&self) -> f64 {
+        self.inner.grasping_margin
+    }
+    #[getter]
+    fn margins<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.inner.margins.clone())
+    }
+    #[getter]
+    fn real_focus_fit(&self) -> bool {
+        self.inner.real_focus_fit
+    }
+    #[getter]
+    fn fitness(&self) -> f64 {
+        self.inner.paper_fitness
+    }
+    #[getter]
+    fn q1(&self) -> f64 {
+        self.inner.q1
+    }
+    #[getter]
+    fn q2(&self) -> f64 {
+        self.inner.q2
+    }
+    #[getter]
+    fn q3(&self) -> f64 {
+        self.inner.q3
+    }
+    #[getter]
+    fn focus<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
+        self.inner.focus.map(|f| PyArray1::from_vec(py, vec![f.x, f.y]))
+    }
+    #[getter]
+    fn focus_offset(&self) -> f64 {
+        self.inner.focus_offset
+    }
+
+    /// A JSON-serialisable dict of every field; values that are not finite
+    /// (no focus, no equilibrium at any friction) become `None`.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let a = &self.inner;
+        let d = PyDict::new(py);
+        let rows = |v: Vec<[f64; 2]>| -> Vec<Vec<Option<f64>>> {
+            v.into_iter().map(|r| vec![finite(r[0]), finite(r[1])]).collect()
+        };
+        d.set_item("n_fingers", a.contacts.len())?;
+        d.set_item("mu", a.mu)?;
+        d.set_item("contacts", rows(a.contacts.iter().map(|c| [c.point.x, c.point.y]).collect()))?;
+        d.set_item("edges", a.contacts.iter().map(|c| c.edge).collect::<Vec<_>>())?;
+        d.set_item("t", a.contacts.iter().map(|c| c.t).collect::<Vec<_>>())?;
+        d.set_item("s", a.contacts.iter().map(|c| c.s).collect::<Vec<_>>())?;
+        d.set_item("normals", rows(a.contacts.iter().map(|c| [c.normal.x, c.normal.y]).collect()))?;
+        d.set_item("forces", a.forces.as_ref().map(|_| rows(self.forces_rows())))?;
+        d.set_item("force_closure", a.force_closure)?;
+        d.set_item("equilibrium", a.equilibrium)?;
+        d.set_item("epsilon", a.epsilon)?;
+        d.set_item("signed_epsilon", finite(a.signed_epsilon))?;
+        d.set_item("required_friction", finite(a.required_friction))?;
+        d.set_item("force_arrangement_fit", a.force_arrangement_fit)?;
+        d.set_item("grasping_margin", a.grasping_margin)?;
+        d.set_item("margins", a.margins.clone())?;
+        d.set_item("real_focus_fit", a.real_focus_fit)?;
+        d.set_item("fitness", a.paper_fitness)?;
+        d.set_item("q1", finite(a.q1))?;
+        d.set_item("q2", finite(a.q2))?;
+        d.set_item("q3", finite(a.q3))?;
+        d.set_item("focus", a.focus.map(|f| vec![f.x, f.y]))?;
+        d.set_item("focus_offset", finite(a.focus_offset))?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        let a = &self.inner;
+        format!(
+            "GraspAnalysis(fingers={}, mu={}, force_closure={}, equilibrium={}, epsilon={}, required_friction={}, fitness={})",
+            a.contacts.len(),
+            a.mu,
+            if a.force_closure { "True" } else { "False" },
+            if a.equilibrium { "True" } else { "False" },
+            fcgrasp::error::short(a.epsilon),
+            fcgrasp::error::short(a.required_friction),
+            fcgrasp::error::short(a.paper_fitness)
+        )
+    }
+}

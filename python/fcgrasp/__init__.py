@@ -1,0 +1,41 @@
+"""fcgrasp: force-closure point grasps on 2D polygons, with a Rust core.
+
+Examples
+--------
+>>> import fcgrasp
+>>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+>>> fcgrasp.is_force_closure(square, [[0.5, 0], [0.5, 1]], mu=0.3)
+True
+"""
+
+from __future__ import annotations
+
+from ._core import __version__
+from .analysis import (
+    GraspAnalysis,
+    analyze,
+    epsilon,
+    is_equilibrium,
+    is_force_closure,
+    required_friction,
+    wrenches,
+)
+from .errors import FcgraspError, InvalidArgumentError, InvalidContactError, InvalidPolygonError
+from .geometry import Polygon, contacts_at
+
+__all__ = [
+    "__version__",
+    "Polygon",
+    "contacts_at",
+    "wrenches",
+    "is_force_closure",
+    "is_equilibrium",
+    "epsilon",
+    "required_friction",
+    "analyze",
+    "GraspAnalysis",
+    "FcgraspError",
+    "InvalidPolygonError",
+    "InvalidContactError",
+    "InvalidArgumentError",
+]

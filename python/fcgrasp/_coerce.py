@@ -1,0 +1,71 @@
+"""Turns user input (lists, arrays, shapely-like objects) into validated float arrays."""
+
+from __future__ import annotations
+
+import numbers
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from .errors import InvalidArgumentError, InvalidContactError, InvalidPolygonError
+
+
+def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
+    """``obj`` as a float64 array; TypeError for non-numeric data, ``error`` for ragged."""
+    if isinstance(obj, (str, bytes)):
+        raise TypeError(f"{name} must be an array of numbers, got {type(obj).__name__}")
+    try:
+        arr = np.asarray(obj)
+    except ValueError as exc:  # ragged nested sequences
+        raise error(f"{name} must be a rectangular array of numbers ({exc})") from None
+    if arr.dtype == object:
+        raise error(f"{name} must be a rectangular array of numbers; got a ragged or mixed sequence")
+    if arr.dtype.kind == "b" or arr.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must contain real numbers, got dtype {arr.dtype}")
+    return np.ascontiguousarray(arr, dtype=np.float64)
+
+
+def core_polygon(vertices: Any) -> _core.Polygon:
+    """The compiled polygon for ``vertices`` (a Polygon, an (n, 2) array-like, or an
+    object with ``exterior.coords`` such as a shapely Polygon)."""
+    from .geometry import Polygon
+
+    if isinstance(vertices, Polygon):
+        return vertices._core
+    if isinstance(vertices, _core.Polygon):
+        return vertices
+    exterior = getattr(vertices, "exterior", None)
+    if exterior is not None and hasattr(exterior, "coords"):
+        vertices = list(exterior.coords)
+    arr = _float_array(vertices, "vertices", InvalidPolygonError)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise InvalidPolygonError(f"vertices must be an (n, 2) array of x, y pairs, got shape {arr.shape}")
+    return _core.Polygon(arr)
+
+
+def contact_array(contacts: Any) -> np.ndarray:
+    """Contacts as a float64 ``(k, 2)`` or ``(B, k, 2)`` array."""
+    arr = _float_array(contacts, "contacts", InvalidContactError)
+    if arr.ndim not in (2, 3) or arr.shape[-1] != 2:
+        raise InvalidContactError(
+            f"contacts must be a (k, 2) array of points or a (B, k, 2) batch, got shape {arr.shape}"
+        )
+    if arr.shape[-2] == 0:
+        raise InvalidContactError("contacts is empty; a grasp needs at least one contact")
+    return arr
+
+
+def real(value: Any, name: str) -> float:
+    """``value`` as a float; TypeError when it is not a real number."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    return float(value)
+
+
+def friction(mu: Any) -> float:
+    """A checked friction coefficient."""
+    mu = real(mu, "mu")
+    if not (mu >= 0.0 and np.isfinite(mu)):
+        raise InvalidArgumentError(f"invalid argument `mu`: the friction coefficient must be a finite number >= 0, got {mu}")
+    return mu

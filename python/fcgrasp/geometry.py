@@ -1,0 +1,117 @@
+"""Validated polygons and perimeter coordinates."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from . import _core
+from ._coerce import _float_array, core_polygon
+from .errors import InvalidArgumentError
+
+__all__ = ["Polygon", "contacts_at"]
+
+
+class Polygon:
+    """A validated simple polygon (immutable).
+
+    Parameters
+    ----------
+    vertices : array-like of shape (n, 2), Polygon, or shapely-like object
+        Vertices in either orientation; a closing vertex equal to the first is
+        dropped. Invalid input raises :class:`~fcgrasp.InvalidPolygonError` naming the
+        vertex or edges at fault.
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> p = fcgrasp.Polygon([[0, 0], [2, 0], [2, 1], [0, 1]])
+    >>> p.area, p.perimeter, p.n_edges, p.is_convex, p.is_ccw
+    (2.0, 6.0, 4, True, True)
+    >>> p.centroid.tolist()
+    [1.0, 0.5]
+    """
+
+    __slots__ = ("_core",)
+    _core: _core.Polygon
+
+    def __init__(self, vertices: Any) -> None:
+        object.__setattr__(self, "_core", core_polygon(vertices))
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("Polygon is immutable")
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (Polygon, (self.vertices,))
+
+    @property
+    def vertices(self) -> np.ndarray:
+        """The vertices, shape (n, 2), without a closing duplicate."""
+        return self._core.vertices
+
+    @property
+    def centroid(self) -> np.ndarray:
+        """The area centroid, shape (2,)."""
+        return self._core.centroid
+
+    @property
+    def area(self) -> float:
+        """Enclosed area (positive)."""
+        return self._core.area
+
+    @property
+    def perimeter(self) -> float:
+        """Boundary length."""
+        return self._core.perimeter
+
+    @property
+    def rho(self) -> float:
+        """Torque scale: the largest distance from the centroid to a vertex."""
+        return self._core.rho
+
+    @property
+    def n_edges(self) -> int:
+        """Number of edges (= number of vertices)."""
+        return self._core.n_edges
+
+    @property
+    def is_convex(self) -> bool:
+        """Whether every interior angle is at most 180 degrees."""
+        return self._core.is_convex
+
+    @property
+    def is_ccw(self) -> bool:
+        """Whether the vertices run counter-clockwise."""
+        return self._core.is_ccw
+
+    def __repr__(self) -> str:
+        return repr(self._core)
+
+
+def contacts_at(vertices: Any, s: Any) -> np.ndarray:
+    """Boundary points at perimeter coordinates ``s``.
+
+    ``s`` is the arc length from vertex 0 along the edges in input order, divided by
+    the perimeter; it wraps around (``s`` and ``s + 1`` are the same point).
+
+    Parameters
+    ----------
+    vertices : array-like (n, 2) or Polygon
+    s : float or array-like (k,)
+
+    Returns
+    -------
+    ndarray of shape (k, 2)
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> fcgrasp.contacts_at([[0, 0], [1, 0], [1, 1], [0, 1]], [0.125, 0.375, 1.625]).tolist()
+    [[0.5, 0.0], [1.0, 0.5], [0.5, 1.0]]
+    """
+    polygon = core_polygon(vertices)
+    coords = _float_array(s, "s", InvalidArgumentError)
+    if coords.ndim > 1:
+        raise InvalidArgumentError(f"s must be a number or a 1-D array of numbers, got shape {coords.shape}")
+    return _core.contacts_at(polygon, np.atleast_1d(coords))
