@@ -1,1 +1,160 @@
-fn main(){}
+//! Criterion benchmarks of the per-grasp kernels: force closure, epsilon, the wrench
+//! computation, boundary projection and the full analysis.
+//!
+//! Setting: 3 fingers, `mu = 0.3`, a fixed regular 10-gon of circumradius 1, and a
+//! fixed set of 64 random grasps (random perimeter coordinates, seeded xorshift; no
+//! `rand` dependency). Each timed iteration evaluates the *next* grasp of the set
+//! (cycling), so the reported time is the time per test, averaged over a mix of
+//! force-closure and non-force-closure grasps in a fixed order. The `fc` and `not_fc`
+//! variants cycle over one kind only.
+//!
+//! Run with `cargo bench -p fcgrasp --bench closure` (about a minute); the targets and
+//! the measured numbers are in `benches/README.md`.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use fcgrasp::closure::{epsilon, is_equilibrium, is_force_closure, signed_epsilon};
+use fcgrasp::contact::contacts_at_points;
+use fcgrasp::quality::required_friction;
+use fcgrasp::wrench::{push_primitive_wrenches, WrenchFrame};
+use fcgrasp::{analyze, primitive_wrenches, Contact, Polygon, QualityOptions};
+use nalgebra::Vector3;
+
+const MU: f64 = 0.3;
+const FINGERS: usize = 3;
+const GRASPS: usize = 64;
+
+/// xorshift64*: a few lines of deterministic randomness, good enough for test data.
+struct XorShift(u64);
+
+impl XorShift {
+    fn next_f64(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11;
+        bits as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// One random grasp: its contacts, their points and its primitive wrenches.
+struct Grasp {
+    contacts: Vec<Contact>,
+    points: Vec<[f64; 2]>,
+    wrenches: Vec<Vector3<f64>>,
+    force_closure: bool,
+}
+
+struct Fixture {
+    polygon: Polygon,
+    grasps: Vec<Grasp>,
+}
+
+fn regular_polygon(n: usize) -> Polygon {
+    let vertices: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            let a = 2.0 * std::f64::consts::PI * i as f64 / n as f64;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    Polygon::new(&vertices).expect("a regular polygon is valid")
+}
+
+fn fixture() -> Fixture {
+    let polygon = regular_polygon(10);
+    let mut rng = XorShift(0x9E37_79B9_7F4A_7C15);
+    let mut grasps = Vec::with_capacity(GRASPS);
+    while grasps.len() < GRASPS {
+        // A perimeter coordinate on a vertex has no normal: draw again (never happens
+        // in practice with 53-bit draws, but the bench must not panic on it).
+        let contacts: Option<Vec<Contact>> = (0..FINGERS)
+            .map(|_| Contact::at_perimeter(&polygon, rng.next_f64()).ok())
+            .collect();
+        let Some(contacts) = contacts else { continue };
+        let points = contacts.iter().map(|c| [c.point.x, c.point.y]).collect();
+        let wrenches = primitive_wrenches(&polygon, &contacts, MU);
+        let force_closure = is_force_closure(&wrenches);
+        grasps.push(Grasp {
+            contacts,
+            points,
+            wrenches,
+            force_closure,
+        });
+    }
+    Fixture { polygon, grasps }
+}
+
+/// Times `f` on the grasps of `set`, one grasp per iteration, cycling through them.
+fn cycle<T>(c: &mut Criterion, name: &str, set: &[&Grasp], mut f: impl FnMut(&Grasp) -> T) {
+    assert!(!set.is_empty(), "{name}: empty grasp set");
+    c.bench_function(name, |b| {
+        let mut i = 0;
+        b.iter(|| {
+            let g = set[i];
+            i = if i + 1 == set.len() { 0 } else { i + 1 };
+            f(black_box(g))
+        })
+    });
+}
+
+fn benches(c: &mut Criterion) {
+    let fx = fixture();
+    let all: Vec<&Grasp> = fx.grasps.iter().collect();
+    let fc: Vec<&Grasp> = fx.grasps.iter().filter(|g| g.force_closure).collect();
+    let not_fc: Vec<&Grasp> = fx.grasps.iter().filter(|g| !g.force_closure).collect();
+    println!(
+        "fixture: regular 10-gon, {} random {}-finger grasps at mu = {}: {} force closure, {} not",
+        all.len(),
+        FINGERS,
+        MU,
+        fc.len(),
+        not_fc.len()
+    );
+
+    cycle(c, "is_force_closure/mixed", &all, |g| is_force_closure(&g.wrenches));
+    cycle(c, "is_force_closure/fc", &fc, |g| is_force_closure(&g.wrenches));
+    cycle(c, "is_force_closure/not_fc", &not_fc, |g| is_force_closure(&g.wrenches));
+
+    cycle(c, "epsilon/mixed", &all, |g| epsilon(&g.wrenches));
+    cycle(c, "epsilon/fc", &fc, |g| epsilon(&g.wrenches));
+    cycle(c, "epsilon/not_fc", &not_fc, |g| epsilon(&g.wrenches));
+
+    // Not in the targets, but they explain `analyze`: both fall back to Wolfe's
+    // min-norm point when the grasp is not force closure.
+    cycle(c, "signed_epsilon/mixed", &all, |g| signed_epsilon(&g.wrenches));
+    cycle(c, "is_equilibrium/mixed", &all, |g| is_equilibrium(&g.wrenches));
+
+    let frame = WrenchFrame::of(&fx.polygon);
+    let mut out: Vec<Vector3<f64>> = Vec::with_capacity(2 * FINGERS);
+    cycle(c, "push_primitive_wrenches", &all, |g| {
+        out.clear();
+        push_primitive_wrenches(&frame, &g.contacts, MU, &mut out);
+        out.len()
+    });
+
+    cycle(c, "contacts_at_points", &all, |g| {
+        contacts_at_points(&fx.polygon, &g.points).expect("points lie on the boundary")
+    });
+
+    cycle(c, "required_friction/mixed", &all, |g| required_friction(&fx.polygon, &g.contacts));
+
+    let options = QualityOptions::default();
+    for (label, grasp) in [("fc", fc.first()), ("not_fc", not_fc.first())] {
+        let Some(grasp) = grasp else { continue };
+        c.bench_function(&format!("analyze/{label}"), |b| {
+            b.iter(|| analyze(&fx.polygon, black_box(&grasp.contacts), MU, &options))
+        });
+    }
+}
+
+criterion_group! {
+    name = closure;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .sample_size(50);
+    targets = benches
+}
+criterion_main!(closure);

@@ -1,0 +1,41 @@
+# fcgrasp developer commands. `make help` lists them.
+PYTHON ?= python3
+VENV   := .venv
+VPY    := $(VENV)/bin/python
+
+.PHONY: help venv develop test test-rust test-python bench lint clean
+
+help:  ## list the targets
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(VPY) -m pip install --quiet --upgrade pip
+	$(VPY) -m pip install --quiet "maturin>=1.9,<2" numpy scipy hypothesis pytest shapely mypy
+	touch $@
+
+venv: $(VENV)/.installed  ## create .venv with the build and test tools
+
+develop: venv  ## build the extension (release) into .venv
+	$(VENV)/bin/maturin develop --release --quiet
+
+test-rust:  ## Rust unit tests and doctests of the core
+	cargo test -p fcgrasp
+
+test-python: develop  ## pytest, the package doctests and the stub check
+	$(VPY) -m pytest -q
+	$(VPY) -m pytest -q --doctest-modules python/fcgrasp
+	$(VPY) -m mypy.stubtest fcgrasp._core
+
+test: test-rust test-python  ## every test (what CI runs)
+
+bench: develop  ## criterion benches and the Python comparison
+	cargo bench -p fcgrasp
+	$(VPY) benches/compare_scipy.py
+
+lint:  ## clippy and rustfmt
+	cargo clippy -p fcgrasp -p fcgrasp-py --all-targets -- -D warnings
+	cargo fmt --all --check
+
+clean:
+	rm -rf $(VENV) target
