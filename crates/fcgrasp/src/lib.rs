@@ -27,12 +27,15 @@ pub mod batch;
 pub mod closure;
 pub mod contact;
 pub mod error;
+pub mod ga;
 pub mod polygon;
 pub mod quality;
+pub mod solve;
 pub mod wrench;
 
 pub use contact::Contact;
 pub use error::{Error, Result};
 pub use polygon::Polygon;
 pub use quality::{analyze, Analysis, QualityOptions};
+pub use solve::{solve, solve_many, Objective, Solution, SolveOptions};
 pub use wrench::{primitive_wrenches, WrenchFrame};

@@ -1,0 +1,290 @@
+//! A real-coded genetic algorithm over perimeter coordinates, generic in its fitness.
+//!
+//! One gene per finger (a perimeter coordinate in `[0, 1)`, wrapping around);
+//! tournament selection, wrap-aware blend crossover, multi-scale Gaussian mutation
+//! and elitism. The generator is `Pcg64` seeded from [`GaConfig::seed`], so a run is
+//! fixed by its seed on every machine and in every thread.
+
+pub mod operators;
+
+use crate::error::{Error, Result};
+use rand::{RngExt, SeedableRng};
+use rand_pcg::Pcg64;
+
+/// Settings of one GA run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaConfig {
+    /// Individuals per generation (>= 2; default 100).
+    pub population: usize,
+    /// Generations after the initial one (default 100, as in the paper).
+    pub generations: usize,
+    /// Probability that a selected pair is recombined (default 0.9).
+    pub crossover_rate: f64,
+    /// Per-gene mutation probability (default 0.3).
+    pub mutation_rate: f64,
+    /// Largest mutation step, in perimeter units (default 0.1).
+    pub mutation_scale: f64,
+    /// Best individuals copied unchanged into the next generation (default 2).
+    pub elite: usize,
+    /// Tournament size (default 3).
+    pub tournament: usize,
+    /// Stop when the best fitness has not improved for this many generations.
+    pub stall_generations: Option<usize>,
+    /// Seed of the `Pcg64` generator.
+    pub seed: u64,
+}
+
+impl Default for GaConfig {
+    fn default() -> Self {
+        GaConfig {
+            population: 100,
+            generations: 100,
+            crossover_rate: 0.9,
+            mutation_rate: 0.3,
+            mutation_scale: 0.1,
+            elite: 2,
+            tournament: 3,
+            stall_generations: None,
+            seed: 0,
+        }
+    }
+}
+
+impl GaConfig {
+    /// Checks every setting.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the first setting out of range.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::ga::GaConfig;
+    /// assert!(GaConfig::default().validate().is_ok());
+    /// assert!(GaConfig { population: 1, ..GaConfig::default() }.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        if self.population < 2 {
+            return Err(Error::argument(
+                "population",
+                format!("must be at least 2, got {}", self.population),
+            ));
+        }
+        if self.population > 1_000_000 {
+            return Err(Error::argument(
+                "population",
+                format!("must be at most 1000000, got {}", self.population),
+            ));
+        }
+        if self.generations > 1_000_000 {
+            return Err(Error::argument(
+                "generations",
+                format!("must be at most 1000000, got {}", self.generations),
+            ));
+        }
+        for (name, rate) in [("crossover_rate", self.crossover_rate), ("mutation_rate", self.mutation_rate)] {
+            if !(0.0..=1.0).contains(&rate) {
+                return Err(Error::argument(name, format!("must lie in [0, 1], got {rate}")));
+            }
+        }
+        if !(self.mutation_scale > 0.0 && self.mutation_scale <= 1.0) {
+            return Err(Error::argument(
+                "mutation_scale",
+                format!("must lie in (0, 1], got {}", self.mutation_scale),
+            ));
+        }
+        if self.elite >= self.population {
+            return Err(Error::argument(
+                "elite",
+                format!("must be smaller than the population ({}), got {}", self.population, self.elite),
+            ));
+        }
+        if self.tournament < 1 || self.tournament > self.population {
+            return Err(Error::argument(
+                "tournament",
+                format!("must lie in 1..={}, got {}", self.population, self.tournament),
+            ));
+        }
+        if self.stall_generations == Some(0) {
+            return Err(Error::argument("stall_generations", "must be at least 1 (or None)"));
+        }
+        Ok(())
+    }
+}
+
+/// What a GA run found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GaOutcome {
+    /// Genes of the best individual (sorted perimeter coordinates).
+    pub best: Vec<f64>,
+    /// Its fitness (lower is better).
+    pub best_fitness: f64,
+    /// Per generation, starting with the initial population: `[best, mean]` fitness.
+    pub history: Vec<[f64; 2]>,
+    /// Generations actually run (fewer than configured after a stall).
+    pub generations: usize,
+    /// Fitness evaluations performed.
+    pub evaluations: usize,
+}
+
+fn score(value: f64) -> f64 {
+    if value.is_nan() {
+        f64::INFINITY
+    } else {
+        value
+    }
+}
+
+fn summary(fitness: &[f64]) -> [f64; 2] {
+    let best = fitness.iter().copied().fold(f64::INFINITY, f64::min);
+    let finite: Vec<f64> = fitness.iter().copied().filter(|f| f.is_finite()).collect();
+    let mean = if finite.is_empty() {
+        f64::INFINITY
+    } else {
+        finite.iter().sum::<f64>() / finite.len() as f64
+    };
+    [best, mean]
+}
+
+/// Minimises `fitness` over `genes` perimeter coordinates.
+///
+/// Genes are kept sorted within an individual (finger order does not matter to a
+/// grasp), which lets crossover pair each finger with its counterpart.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for an invalid configuration or `genes == 0`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::ga::{run, GaConfig};
+/// // Put two genes at 0.25 and 0.75.
+/// let cfg = GaConfig { seed: 7, ..GaConfig::default() };
+/// let out = run(2, &cfg, |g| (g[0] - 0.25).abs() + (g[1] - 0.75).abs()).unwrap();
+/// assert!(out.best_fitness < 1e-3);
+/// assert_eq!(out.history.len(), 101);
+/// ```
+pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, mut fitness: F) -> Result<GaOutcome> {
+    config.validate()?;
+    if genes == 0 {
+        return Err(Error::argument("fingers", "must be at least 1"));
+    }
+    let size = config.population;
+    let mut rng = Pcg64::seed_from_u64(config.seed);
+    let mut population: Vec<f64> = (0..size * genes).map(|_| rng.random::<f64>()).collect();
+    for individual in population.chunks_mut(genes) {
+        individual.sort_by(f64::total_cmp);
+    }
+    let mut scores: Vec<f64> = population.chunks(genes).map(|g| score(fitness(g))).collect();
+    let mut evaluations = size;
+    let mut history = vec![summary(&scores)];
+    let mut best_so_far = history[0][0];
+    let mut last_improvement = 0;
+    let mut generations = 0;
+    let mut next = vec![0.0; size * genes];
+    let mut next_scores = vec![0.0; size];
+    let mut order: Vec<usize> = (0..size).collect();
+    let (mut child_a, mut child_b) = (vec![0.0; genes], vec![0.0; genes]);
+    for generation in 1..=config.generations {
+        order.sort_by(|&a, &b| scores[a].total_cmp(&scores[b]));
+        for (slot, &i) in order.iter().take(config.elite).enumerate() {
+            next[slot * genes..(slot + 1) * genes].copy_from_slice(&population[i * genes..(i + 1) * genes]);
+            next_scores[slot] = scores[i];
+        }
+        let mut filled = config.elite;
+        while filled < size {
+            let a = operators::tournament(&mut rng, &scores, config.tournament);
+            let b = operators::tournament(&mut rng, &scores, config.tournament);
+            let (pa, pb) = (&population[a * genes..(a + 1) * genes], &population[b * genes..(b + 1) * genes]);
+            if rng.random::<f64>() < config.crossover_rate {
+                operators::blend(&mut rng, pa, pb, &mut child_a, &mut child_b);
+            } else {
+                child_a.copy_from_slice(pa);
+                child_b.copy_from_slice(pb);
+            }
+            for child in [&mut child_a, &mut child_b] {
+                if filled == size {
+                    break;
+                }
+                operators::mutate(&mut rng, child, config.mutation_rate, config.mutation_scale);
+                child.sort_by(f64::total_cmp);
+                next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
+                next_scores[filled] = score(fitness(child));
+                evaluations += 1;
+                filled += 1;
+            }
+        }
+        std::mem::swap(&mut population, &mut next);
+        std::mem::swap(&mut scores, &mut next_scores);
+        let row = summary(&scores);
+        history.push(row);
+        generations = generation;
+        if row[0] < best_so_far {
+            best_so_far = row[0];
+            last_improvement = generation;
+        }
+        if let Some(stall) = config.stall_generations {
+            if generation - last_improvement >= stall {
+                break;
+            }
+        }
+    }
+    let best_index = (0..size).min_by(|&a, &b| scores[a].total_cmp(&scores[b])).unwrap_or(0);
+    Ok(GaOutcome {
+        best: population[best_index * genes..(best_index + 1) * genes].to_vec(),
+        best_fitness: scores[best_index],
+        history,
+        generations,
+        evaluations,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn target(g: &[f64]) -> f64 {
+        g.iter().zip([0.1, 0.4, 0.8]).map(|(a, b)| (a - b).abs()).sum()
+    }
+
+    #[test]
+    fn same_seed_same_run_and_different_seeds_differ() {
+        let cfg = GaConfig { seed: 11, generations: 20, ..GaConfig::default() };
+        let a = run(3, &cfg, target).unwrap();
+        let b = run(3, &cfg, target).unwrap();
+        assert_eq!(a, b);
+        let c = run(3, &GaConfig { seed: 12, ..cfg }, target).unwrap();
+        assert_ne!(a.history, c.history);
+    }
+
+    #[test]
+    fn elitism_makes_best_fitness_monotone() {
+        let cfg = GaConfig { seed: 5, ..GaConfig::default() };
+        let out = run(3, &cfg, target).unwrap();
+        for w in out.history.windows(2) {
+            assert!(w[1][0] <= w[0][0]);
+        }
+        assert!(out.best_fitness < 1e-3, "{}", out.best_fitness);
+        assert_eq!(out.evaluations, 100 + 100 * 98);
+    }
+
+    #[test]
+    fn stall_stops_early() {
+        let cfg = GaConfig { seed: 5, stall_generations: Some(3), generations: 1000, ..GaConfig::default() };
+        let out = run(1, &cfg, |_| 1.0).unwrap();
+        assert_eq!(out.generations, 3);
+        assert_eq!(out.history.len(), 4);
+    }
+
+    #[test]
+    fn zero_generations_is_the_initial_population() {
+        let cfg = GaConfig { seed: 5, generations: 0, ..GaConfig::default() };
+        let out = run(2, &cfg, target).unwrap();
+        assert_eq!((out.generations, out.history.len(), out.evaluations), (0, 1, 100));
+    }
+
+    #[test]
+    fn nan_fitness_ranks_last() {
+        let cfg = GaConfig { seed: 1, generations: 5, ..GaConfig::default() };
+        let out = run(1, &cfg, |g| if g[0] < 0.5 { f64::NAN } else { g[0] }).unwrap();
+        assert!(out.best_fitness.is_finite() && out.best[0] >= 0.5);
+    }
+}

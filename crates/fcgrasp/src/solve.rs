@@ -1,0 +1,331 @@
+//! Grasp synthesis: the GA with the paper's or the epsilon objective, for one polygon or many.
+
+use crate::closure::{is_equilibrium, is_force_closure, signed_epsilon};
+use crate::contact::{Contact, VERTEX_TOLERANCE};
+use crate::error::{check_mu, Error, Result};
+use crate::ga::{self, GaConfig};
+use crate::polygon::Polygon;
+use crate::quality::{analyze, fitness_from_tests, Analysis, QualityOptions, MAX_FINGERS};
+use crate::wrench::{push_primitive_wrenches, WrenchFrame};
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// What the GA minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Objective {
+    /// The paper's fitness: static penalties for failing equilibrium or force closure,
+    /// plus the dynamic penalty on the mean grasping margin.
+    Paper,
+    /// Minus the signed Ferrari–Canny epsilon: maximises epsilon, and for grasps that
+    /// are not force closure rewards getting the wrench hull closer to the origin.
+    Epsilon,
+}
+
+impl Objective {
+    /// Parses `"paper"` or `"epsilon"`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `objective` for any other name.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::solve::Objective;
+    /// assert_eq!(Objective::parse("epsilon").unwrap(), Objective::Epsilon);
+    /// assert!(Objective::parse("fast").is_err());
+    /// ```
+    pub fn parse(name: &str) -> Result<Objective> {
+        match name {
+            "paper" => Ok(Objective::Paper),
+            "epsilon" => Ok(Objective::Epsilon),
+            other => Err(Error::argument(
+                "objective",
+                format!("unknown objective {other:?}; expected \"paper\" or \"epsilon\""),
+            )),
+        }
+    }
+
+    /// The objective's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::Paper => "paper",
+            Objective::Epsilon => "epsilon",
+        }
+    }
+}
+
+/// Settings of a synthesis run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolveOptions {
+    /// Number of fingers, 2..=16 (default 3).
+    pub fingers: usize,
+    /// Friction coefficient (default 0.3).
+    pub mu: f64,
+    /// What to minimise (default the paper's fitness).
+    pub objective: Objective,
+    /// Penalties and empirical-measure settings.
+    pub quality: QualityOptions,
+    /// GA settings, including the seed.
+    pub ga: GaConfig,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        SolveOptions {
+            fingers: 3,
+            mu: 0.3,
+            objective: Objective::Paper,
+            quality: QualityOptions::default(),
+            ga: GaConfig::default(),
+        }
+    }
+}
+
+impl SolveOptions {
+    /// Checks every setting.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the setting at fault; frictionless synthesis
+    /// with fewer than 4 fingers is rejected, since planar force closure without
+    /// friction needs at least 4 contacts.
+    pub fn validate(&self) -> Result<()> {
+        if !(2..=MAX_FINGERS).contains(&self.fingers) {
+            return Err(Error::argument(
+                "fingers",
+                format!("must lie in 2..={MAX_FINGERS}, got {}", self.fingers),
+            ));
+        }
+        check_mu(self.mu)?;
+        if self.mu == 0.0 && self.fingers < 4 {
+            return Err(Error::argument(
+                "fingers",
+                format!(
+                    "frictionless (mu = 0) planar force closure needs at least 4 fingers, got {}",
+                    self.fingers
+                ),
+            ));
+        }
+        self.quality.validate()?;
+        self.ga.validate()
+    }
+}
+
+/// The result of a synthesis run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// Full analysis of the best grasp.
+    pub analysis: Analysis,
+    /// The objective's value at the best grasp.
+    pub fitness: f64,
+    /// Per generation `[best, mean]` fitness, starting with the initial population.
+    pub history: Vec<[f64; 2]>,
+    /// Generations run.
+    pub generations: usize,
+    /// Fitness evaluations.
+    pub evaluations: usize,
+    /// The seed used.
+    pub seed: u64,
+    /// Wall time of the run in seconds.
+    pub elapsed_s: f64,
+    /// The settings used.
+    pub options: SolveOptions,
+}
+
+/// The contact for a gene: the boundary point at perimeter coordinate `s`, nudged off
+/// a vertex when it lands within `1e-6` of an edge length of one.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{solve::contact_for_gene, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let c = contact_for_gene(&square, 0.25);
+/// assert_eq!(c.edge, 1);
+/// assert!(c.t > 0.0 && c.t < 1e-5);
+/// ```
+pub fn contact_for_gene(polygon: &Polygon, s: f64) -> Contact {
+    let (edge, t) = polygon.locate(s);
+    let margin = 1e3 * VERTEX_TOLERANCE;
+    let t = t.clamp(margin, 1.0 - margin);
+    Contact {
+        edge,
+        t,
+        s: polygon.perimeter_coordinate(edge, t),
+        point: polygon.point_on_edge(edge, t),
+        normal: polygon.inward_normal(edge),
+        tangent: polygon.edge_direction(edge),
+    }
+}
+
+/// Evaluates an objective on genes, reusing buffers between calls.
+struct Evaluator<'a> {
+    polygon: &'a Polygon,
+    frame: WrenchFrame,
+    options: SolveOptions,
+    contacts: Vec<Contact>,
+    wrenches: Vec<nalgebra::Vector3<f64>>,
+}
+
+impl<'a> Evaluator<'a> {
+    fn new(polygon: &'a Polygon, options: SolveOptions) -> Self {
+        Evaluator {
+            polygon,
+            frame: WrenchFrame::of(polygon),
+            options,
+            contacts: Vec::with_capacity(options.fingers),
+            wrenches: Vec::with_capacity(2 * options.fingers),
+        }
+    }
+
+    fn fitness(&mut self, genes: &[f64]) -> f64 {
+        self.contacts.clear();
+        self.contacts.extend(genes.iter().map(|&s| contact_for_gene(self.polygon, s)));
+        self.wrenches.clear();
+        push_primitive_wrenches(&self.frame, &self.contacts, self.options.mu, &mut self.wrenches);
+        match self.options.objective {
+            Objective::Paper => {
+                let force_closure = is_force_closure(&self.wrenches);
+                let equilibrium = force_closure || is_equilibrium(&self.wrenches);
+                let margin = self.contacts.iter().map(|c| (2.0 * c.t - 1.0).abs()).sum::<f64>()
+                    / self.contacts.len() as f64;
+                fitness_from_tests(equilibrium, force_closure, margin, &self.options.quality)
+            }
+            Objective::Epsilon => -signed_epsilon(&self.wrenches),
+        }
+    }
+}
+
+/// Finds a grasp of `options.fingers` fingers on `polygon` with the GA.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for invalid options (see [`SolveOptions::validate`]).
+///
+/// # Example
+/// ```
+/// use fcgrasp::{solve::{solve, SolveOptions}, Polygon};
+/// let h = 3f64.sqrt() / 2.0;
+/// let triangle = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap();
+/// let mut options = SolveOptions::default();
+/// options.ga.seed = 1;
+/// let found = solve(&triangle, &options).unwrap();
+/// assert!(found.analysis.force_closure);
+/// assert!(found.fitness < 0.01);
+/// ```
+pub fn solve(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
+    options.validate()?;
+    let started = Instant::now();
+    let mut evaluator = Evaluator::new(polygon, *options);
+    let outcome = ga::run(options.fingers, &options.ga, |genes| evaluator.fitness(genes))?;
+    let contacts: Vec<Contact> = outcome.best.iter().map(|&s| contact_for_gene(polygon, s)).collect();
+    let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
+    Ok(Solution {
+        analysis,
+        fitness: outcome.best_fitness,
+        history: outcome.history,
+        generations: outcome.generations,
+        evaluations: outcome.evaluations,
+        seed: options.ga.seed,
+        elapsed_s: started.elapsed().as_secs_f64(),
+        options: *options,
+    })
+}
+
+/// The seed of shape `index` in a batch run with base seed `base` (SplitMix64 of
+/// `base + index * golden ratio`), so each shape's search is independent and can be
+/// repeated alone with `solve`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::solve::derive_seed;
+/// assert_ne!(derive_seed(1, 0), derive_seed(1, 1));
+/// assert_eq!(derive_seed(1, 5), derive_seed(1, 5));
+/// ```
+pub fn derive_seed(base: u64, index: u64) -> u64 {
+    let mut z = base.wrapping_add(index.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Solves many polygons in parallel (rayon), shape `i` with seed `seeds[i]`; each
+/// result equals `solve` of that polygon with that seed.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for invalid options or when `seeds` and `polygons`
+/// differ in length.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{solve::{solve, solve_many, SolveOptions}, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let options = SolveOptions { ga: fcgrasp::ga::GaConfig { generations: 10, ..Default::default() }, ..Default::default() };
+/// let many = solve_many(&[square.clone(), square.clone()], &options, &[3, 4]).unwrap();
+/// let mut one = options;
+/// one.ga.seed = 4;
+/// assert_eq!(many[1].analysis, solve(&square, &one).unwrap().analysis);
+/// ```
+pub fn solve_many(polygons: &[Polygon], options: &SolveOptions, seeds: &[u64]) -> Result<Vec<Solution>> {
+    options.validate()?;
+    if seeds.len() != polygons.len() {
+        return Err(Error::argument(
+            "seeds",
+            format!("got {} seeds for {} polygons", seeds.len(), polygons.len()),
+        ));
+    }
+    polygons
+        .par_iter()
+        .zip(seeds.par_iter())
+        .map(|(polygon, &seed)| {
+            let mut one = *options;
+            one.ga.seed = seed;
+            solve(polygon, &one)
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn regular(n: usize) -> Polygon {
+        let v: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        Polygon::new(&v).unwrap()
+    }
+
+    #[test]
+    fn paper_objective_reaches_midpoints_on_a_square() {
+        let options = SolveOptions { ga: GaConfig { seed: 9, ..GaConfig::default() }, ..SolveOptions::default() };
+        let found = solve(&regular(4), &options).unwrap();
+        assert!(found.analysis.force_closure);
+        assert!(found.fitness <= 0.005, "{}", found.fitness);
+        assert_eq!(found.fitness, found.analysis.paper_fitness);
+    }
+
+    #[test]
+    fn epsilon_objective_finds_force_closure() {
+        let options = SolveOptions {
+            objective: Objective::Epsilon,
+            ga: GaConfig { seed: 2, ..GaConfig::default() },
+            ..SolveOptions::default()
+        };
+        let found = solve(&regular(6), &options).unwrap();
+        assert!(found.analysis.force_closure);
+        assert!((found.fitness + found.analysis.epsilon).abs() < 1e-12);
+    }
+
+    #[test]
+    fn frictionless_with_three_fingers_is_rejected() {
+        let options = SolveOptions { mu: 0.0, ..SolveOptions::default() };
+        let err = solve(&regular(4), &options).unwrap_err();
+        assert!(err.to_string().contains("needs at least 4 fingers"), "{err}");
+    }
+
+    #[test]
+    fn derived_seeds_are_distinct() {
+        let seeds: std::collections::HashSet<u64> = (0..1000).map(|i| derive_seed(42, i)).collect();
+        assert_eq!(seeds.len(), 1000);
+    }
+}

@@ -1,0 +1,681 @@
+"""Cross-checks of fcgrasp against an independent NumPy/SciPy reference.
+
+Everything "expected" in this file is computed here, from SPEC.md's conventions,
+with numpy and scipy only; fcgrasp is only ever the thing under test.
+
+Reference
+---------
+* Polygon frame: signed shoelace area and area centroid ``c`` (computed about
+  ``v[0]`` to avoid cancellation), ``rho = max |v_i - c|``.
+* Contact on edge ``i`` at parameter ``t``: ``p = v_i + t (v_{i+1} - v_i)``, unit edge
+  direction ``tau``, unit inward normal ``n`` (left normal for CCW input, right normal
+  for CW input). Primitive wrenches ``(f_x, f_y, cross(p - c, f) / rho)`` of
+  ``f = n + mu tau`` and ``f = n - mu tau`` (just ``n`` when ``mu = 0``).
+* Equilibrium (origin in conv(W)): feasibility of ``lambda >= 0, sum lambda = 1,
+  W lambda = 0`` with ``scipy.optimize.linprog(method="highs")``.
+* Force closure (origin interior): ``rank W = 3`` and ``max t`` s.t. ``W lambda = 0,
+  sum lambda = 1, lambda_i >= t`` has ``t* > 0``.
+* A separating-plane LP (``max t`` s.t. ``a . w_j >= t``) certifies "no equilibrium"
+  with a margin we verify ourselves from the returned plane.
+* The LPs run on W with unit-length columns. Scaling a column by a positive factor
+  leaves the cone spanned by W, hence both answers, unchanged, and makes the LP
+  margins comparable across grasps.
+* A grasp is *definite* when its LP margin exceeds ``MARGIN = 1e-7``, far above
+  HiGHS' 1e-7 feasibility tolerance on a problem of scale 1; otherwise it is
+  recorded as ambiguous and not compared (the tests assert there are very few).
+* Epsilon: ``scipy.spatial.ConvexHull(W.T)``; with unit facet normals the distance
+  from the origin to facet ``f`` is ``-offset_f``; epsilon is the least of them.
+* Signed epsilon when the origin is outside conv(W): the exact distance from the
+  origin to conv(W), by brute force over all vertices, edges and triangles of W
+  (the nearest point of conv(W) lies on one of them).
+* Two fingers: closed-form required friction (the forces must lie along the line
+  through the two contacts), used to validate the LP reference itself as well as
+  fcgrasp.
+
+Random grasps: convex polygons (hull of random points) and star-shaped non-convex
+polygons (sorted random angles, random radii), 3-12 vertices, half of them reversed
+to CW, under a random similarity transform; 1-6 fingers at random ``(edge, t)`` with
+``t`` uniform in (0.02, 0.98); ``mu`` in {0, 0.1, 0.3, 1.0}. Contacts closer than
+``1e-5 rho`` to another edge are redrawn so that the point -> edge assignment is
+unambiguous under SPEC's ``1e-6 rho`` boundary tolerance.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+from scipy.spatial import ConvexHull, QhullError
+
+import fcgrasp
+
+SEED = 0x5EED_F00D
+MUS = (0.0, 0.1, 0.3, 1.0)
+KS = (1, 2, 3, 4, 5, 6)
+N_POLYGONS = 300
+COMBOS_PER_POLYGON = 4
+BATCH = 10  # grasps per (polygon, k, mu) batch -> 300 * 4 * 10 = 12,000 grasps
+MARGIN = 1e-7  # LP margin below which a grasp is ambiguous (not compared)
+MAX_AMBIGUOUS_FRACTION = 0.01
+RF_DELTA = 1e-6  # relative step around required_friction
+RF_PER_BATCH = 2  # grasps per batch in the required-friction check
+
+_TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+# --------------------------------------------------------------------------------------
+# Reference geometry
+# --------------------------------------------------------------------------------------
+
+
+def ref_polygon(v):
+    """Signed area, area centroid, rho and perimeter of a simple polygon."""
+    v = np.asarray(v, dtype=float)
+    o = v[0]
+    q = v - o
+    qn = np.roll(q, -1, axis=0)
+    cr = q[:, 0] * qn[:, 1] - qn[:, 0] * q[:, 1]
+    a2 = cr.sum()
+    c = o + ((q + qn) * cr[:, None]).sum(axis=0) / (3.0 * a2)
+    rho = float(np.max(np.hypot(*(v - c).T)))
+    perimeter = float(np.hypot(*(np.roll(v, -1, axis=0) - v).T).sum())
+    return 0.5 * a2, c, rho, perimeter
+
+
+def ref_contacts(v, edges, t):
+    """Points, unit tangents and unit inward normals of contacts given as (edge, t)."""
+    v = np.asarray(v, dtype=float)
+    edges = np.asarray(edges)
+    t = np.asarray(t, dtype=float)
+    n_v = len(v)
+    a = v[edges]
+    d = v[(edges + 1) % n_v] - a
+    tau = d / np.hypot(d[..., 0], d[..., 1])[..., None]
+    p = a + t[..., None] * d
+    area, _, _, _ = ref_polygon(v)
+    left = np.stack([-tau[..., 1], tau[..., 0]], axis=-1)
+    normal = left if area > 0 else -left
+    return p, tau, normal
+
+
+def ref_wrenches(v, edges, t, mu):
+    """The 3 x m primitive wrench matrix, columns in contact order."""
+    _, c, rho, _ = ref_polygon(v)
+    p, tau, n = ref_contacts(v, edges, t)
+    if mu > 0:
+        forces = np.stack([n + mu * tau, n - mu * tau], axis=1).reshape(-1, 2)
+        points = np.repeat(p, 2, axis=0)
+    else:
+        forces, points = n, p
+    r = points - c
+    torque = (r[:, 0] * forces[:, 1] - r[:, 1] * forces[:, 0]) / rho
+    return np.vstack([forces[:, 0], forces[:, 1], torque])
+
+
+def ref_is_convex(v):
+    """Whether all turns have the same sign; None when a turn is too flat to tell."""
+    v = np.asarray(v, dtype=float)
+    d = np.roll(v, -1, axis=0) - v
+    dn = np.roll(d, -1, axis=0)
+    cr = d[:, 0] * dn[:, 1] - d[:, 1] * dn[:, 0]
+    scale = np.hypot(*d.T) * np.hypot(*dn.T)
+    if np.any(np.abs(cr) < 1e-9 * scale):
+        return None
+    return bool(np.all(cr > 0) or np.all(cr < 0))
+
+
+def point_segment_distances(points, a, b):
+    """Distances (P, E) from points (P, 2) to segments a[j] b[j] (E, 2)."""
+    d = b - a
+    w = points[:, None, :] - a[None, :, :]
+    u = np.clip((w * d).sum(-1) / (d * d).sum(-1), 0.0, 1.0)
+    return np.hypot(*(w - u[..., None] * d).transpose(2, 0, 1))
+
+
+# --------------------------------------------------------------------------------------
+# Reference LPs and hulls
+# --------------------------------------------------------------------------------------
+
+
+def _unit_columns(w):
+    return w / np.linalg.norm(w, axis=0)
+
+
+def _linprog(*args, tight=False, **kwargs):
+    res = linprog(*args, method="highs", options=_TIGHT if tight else None, **kwargs)
+    assert res.status in (0, 2), f"linprog failed: {res.message}"
+    return res
+
+
+def lp_equilibrium(w, tight=False):
+    """Feasibility of lambda >= 0, sum lambda = 1, W lambda = 0."""
+    u = _unit_columns(w)
+    m = u.shape[1]
+    a_eq = np.vstack([u, np.ones((1, m))])
+    b_eq = np.array([0.0, 0.0, 0.0, 1.0])
+    res = _linprog(np.zeros(m), A_eq=a_eq, b_eq=b_eq, bounds=(0, None), tight=tight)
+    return res.status == 0
+
+
+def lp_fc_margin(w, tight=False):
+    """max t s.t. W lambda = 0, sum lambda = 1, lambda_i >= t >= 0; None if infeasible."""
+    u = _unit_columns(w)
+    m = u.shape[1]
+    c = np.zeros(m + 1)
+    c[-1] = -1.0
+    a_ub = np.hstack([-np.eye(m), np.ones((m, 1))])
+    a_eq = np.vstack([np.hstack([u, np.zeros((3, 1))]), np.r_[np.ones(m), 0.0]])
+    b_eq = np.array([0.0, 0.0, 0.0, 1.0])
+    res = _linprog(
+        c,
+        A_ub=a_ub,
+        b_ub=np.zeros(m),
+        A_eq=a_eq,
+        b_eq=b_eq,
+        bounds=[(0, None)] * m + [(0, 1)],
+        tight=tight,
+    )
+    return float(res.x[-1]) if res.status == 0 else None
+
+
+def separation_margin(w, tight=False):
+    """Verified margin of the best separating plane: min_j a.u_j / |a| for the plane a
+    the LP returns (u_j the unit columns). > 0 proves the origin is outside conv(W),
+    at distance at least that times min_j |w_j| (>= 1 here)."""
+    u = _unit_columns(w)
+    m = u.shape[1]
+    c = np.array([0.0, 0.0, 0.0, -1.0])
+    a_ub = np.hstack([-u.T, np.ones((m, 1))])
+    res = _linprog(
+        c, A_ub=a_ub, b_ub=np.zeros(m), bounds=[(-1, 1)] * 3 + [(0, None)], tight=tight
+    )
+    a = res.x[:3]
+    na = np.linalg.norm(a)
+    if na == 0.0:
+        return 0.0
+    return float(np.min(a @ u) / na)
+
+
+def relative_rank3_gap(w):
+    """Smallest / largest singular value of the unit-column W (0 when m < 3)."""
+    s = np.linalg.svd(_unit_columns(w), compute_uv=False)
+    return float(s[2] / s[0]) if len(s) == 3 else 0.0
+
+
+def hull_epsilon(w):
+    """Least distance from the origin to a facet plane of conv(W) (origin inside)."""
+    hull = ConvexHull(w.T)
+    return float(np.min(-hull.equations[:, 3]))
+
+
+def distance_outside(w):
+    """Distance from the origin to conv(W), assuming the origin is outside conv(W):
+    the least distance to a vertex, an edge or a triangle of the columns of W."""
+    pts = w.T
+    m = len(pts)
+    best = float(np.min(np.linalg.norm(pts, axis=1)))
+    if m >= 2:
+        i, j = np.array(list(itertools.combinations(range(m), 2))).T
+        a, e = pts[i], pts[j] - pts[i]
+        s = np.clip(-(a * e).sum(1) / (e * e).sum(1), 0.0, 1.0)
+        best = min(best, float(np.min(np.linalg.norm(a + s[:, None] * e, axis=1))))
+    if m >= 3:
+        i, j, k = np.array(list(itertools.combinations(range(m), 3))).T
+        a, e1, e2 = pts[i], pts[j] - pts[i], pts[k] - pts[i]
+        g11, g12, g22 = (e1 * e1).sum(1), (e1 * e2).sum(1), (e2 * e2).sum(1)
+        r1, r2 = -(a * e1).sum(1), -(a * e2).sum(1)
+        det = g11 * g22 - g12 * g12
+        ok = det > 1e-12 * g11 * g22
+        det = np.where(ok, det, 1.0)
+        x = (r1 * g22 - r2 * g12) / det
+        y = (g11 * r2 - g12 * r1) / det
+        inside = ok & (x >= 0) & (y >= 0) & (x + y <= 1)
+        if inside.any():
+            nrm = np.cross(e1[inside], e2[inside])
+            dist = np.abs((nrm * a[inside]).sum(1)) / np.linalg.norm(nrm, axis=1)
+            best = min(best, float(np.min(dist)))
+    return best
+
+
+@dataclass
+class Ref:
+    """Reference answer for one grasp; ``definite`` False means ambiguous."""
+
+    definite: bool
+    equilibrium: bool | None = None
+    force_closure: bool | None = None
+    epsilon: float | None = None  # hull epsilon when force closure
+    distance: float | None = None  # distance to conv(W) when no equilibrium
+    note: str = ""
+
+
+def classify(w):
+    """Reference equilibrium / force closure / epsilon of a wrench matrix."""
+    eq = lp_equilibrium(w)
+    if eq:
+        t = lp_fc_margin(w)
+        if t is not None and t > MARGIN:
+            gap = relative_rank3_gap(w)
+            if gap > MARGIN:
+                return Ref(True, True, True, epsilon=hull_epsilon(w), note=f"t*={t:.3g}")
+            if gap < 1e-12:
+                return Ref(True, True, False, note=f"rank<3, t*={t:.3g}")
+            return Ref(False, note=f"rank gap {gap:.3g}")
+    sep = separation_margin(w)
+    if sep > MARGIN:
+        return Ref(True, False, False, distance=distance_outside(w), note=f"sep={sep:.3g}")
+    return Ref(False, note=f"eq_lp={eq}, sep={sep:.3g}")
+
+
+def two_finger_required_friction(p, tau, n):
+    """Closed form for 2 fingers: the two forces are opposite and act along the line
+    p0 p1, so mu* = max_i |d.tau_i| / |d.n_i| if the line points into the object at
+    one contact and out at the other (d.n_0 and d.n_1 of opposite signs), else inf."""
+    d = p[1] - p[0]
+    d = d / np.linalg.norm(d)
+    dn = n @ d
+    if not dn[0] * dn[1] < 0:
+        return math.inf
+    return float(np.max(np.abs(tau @ d) / np.abs(dn)))
+
+
+# --------------------------------------------------------------------------------------
+# Random grasps
+# --------------------------------------------------------------------------------------
+
+
+def random_convex(rng):
+    n = int(rng.integers(3, 13))
+    while True:
+        ang = rng.uniform(0, 2 * np.pi, n)
+        r = rng.uniform(rng.uniform(0.2, 0.95), 1.0, n)
+        pts = np.c_[r * np.cos(ang), r * np.sin(ang)]
+        try:
+            hull = ConvexHull(pts)
+        except QhullError:  # degenerate draw: redraw
+            continue
+        if hull.volume > 0.05:
+            return pts[hull.vertices]  # CCW
+
+
+def random_star(rng):
+    n = int(rng.integers(3, 13))
+    while True:
+        ang = np.sort(rng.uniform(0, 2 * np.pi, n))
+        gaps = np.diff(np.r_[ang, ang[0] + 2 * np.pi])
+        if gaps.max() < 0.9 * np.pi and gaps.min() > 0.05:
+            break
+    r = rng.uniform(0.2, 1.0, n)
+    return np.c_[r * np.cos(ang), r * np.sin(ang)]  # CCW, star-shaped about 0
+
+
+def random_similarity(rng, v):
+    th = rng.uniform(0, 2 * np.pi)
+    rot = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
+    scale = 10.0 ** rng.uniform(-1, 1)
+    shift = rng.uniform(-5, 5, 2)
+    return scale * v @ rot.T + shift
+
+
+def random_contacts(rng, v, k):
+    """k contacts (edge, t), each at least 1e-5 rho away from every other edge."""
+    n_v = len(v)
+    _, _, rho, _ = ref_polygon(v)
+    a, b = v, np.roll(v, -1, axis=0)
+    edges = np.empty(k, dtype=np.int64)
+    ts = np.empty(k)
+    for f in range(k):
+        while True:
+            e = int(rng.integers(0, n_v))
+            t = float(rng.uniform(0.02, 0.98))
+            p = v[e] + t * (v[(e + 1) % n_v] - v[e])
+            dist = point_segment_distances(p[None], a, b)[0]
+            dist[e] = np.inf
+            if dist.min() > 1e-5 * rho:
+                break
+        edges[f], ts[f] = e, t
+    return edges, ts
+
+
+@dataclass
+class Batch:
+    vertices: np.ndarray
+    star: bool
+    mu: float
+    edges: np.ndarray  # (B, k)
+    t: np.ndarray  # (B, k)
+    points: np.ndarray  # (B, k, 2)
+    w: list = field(default_factory=list)
+    ref: list = field(default_factory=list)
+
+    @property
+    def k(self):
+        return self.edges.shape[1]
+
+    def reproducer(self, b, extra=""):
+        return (
+            f"vertices={self.vertices.tolist()!r}, "
+            f"contacts={self.points[b].tolist()!r}, mu={self.mu!r}{extra}"
+        )
+
+
+@pytest.fixture(scope="module")
+def batches():
+    rng = np.random.default_rng(SEED)
+    combos = [(k, mu) for k in KS for mu in MUS]
+    out = []
+    for ip in range(N_POLYGONS):
+        star = ip % 2 == 1
+        v = random_star(rng) if star else random_convex(rng)
+        v = random_similarity(rng, v)
+        if rng.random() < 0.5:
+            v = v[::-1].copy()
+        for ic in range(COMBOS_PER_POLYGON):
+            k, mu = combos[(COMBOS_PER_POLYGON * ip + ic) % len(combos)]
+            e_t = [random_contacts(rng, v, k) for _ in range(BATCH)]
+            edges = np.array([e for e, _ in e_t])
+            ts = np.array([t for _, t in e_t])
+            points = ref_contacts(v, edges, ts)[0]
+            batch = Batch(v, star, mu, edges, ts, points)
+            for b in range(BATCH):
+                w = ref_wrenches(v, edges[b], ts[b], mu)
+                batch.w.append(w)
+                batch.ref.append(classify(w))
+            out.append(batch)
+    return out
+
+
+def _fail(problems, what):
+    if problems:
+        shown = "\n".join(problems[:10])
+        pytest.fail(f"{len(problems)} {what}; first ones:\n{shown}")
+
+
+# --------------------------------------------------------------------------------------
+# The reference itself
+# --------------------------------------------------------------------------------------
+
+
+def test_random_grasps_cover_the_intended_cases(batches):
+    refs = [r for bt in batches for r in bt.ref]
+    assert len(refs) >= 10_000
+    ambiguous = sum(not r.definite for r in refs)
+    assert ambiguous <= MAX_AMBIGUOUS_FRACTION * len(refs), f"{ambiguous} ambiguous"
+    fc = sum(bool(r.definite and r.force_closure) for r in refs)
+    eq_only = sum(bool(r.definite and r.equilibrium and not r.force_closure) for r in refs)
+    neq = sum(bool(r.definite and not r.equilibrium) for r in refs)
+    assert fc > 1000 and neq > 1000, (fc, eq_only, neq)
+    nonconvex = sum(ref_is_convex(bt.vertices) is False for bt in batches[::COMBOS_PER_POLYGON])
+    cw = sum(ref_polygon(bt.vertices)[0] < 0 for bt in batches[::COMBOS_PER_POLYGON])
+    assert nonconvex > N_POLYGONS // 4
+    assert N_POLYGONS // 4 < cw < 3 * N_POLYGONS // 4
+
+
+def test_reference_matches_planar_facts(batches):
+    """Frictionless grasps with < 4 fingers are never force closure; two frictional
+    fingers are force closure iff mu exceeds the closed-form required friction."""
+    problems = []
+    for bt in batches:
+        for b, r in enumerate(bt.ref):
+            if not r.definite:
+                continue
+            if bt.mu == 0 and bt.k < 4 and r.force_closure:
+                problems.append(bt.reproducer(b, " (frictionless, < 4 fingers, ref FC)"))
+            if bt.k == 2 and bt.mu > 0:
+                p, tau, n = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
+                mu_star = two_finger_required_friction(p, tau, n)
+                if abs(bt.mu - mu_star) < 1e-6:
+                    continue
+                if r.force_closure != (bt.mu > mu_star) or r.equilibrium != (
+                    bt.mu > mu_star
+                ):
+                    problems.append(bt.reproducer(b, f" mu*={mu_star} ref={r}"))
+    _fail(problems, "reference disagreements with planar facts")
+
+
+# --------------------------------------------------------------------------------------
+# fcgrasp against the reference
+# --------------------------------------------------------------------------------------
+
+
+def test_polygon_attributes_match_reference(batches):
+    for bt in batches[::COMBOS_PER_POLYGON]:
+        v = bt.vertices
+        area, c, rho, perimeter = ref_polygon(v)
+        for given in (v, v.tolist(), tuple(map(tuple, v)), np.vstack([v, v[:1]])):
+            poly = fcgrasp.Polygon(given)
+            np.testing.assert_array_equal(poly.vertices, v)
+            assert poly.n_edges == len(v)
+            np.testing.assert_allclose(poly.area, abs(area), rtol=1e-12)
+            np.testing.assert_allclose(poly.perimeter, perimeter, rtol=1e-12)
+            np.testing.assert_allclose(poly.rho, rho, rtol=1e-12)
+            np.testing.assert_allclose(poly.centroid, c, rtol=0, atol=1e-12 * rho)
+            assert poly.is_ccw == (area > 0)
+            convex = ref_is_convex(v)
+            if convex is not None:
+                assert poly.is_convex == convex
+
+
+def test_force_closure_and_equilibrium_match_linprog(batches):
+    problems = []
+    compared = 0
+    for bt in batches:
+        fc = fcgrasp.is_force_closure(bt.vertices, bt.points, mu=bt.mu)
+        eq = fcgrasp.is_equilibrium(bt.vertices, bt.points, mu=bt.mu)
+        assert fc.shape == eq.shape == (BATCH,)
+        assert fc.dtype == eq.dtype == np.bool_
+        for b, r in enumerate(bt.ref):
+            if not r.definite:
+                continue
+            compared += 1
+            if bool(fc[b]) != r.force_closure or bool(eq[b]) != r.equilibrium:
+                problems.append(
+                    bt.reproducer(
+                        b,
+                        f"\n  fcgrasp fc={bool(fc[b])} eq={bool(eq[b])}; "
+                        f"reference fc={r.force_closure} eq={r.equilibrium} ({r.note})",
+                    )
+                )
+    assert compared >= 10_000
+    _fail(problems, f"of {compared} grasps disagree with linprog")
+
+
+def test_epsilon_matches_convex_hull(batches):
+    problems = []
+    n_fc = 0
+    for bt in batches:
+        eps = fcgrasp.epsilon(bt.vertices, bt.points, mu=bt.mu)
+        seps = fcgrasp.epsilon(bt.vertices, bt.points, mu=bt.mu, signed=True)
+        assert eps.shape == seps.shape == (BATCH,)
+        assert eps.dtype == seps.dtype == np.float64
+        for b, r in enumerate(bt.ref):
+            if not r.definite:
+                continue
+            if r.force_closure:
+                n_fc += 1
+                ok = math.isclose(eps[b], r.epsilon, rel_tol=1e-9) and math.isclose(
+                    seps[b], r.epsilon, rel_tol=1e-9
+                )
+                want = r.epsilon
+            else:
+                ok = eps[b] == 0.0
+                want = 0.0
+            if not ok:
+                problems.append(
+                    bt.reproducer(
+                        b, f"\n  epsilon={eps[b]!r} signed={seps[b]!r}, expected {want!r}"
+                    )
+                )
+    assert n_fc > 1000
+    _fail(problems, "epsilon mismatches")
+
+
+def test_signed_epsilon_is_minus_the_distance_to_the_hull(batches):
+    problems = []
+    for bt in batches:
+        seps = fcgrasp.epsilon(bt.vertices, bt.points, mu=bt.mu, signed=True)
+        for b, r in enumerate(bt.ref):
+            if not r.definite:
+                continue
+            if r.equilibrium and not r.force_closure:
+                ok, want = seps[b] == 0.0, 0.0
+            elif not r.equilibrium:
+                want = -r.distance
+                ok = math.isclose(seps[b], want, rel_tol=1e-9)
+            else:
+                continue
+            if not ok:
+                problems.append(bt.reproducer(b, f"\n  signed={seps[b]!r}, expected {want!r}"))
+    _fail(problems, "signed epsilon mismatches")
+
+
+def test_two_finger_required_friction_closed_form(batches):
+    problems = []
+    n = 0
+    for bt in batches:
+        if bt.k != 2:
+            continue
+        got = fcgrasp.required_friction(bt.vertices, bt.points, mu=bt.mu)
+        assert got.shape == (BATCH,)
+        for b in range(BATCH):
+            p, tau, nrm = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
+            want = two_finger_required_friction(p, tau, nrm)
+            n += 1
+            ok = (got[b] == want) if math.isinf(want) else math.isclose(got[b], want, rel_tol=1e-9)
+            if not ok:
+                problems.append(bt.reproducer(b, f"\n  required_friction={got[b]!r}, expected {want!r}"))
+    assert n >= 1000
+    _fail(problems, "two-finger required friction mismatches")
+
+
+def test_required_friction_is_the_equilibrium_threshold(batches):
+    """Equilibrium by LP at mu*(1 + 1e-6), none at mu*(1 - 1e-6); none at mu = 1e3
+    when mu* is inf."""
+    problems = []
+    ambiguous = []
+    checked = 0
+    for bt in batches:
+        sub = slice(0, RF_PER_BATCH)
+        got = np.atleast_1d(fcgrasp.required_friction(bt.vertices, bt.points[sub], mu=bt.mu))
+        for b, mu_star in enumerate(got):
+            e, t = bt.edges[b], bt.t[b]
+            if not mu_star >= 0:
+                problems.append(bt.reproducer(b, f"\n  required_friction={mu_star!r}"))
+                continue
+            if mu_star == 0.0:
+                continue
+            checked += 1
+            if math.isinf(mu_star):
+                w = ref_wrenches(bt.vertices, e, t, 1e3)
+                if not lp_equilibrium(w, tight=True):
+                    continue
+                if separation_margin(w, tight=True) > 0:
+                    continue  # proven outside: the LP tolerance accepted a near miss
+                tt = lp_fc_margin(w, tight=True)
+                if tt is not None and tt > MARGIN:
+                    problems.append(bt.reproducer(b, "\n  mu*=inf but equilibrium at mu=1e3"))
+                else:
+                    ambiguous.append(bt.reproducer(b, " (inf; boundary at mu=1e3)"))
+                continue
+            w_hi = ref_wrenches(bt.vertices, e, t, mu_star * (1 + RF_DELTA))
+            if not lp_equilibrium(w_hi, tight=True):
+                sep = separation_margin(w_hi, tight=True)
+                if sep > 1e-9:
+                    problems.append(
+                        bt.reproducer(
+                            b,
+                            f"\n  required_friction={mu_star!r}: no equilibrium at "
+                            f"mu*(1+{RF_DELTA}) (separated by {sep:.3g})",
+                        )
+                    )
+                else:
+                    ambiguous.append(bt.reproducer(b, f" (hi, sep={sep:.3g})"))
+            w_lo = ref_wrenches(bt.vertices, e, t, mu_star * (1 - RF_DELTA))
+            if lp_equilibrium(w_lo, tight=True) and not separation_margin(w_lo, tight=True) > 0:
+                tt = lp_fc_margin(w_lo, tight=True)
+                if tt is not None and tt > 1e-9:
+                    problems.append(
+                        bt.reproducer(
+                            b,
+                            f"\n  required_friction={mu_star!r}: equilibrium already at "
+                            f"mu*(1-{RF_DELTA}) (interior margin {tt:.3g})",
+                        )
+                    )
+                else:
+                    ambiguous.append(bt.reproducer(b, f" (lo, t*={tt})"))
+    assert checked >= 1000
+    assert len(ambiguous) <= MAX_AMBIGUOUS_FRACTION * checked, "\n".join(ambiguous[:10])
+    _fail(problems, f"of {checked} required-friction checks failed")
+
+
+def test_wrenches_match_reference(batches):
+    problems = []
+    for bt in batches[::7]:
+        for b in range(0, BATCH, 3):
+            got = fcgrasp.wrenches(bt.vertices, bt.points[b], mu=bt.mu)
+            want = bt.w[b]
+            assert got.shape == want.shape == (3, bt.k * (2 if bt.mu > 0 else 1))
+            assert got.dtype == np.float64
+            if not np.allclose(got, want, rtol=0, atol=1e-12):
+                err = np.max(np.abs(got - want))
+                problems.append(bt.reproducer(b, f"\n  max |diff| = {err:.3g}"))
+    _fail(problems, "wrench matrices differ from the reference")
+
+
+def test_analyze_resolves_contacts_like_the_reference(batches):
+    problems = []
+    for bt in batches[::11]:
+        _, _, _, perimeter = ref_polygon(bt.vertices)
+        lengths = np.hypot(*(np.roll(bt.vertices, -1, axis=0) - bt.vertices).T)
+        cum = np.r_[0.0, np.cumsum(lengths)]
+        for b in range(0, BATCH, 4):
+            a = fcgrasp.analyze(bt.vertices, bt.points[b], mu=bt.mu)
+            p, _, n = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
+            s = (cum[bt.edges[b]] + bt.t[b] * lengths[bt.edges[b]]) / perimeter
+            checks = {
+                "edges": np.array_equal(np.asarray(a.edges), bt.edges[b]),
+                "t": np.allclose(a.t, bt.t[b], rtol=0, atol=1e-12),
+                "s": np.allclose(a.s, s, rtol=0, atol=1e-12),
+                "contacts": np.allclose(a.contacts, p, rtol=0, atol=1e-12 * perimeter),
+                "normals": np.allclose(a.normals, n, rtol=0, atol=1e-12),
+            }
+            r = bt.ref[b]
+            if r.definite:
+                checks["force_closure"] = bool(a.force_closure) == r.force_closure
+                checks["equilibrium"] = bool(a.equilibrium) == r.equilibrium
+            single = {
+                "epsilon": fcgrasp.epsilon(bt.vertices, bt.points[b], mu=bt.mu),
+                "signed_epsilon": fcgrasp.epsilon(bt.vertices, bt.points[b], mu=bt.mu, signed=True),
+                "required_friction": fcgrasp.required_friction(bt.vertices, bt.points[b], mu=bt.mu),
+            }
+            for name, value in single.items():
+                checks[name] = getattr(a, name) == value
+            bad = [name for name, ok in checks.items() if not ok]
+            if bad:
+                problems.append(bt.reproducer(b, f"\n  analyze differs in {bad}"))
+    _fail(problems, "analyze results differ")
+
+
+def test_batch_form_equals_single_form(batches):
+    for bt in batches[::50]:
+        fc = fcgrasp.is_force_closure(bt.vertices, bt.points, mu=bt.mu)
+        eq = fcgrasp.is_equilibrium(bt.vertices, bt.points, mu=bt.mu)
+        eps = fcgrasp.epsilon(bt.vertices, bt.points, mu=bt.mu)
+        seps = fcgrasp.epsilon(bt.vertices, bt.points, mu=bt.mu, signed=True)
+        rf = fcgrasp.required_friction(bt.vertices, bt.points, mu=bt.mu)
+        for b in range(BATCH):
+            one = bt.points[b]
+            single_fc = fcgrasp.is_force_closure(bt.vertices, one, mu=bt.mu)
+            single_eq = fcgrasp.is_equilibrium(bt.vertices, one, mu=bt.mu)
+            assert isinstance(single_fc, bool) and isinstance(single_eq, bool)
+            assert single_fc == fc[b]
+            assert single_eq == eq[b]
+            single_eps = fcgrasp.epsilon(bt.vertices, one, mu=bt.mu)
+            assert isinstance(single_eps, float)
+            assert single_eps == eps[b]
+            assert fcgrasp.epsilon(bt.vertices, one, mu=bt.mu, signed=True) == seps[b]
+            assert fcgrasp.required_friction(bt.vertices, one, mu=bt.mu) == rf[b]
