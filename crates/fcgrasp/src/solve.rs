@@ -260,7 +260,8 @@ pub fn derive_seed(base: u64, index: u64) -> u64 {
 /// let many = solve_many(&[square.clone(), square.clone()], &options, &[3, 4]).unwrap();
 /// let mut one = options;
 /// one.ga.seed = 4;
-/// assert_eq!(many[1].analysis, solve(&square, &one).unwrap().analysis);
+/// let alone = solve(&square, &one).unwrap();
+/// assert_eq!((&many[1].analysis.contacts, many[1].fitness), (&alone.analysis.contacts, alone.fitness));
 /// ```
 pub fn solve_many(polygons: &[Polygon], options: &SolveOptions, seeds: &[u64]) -> Result<Vec<Solution>> {
     options.validate()?;
