@@ -21,7 +21,9 @@ from .analysis import (
     wrenches,
 )
 from .errors import FcgraspError, InvalidArgumentError, InvalidContactError, InvalidPolygonError
+from . import shapes
 from .geometry import Polygon, contacts_at
+from .solve import GraspResult, solve, solve_many
 
 __all__ = [
     "__version__",
@@ -34,6 +36,10 @@ __all__ = [
     "required_friction",
     "analyze",
     "GraspAnalysis",
+    "solve",
+    "solve_many",
+    "GraspResult",
+    "shapes",
     "FcgraspError",
     "InvalidPolygonError",
     "InvalidContactError",

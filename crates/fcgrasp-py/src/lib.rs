@@ -6,6 +6,7 @@
 mod analysis;
 mod error;
 mod polygon;
+mod solve;
 
 use pyo3::prelude::*;
 
@@ -21,6 +22,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(analysis::epsilon, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::required_friction, m)?)?;
     m.add_function(wrap_pyfunction!(analysis::analyze, m)?)?;
+    m.add_class::<solve::PySolution>()?;
+    m.add_class::<solve::PySolveSettings>()?;
+    m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
+    m.add_function(wrap_pyfunction!(solve::solve_many, m)?)?;
+    m.add_function(wrap_pyfunction!(solve::derive_seed, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

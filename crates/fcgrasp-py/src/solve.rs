@@ -1,0 +1,164 @@
+//! `solve` and `solve_many`: the GA run with the GIL released, and its raw result class.
+
+use crate::analysis::PyGraspAnalysis;
+use crate::error::IntoPyResult;
+use crate::polygon::PyPolygon;
+use fcgrasp::ga::GaConfig;
+use fcgrasp::{Objective, Polygon, QualityOptions, Solution, SolveOptions};
+use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use pyo3::prelude::*;
+
+/// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
+#[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
+pub struct PySolution {
+    inner: Solution,
+}
+
+#[pymethods]
+impl PySolution {
+    #[getter]
+    fn analysis(&self) -> PyGraspAnalysis {
+        PyGraspAnalysis {
+            inner: self.inner.analysis.clone(),
+        }
+    }
+    #[getter]
+    fn fitness(&self) -> f64 {
+        self.inner.fitness
+    }
+    #[getter]
+    fn history<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let flat: Vec<f64> = self.inner.history.iter().flat_map(|r| r.iter().copied()).collect();
+        PyArray1::from_vec(py, flat).reshape([self.inner.history.len(), 2])
+    }
+    #[getter]
+    fn generations(&self) -> usize {
+        self.inner.generations
+    }
+    #[getter]
+    fn evaluations(&self) -> usize {
+        self.inner.evaluations
+    }
+    #[getter]
+    fn seed(&self) -> u64 {
+        self.inner.seed
+    }
+    #[getter]
+    fn elapsed_s(&self) -> f64 {
+        self.inner.elapsed_s
+    }
+    #[getter]
+    fn objective(&self) -> &'static str {
+        self.inner.options.objective.name()
+    }
+    fn __repr__(&self) -> String {
+        format!(
+            "Solution(objective={:?}, fitness={}, generations={}, seed={})",
+            self.inner.options.objective.name(),
+            fcgrasp::error::short(self.inner.fitness),
+            self.inner.generations,
+            self.inner.seed
+        )
+    }
+}
+
+/// The settings shared by `solve` and `solve_many`, in one Python-visible bundle.
+#[pyclass(name = "SolveSettings", module = "fcgrasp._core", frozen)]
+#[derive(Clone)]
+pub struct PySolveSettings {
+    options: SolveOptions,
+}
+
+#[pymethods]
+impl PySolveSettings {
+    #[new]
+    #[pyo3(signature = (fingers, mu, objective, population, generations, crossover_rate, mutation_rate,
+        mutation_scale, elite, tournament, stall_generations, static_penalty, dynamic_penalty,
+        margin_threshold, finger_extension))]
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        py: Python<'_>,
+        fingers: usize,
+        mu: f64,
+        objective: &str,
+        population: usize,
+        generations: usize,
+        crossover_rate: f64,
+        mutation_rate: f64,
+        mutation_scale: f64,
+        elite: usize,
+        tournament: usize,
+        stall_generations: Option<usize>,
+        static_penalty: f64,
+        dynamic_penalty: f64,
+        margin_threshold: f64,
+        finger_extension: Option<f64>,
+    ) -> PyResult<Self> {
+        let options = SolveOptions {
+            fingers,
+            mu,
+            objective: Objective::parse(objective).py(py)?,
+            quality: QualityOptions {
+                static_penalty,
+                dynamic_penalty,
+                margin_threshold,
+                finger_extension,
+            },
+            ga: GaConfig {
+                population,
+                generations,
+                crossover_rate,
+                mutation_rate,
+                mutation_scale,
+                elite,
+                tournament,
+                stall_generations,
+                seed: 0,
+            },
+        };
+        options.validate().py(py)?;
+        Ok(PySolveSettings { options })
+    }
+}
+
+/// Runs the GA on one polygon.
+#[pyfunction]
+pub fn solve(py: Python<'_>, polygon: &PyPolygon, settings: &PySolveSettings, seed: u64) -> PyResult<PySolution> {
+    let mut options = settings.options;
+    options.ga.seed = seed;
+    let inner = &polygon.inner;
+    let solution = py.detach(|| fcgrasp::solve(inner, &options)).py(py)?;
+    Ok(PySolution { inner: solution })
+}
+
+/// Runs the GA on many polygons in parallel, polygon `i` with `seeds[i]`.
+#[pyfunction]
+#[pyo3(signature = (polygons, settings, seeds, threads=None))]
+pub fn solve_many(
+    py: Python<'_>,
+    polygons: Vec<PyRef<'_, PyPolygon>>,
+    settings: &PySolveSettings,
+    seeds: Vec<u64>,
+    threads: Option<usize>,
+) -> PyResult<Vec<PySolution>> {
+    let shapes: Vec<Polygon> = polygons.iter().map(|p| p.inner.clone()).collect();
+    let options = settings.options;
+    let run = || fcgrasp::solve_many(&shapes, &options, &seeds);
+    let solutions = py
+        .detach(|| match threads {
+            Some(n) => rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .map_err(|e| fcgrasp::Error::argument("threads", e.to_string()))
+                .and_then(|pool| pool.install(run)),
+            None => run(),
+        })
+        .py(py)?;
+    Ok(solutions.into_iter().map(|inner| PySolution { inner }).collect())
+}
+
+/// The seed `solve_many` gives shape `index` for base seed `base`.
+#[pyfunction]
+pub fn derive_seed(base: u64, index: u64) -> u64 {
+    fcgrasp::solve::derive_seed(base, index)
+}

@@ -1,0 +1,296 @@
+"""Grasp synthesis with the paper's genetic algorithm: `solve` for one shape, `solve_many` for many."""
+
+from __future__ import annotations
+
+import math
+import numbers
+import secrets
+from typing import Any, Iterable, Optional
+
+import numpy as np
+
+from . import _core
+from ._coerce import core_polygon, friction, real
+from .errors import FcgraspError, InvalidArgumentError, InvalidPolygonError
+
+__all__ = ["solve", "solve_many", "GraspResult"]
+
+_ANALYSIS_FIELDS = (
+    "contacts", "edges", "t", "s", "normals", "forces", "n_fingers", "mu", "force_closure",
+    "equilibrium", "epsilon", "signed_epsilon", "required_friction", "force_arrangement_fit",
+    "grasping_margin", "margins", "real_focus_fit", "q1", "q2", "q3", "focus", "focus_offset",
+)
+
+
+def _finite_or_none(x: float) -> Optional[float]:
+    return float(x) if math.isfinite(x) else None
+
+
+class GraspResult:
+    """The grasp ``solve`` found (immutable).
+
+    Every field of :class:`GraspAnalysis` (``contacts edges t s normals forces
+    force_closure equilibrium epsilon ...``) plus ``fitness`` (the objective's value),
+    ``paper_fitness``, ``history`` ((generations + 1, 2): best and mean fitness per
+    generation, starting with the initial population), ``generations``,
+    ``evaluations``, ``seed`` (the one actually used), ``elapsed_s``, ``objective``
+    and ``settings``.
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> r = fcgrasp.solve(fcgrasp.shapes.get("square"), seed=1)
+    >>> r.force_closure, r.history.shape, r.seed
+    (True, (101, 2), 1)
+    """
+
+    __slots__ = ("_solution", "_analysis", "_settings")
+
+    def __init__(self, solution: Any, settings: dict[str, Any]) -> None:
+        object.__setattr__(self, "_solution", solution)
+        object.__setattr__(self, "_analysis", solution.analysis)
+        object.__setattr__(self, "_settings", dict(settings))
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("GraspResult is immutable")
+
+    @property
+    def analysis(self) -> _core.GraspAnalysis:
+        """The full analysis of the grasp."""
+        return self._analysis
+
+    @property
+    def fitness(self) -> float:
+        """The objective's value at the grasp (lower is better)."""
+        return self._solution.fitness
+
+    @property
+    def paper_fitness(self) -> float:
+        """The paper's fitness of the grasp, whatever the objective."""
+        return self._analysis.fitness
+
+    @property
+    def history(self) -> np.ndarray:
+        """Best and mean fitness per generation, shape (generations + 1, 2)."""
+        return self._solution.history
+
+    @property
+    def generations(self) -> int:
+        """Generations run (fewer than asked after a stall)."""
+        return self._solution.generations
+
+    @property
+    def evaluations(self) -> int:
+        """Fitness evaluations performed."""
+        return self._solution.evaluations
+
+    @property
+    def seed(self) -> int:
+        """The seed used; pass it back to repeat the run exactly."""
+        return self._solution.seed
+
+    @property
+    def elapsed_s(self) -> float:
+        """Wall time of the run in seconds."""
+        return self._solution.elapsed_s
+
+    @property
+    def objective(self) -> str:
+        """``"paper"`` or ``"epsilon"``."""
+        return self._solution.objective
+
+    @property
+    def settings(self) -> dict[str, Any]:
+        """The settings used (a copy)."""
+        return dict(self._settings)
+
+    def to_dict(self) -> dict[str, Any]:
+        """A JSON-serialisable dict of every field (non-finite numbers become None)."""
+        d = self._analysis.to_dict()
+        d.update(
+            fitness=_finite_or_none(self.fitness),
+            paper_fitness=d.pop("fitness"),
+            history=[[_finite_or_none(b), _finite_or_none(m)] for b, m in self.history.tolist()],
+            generations=self.generations,
+            evaluations=self.evaluations,
+            seed=self.seed,
+            elapsed_s=self.elapsed_s,
+            objective=self.objective,
+            settings=self.settings,
+        )
+        return d
+
+    def __repr__(self) -> str:
+        contacts = np.array2string(self.contacts, precision=4, separator=", ").replace("\n", "")
+        return (
+            f"GraspResult(objective={self.objective!r}, fingers={self.n_fingers}, mu={self.mu}, "
+            f"fitness={self.fitness:.6g}, force_closure={self.force_closure}, epsilon={self.epsilon:.6g}, "
+            f"contacts={contacts}, generations={self.generations}, seed={self.seed})"
+        )
+
+
+def _delegate(name: str) -> property:
+    def get(self: GraspResult) -> Any:
+        return getattr(self._analysis, name)
+
+    get.__doc__ = f"The grasp's ``{name}`` (see :class:`GraspAnalysis`)."
+    return property(get)
+
+
+for _name in _ANALYSIS_FIELDS:
+    setattr(GraspResult, _name, _delegate(_name))
+
+
+def _integer(value: Any, name: str, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
+    value = int(value)
+    if value < minimum:
+        raise InvalidArgumentError(f"invalid argument `{name}`: must be at least {minimum}, got {value}")
+    return value
+
+
+def _seed(seed: Any) -> int:
+    if seed is None:
+        return secrets.randbits(64)
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
+        raise TypeError(f"seed must be an integer in [0, 2**64) or None, got {type(seed).__name__}")
+    seed = int(seed)
+    if not 0 <= seed < 2**64:
+        raise InvalidArgumentError(f"invalid argument `seed`: must lie in [0, 2**64), got {seed}")
+    return seed
+
+
+def _settings(
+    fingers: Any, mu: Any, objective: Any, population: Any, generations: Any, options: dict[str, Any]
+) -> tuple[Any, dict[str, Any]]:
+    defaults = dict(
+        crossover_rate=0.9, mutation_rate=0.3, mutation_scale=0.1, elite=2, tournament=3,
+        stall_generations=None, static_penalty=1.0, dynamic_penalty=0.5, margin_threshold=0.1,
+        finger_extension=None,
+    )
+    unknown = sorted(set(options) - set(defaults))
+    if unknown:
+        raise TypeError(f"unknown option(s) {', '.join(unknown)}; expected some of {', '.join(defaults)}")
+    merged = {**defaults, **options}
+    if not isinstance(objective, str):
+        raise TypeError(f"objective must be a string, got {type(objective).__name__}")
+    settings = dict(
+        fingers=_integer(fingers, "fingers", 0),
+        mu=friction(mu),
+        objective=objective,
+        population=_integer(population, "population", 0),
+        generations=_integer(generations, "generations", 0),
+        crossover_rate=real(merged["crossover_rate"], "crossover_rate"),
+        mutation_rate=real(merged["mutation_rate"], "mutation_rate"),
+        mutation_scale=real(merged["mutation_scale"], "mutation_scale"),
+        elite=_integer(merged["elite"], "elite", 0),
+        tournament=_integer(merged["tournament"], "tournament", 0),
+        stall_generations=None
+        if merged["stall_generations"] is None
+        else _integer(merged["stall_generations"], "stall_generations", 1),
+        static_penalty=real(merged["static_penalty"], "static_penalty"),
+        dynamic_penalty=real(merged["dynamic_penalty"], "dynamic_penalty"),
+        margin_threshold=real(merged["margin_threshold"], "margin_threshold"),
+        finger_extension=None
+        if merged["finger_extension"] is None
+        else real(merged["finger_extension"], "finger_extension"),
+    )
+    return _core.SolveSettings(**settings), settings
+
+
+def solve(
+    vertices: Any,
+    fingers: int = 3,
+    mu: float = 0.3,
+    objective: str = "paper",
+    population: int = 100,
+    generations: int = 100,
+    seed: Optional[int] = None,
+    **options: Any,
+) -> GraspResult:
+    """Find where to put ``fingers`` fingers on a polygon with the paper's GA.
+
+    Parameters
+    ----------
+    vertices : array-like (n, 2), Polygon or shapely-like polygon
+    fingers : int
+        2 to 16 (at least 4 when ``mu == 0``).
+    mu : float
+        Friction coefficient.
+    objective : {"paper", "epsilon"}
+        ``"paper"``: the paper's three stability measures (static penalties
+        ``static_penalty`` for failing equilibrium or force closure, dynamic penalty
+        ``dynamic_penalty`` times the mean distance from the edge midpoints);
+        ``"epsilon"``: maximise the Ferrari–Canny epsilon.
+    population, generations : int
+        GA size (the paper: 100 generations).
+    seed : int in [0, 2**64), optional
+        Same seed, same result on every machine; ``None`` draws one (reported in
+        ``result.seed``).
+    **options
+        ``crossover_rate`` (0.9), ``mutation_rate`` (0.3 per gene), ``mutation_scale``
+        (0.1 of the perimeter), ``elite`` (2), ``tournament`` (3),
+        ``stall_generations`` (None: stop after this many generations without
+        improvement), ``static_penalty`` (1.0), ``dynamic_penalty`` (0.5),
+        ``margin_threshold`` (0.1), ``finger_extension`` (None = rho).
+
+    Returns
+    -------
+    GraspResult
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> result = fcgrasp.solve(fcgrasp.shapes.get("equilateral_triangle"), seed=7)
+    >>> result.force_closure, result.fitness < 0.005
+    (True, True)
+    """
+    polygon = core_polygon(vertices)
+    core_settings, settings = _settings(fingers, mu, objective, population, generations, options)
+    solution = _core.solve(polygon, core_settings, _seed(seed))
+    return GraspResult(solution, settings)
+
+
+def solve_many(
+    polygons: Iterable[Any],
+    fingers: int = 3,
+    mu: float = 0.3,
+    objective: str = "paper",
+    population: int = 100,
+    generations: int = 100,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    **options: Any,
+) -> list[GraspResult]:
+    """Solve many polygons in parallel (in Rust, with the GIL released).
+
+    Shape ``i`` is searched with the seed ``derive_seed(seed, i)`` (reported in its
+    ``result.seed``), so ``solve(polygons[i], ..., seed=results[i].seed)`` gives the
+    identical result. Every polygon is validated before any work starts; an invalid
+    one raises :class:`InvalidPolygonError` naming its index. ``threads`` defaults to
+    all cores.
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> g = fcgrasp.shapes.gallery()
+    >>> results = fcgrasp.solve_many([g["square"], g["hexagon"]], seed=3)
+    >>> [r.force_closure for r in results]
+    [True, True]
+    >>> fcgrasp.solve(g["hexagon"], seed=results[1].seed).contacts.tolist() == results[1].contacts.tolist()
+    True
+    """
+    shapes = []
+    for index, vertices in enumerate(polygons):
+        try:
+            shapes.append(core_polygon(vertices))
+        except (FcgraspError, ValueError, TypeError) as err:
+            raise InvalidPolygonError(f"polygon {index}: {err}") from err
+    core_settings, settings = _settings(fingers, mu, objective, population, generations, options)
+    base = _seed(seed)
+    if threads is not None:
+        threads = _integer(threads, "threads", 1)
+    seeds = [_core.derive_seed(base, i) for i in range(len(shapes))]
+    solutions = _core.solve_many(shapes, core_settings, seeds, threads)
+    return [GraspResult(solution, settings) for solution in solutions]
