@@ -49,7 +49,7 @@ pub fn is_force_closure(w: &[Vector3<f64>]) -> bool {
     if m < 4 {
         return false;
     }
-    let mut stack = [0.0f64; 64];
+    let mut stack = [0.0f64; 32];
     let heap: Vec<f64>;
     let norms: &[f64] = if m <= stack.len() {
         for (slot, x) in stack.iter_mut().zip(w) {
@@ -101,36 +101,149 @@ pub struct MinNormPoint {
     pub weights: Vec<f64>,
 }
 
+/// At most 4 affinely independent wrenches (a simplex of R^3) with convex weights.
+#[derive(Debug, Clone, Copy)]
+struct Simplex {
+    index: [usize; 4],
+    weight: [f64; 4],
+    len: usize,
+}
+
+impl Simplex {
+    fn point(&self, w: &[Vector3<f64>]) -> Vector3<f64> {
+        (0..self.len).fold(Vector3::zeros(), |acc, i| acc + w[self.index[i]] * self.weight[i])
+    }
+}
+
 /// Minimiser of `|sum_i a_i p_i|` over the affine hull of `points` (`sum a_i = 1`),
 /// or `None` when the points are (numerically) affinely dependent.
-fn affine_minimizer(points: &[Vector3<f64>]) -> Option<Vec<f64>> {
+fn affine_minimizer(points: &[Vector3<f64>]) -> Option<[f64; 4]> {
     let k = points.len();
+    let mut alpha = [0.0; 4];
     if k == 1 {
-        return Some(vec![1.0]);
+        alpha[0] = 1.0;
+        return Some(alpha);
     }
     let p0 = points[0];
-    let d: Vec<Vector3<f64>> = points[1..].iter().map(|p| p - p0).collect();
+    let mut d = [Vector3::zeros(); 3];
+    for (slot, p) in d.iter_mut().zip(&points[1..]) {
+        *slot = p - p0;
+    }
     let r = k - 1;
-    let mut gram = Matrix3::<f64>::identity();
-    let mut rhs = Vector3::<f64>::zeros();
-    let mut trace = 0.0;
-    for a in 0..r {
-        for b in 0..r {
-            gram[(a, b)] = d[a].dot(&d[b]);
+    let mut beta = [0.0; 3];
+    let trace: f64 = d[..r].iter().map(|x| x.norm_squared()).sum();
+    match r {
+        1 => {
+            let g = d[0].norm_squared();
+            if !(g > 0.0) {
+                return None;
+            }
+            beta[0] = -d[0].dot(&p0) / g;
         }
-        rhs[a] = -d[a].dot(&p0);
-        trace += gram[(a, a)];
+        2 => {
+            let g = nalgebra::Matrix2::new(
+                d[0].norm_squared(),
+                d[0].dot(&d[1]),
+                d[1].dot(&d[0]),
+                d[1].norm_squared(),
+            );
+            if !(g.determinant().abs() > 1e-13 * trace * trace) {
+                return None;
+            }
+            let b = g.try_inverse()? * nalgebra::Vector2::new(-d[0].dot(&p0), -d[1].dot(&p0));
+            beta[..2].copy_from_slice(b.as_slice());
+        }
+        _ => {
+            let g = Matrix3::from_fn(|a, b| d[a].dot(&d[b]));
+            if !(g.determinant().abs() > 1e-13 * trace * trace * trace) {
+                return None;
+            }
+            let b = g.try_inverse()? * Vector3::new(-d[0].dot(&p0), -d[1].dot(&p0), -d[2].dot(&p0));
+            beta.copy_from_slice(b.as_slice());
+        }
     }
-    let sub = gram.view((0, 0), (r, r)).clone_owned();
-    let det = sub.determinant();
-    if !(det.abs() > 1e-13 * trace.powi(r as i32)) {
-        return None;
-    }
-    let beta = sub.lu().solve(&rhs.rows(0, r).clone_owned())?;
-    let mut alpha = Vec::with_capacity(k);
-    alpha.push(1.0 - beta.sum());
-    alpha.extend(beta.iter());
+    alpha[0] = 1.0 - beta[..r].iter().sum::<f64>();
+    alpha[1..k].copy_from_slice(&beta[..r]);
     Some(alpha)
+}
+
+/// Wolfe's minimum-norm-point algorithm on `conv(W)` (non-empty `W`); allocation-free.
+fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
+    let m = w.len();
+    let scale = max_norm(w);
+    let scale2 = scale * scale;
+    let start = (0..m)
+        .min_by(|&a, &b| w[a].norm_squared().total_cmp(&w[b].norm_squared()))
+        .unwrap_or(0);
+    let mut simplex = Simplex { index: [start, 0, 0, 0], weight: [1.0, 0.0, 0.0, 0.0], len: 1 };
+    let mut x = w[start];
+    'major: for _ in 0..(10 * m + 50) {
+        let xx = x.norm_squared();
+        if xx <= (1e-15 * scale).powi(2) {
+            break;
+        }
+        let (j, xj) = (0..m)
+            .map(|l| (l, x.dot(&w[l])))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .unwrap_or((start, xx));
+        if xx - xj <= 1e-15 * scale2 || simplex.index[..simplex.len].contains(&j) || simplex.len >= 4 {
+            break;
+        }
+        simplex.index[simplex.len] = j;
+        simplex.weight[simplex.len] = 0.0;
+        simplex.len += 1;
+        for _ in 0..8 {
+            let k = simplex.len;
+            let mut pts = [Vector3::zeros(); 4];
+            for (slot, &i) in pts.iter_mut().zip(&simplex.index[..k]) {
+                *slot = w[i];
+            }
+            let Some(alpha) = affine_minimizer(&pts[..k]) else {
+                // The new point is affinely dependent on the support: stop here.
+                simplex.len -= 1;
+                break 'major;
+            };
+            if alpha[..k].iter().all(|&a| a > 1e-15) {
+                simplex.weight[..k].copy_from_slice(&alpha[..k]);
+                x = simplex.point(w);
+                continue 'major;
+            }
+            let mut theta = 1.0f64;
+            for (l, a) in simplex.weight[..k].iter().zip(&alpha[..k]) {
+                if *a <= 1e-15 {
+                    let denom = l - a;
+                    if denom > 0.0 {
+                        theta = theta.min(l / denom);
+                    }
+                }
+            }
+            for (l, a) in simplex.weight[..k].iter_mut().zip(&alpha[..k]) {
+                *l = (1.0 - theta) * *l + theta * a;
+            }
+            // Drop the points whose weight reached zero (at least the smallest one).
+            let smallest = (0..k)
+                .min_by(|&a, &b| simplex.weight[a].total_cmp(&simplex.weight[b]))
+                .unwrap_or(0);
+            let mut kept = Simplex { index: [0; 4], weight: [0.0; 4], len: 0 };
+            for i in 0..k {
+                if i != smallest && simplex.weight[i] > 1e-15 {
+                    kept.index[kept.len] = simplex.index[i];
+                    kept.weight[kept.len] = simplex.weight[i];
+                    kept.len += 1;
+                }
+            }
+            if kept.len == 0 {
+                kept.index[0] = simplex.index[smallest];
+                kept.weight[0] = 1.0;
+                kept.len = 1;
+            }
+            let total: f64 = kept.weight[..kept.len].iter().sum();
+            kept.weight[..kept.len].iter_mut().for_each(|l| *l /= total);
+            simplex = kept;
+            x = simplex.point(w);
+        }
+    }
+    (x, simplex)
 }
 
 /// The point of `conv(W)` nearest the origin (Wolfe's minimum-norm-point algorithm).
@@ -148,99 +261,31 @@ fn affine_minimizer(points: &[Vector3<f64>]) -> Option<Vec<f64>> {
 /// assert!((nearest.weights[0] - 0.5).abs() < 1e-12);
 /// ```
 pub fn min_norm_point(w: &[Vector3<f64>]) -> MinNormPoint {
-    let m = w.len();
-    if m == 0 {
+    if w.is_empty() {
         return MinNormPoint {
             point: Vector3::zeros(),
             distance: f64::INFINITY,
             weights: Vec::new(),
         };
     }
-    let scale = max_norm(w);
-    let scale2 = scale * scale;
-    let start = (0..m)
-        .min_by(|&a, &b| w[a].norm_squared().total_cmp(&w[b].norm_squared()))
-        .unwrap_or(0);
-    let mut support: Vec<usize> = vec![start];
-    let mut lambda: Vec<f64> = vec![1.0];
-    let mut x = w[start];
-    let combine = |support: &[usize], lambda: &[f64]| -> Vector3<f64> {
-        support
-            .iter()
-            .zip(lambda)
-            .fold(Vector3::zeros(), |acc, (&i, &l)| acc + w[i] * l)
-    };
-    'major: for _ in 0..(10 * m + 50) {
-        let xx = x.norm_squared();
-        if xx <= (1e-15 * scale).powi(2) {
-            break;
-        }
-        let (j, xj) = (0..m)
-            .map(|l| (l, x.dot(&w[l])))
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .unwrap_or((start, xx));
-        if xx - xj <= 1e-15 * scale2 || support.contains(&j) || support.len() >= 4 {
-            break;
-        }
-        support.push(j);
-        lambda.push(0.0);
-        for _ in 0..8 {
-            let pts: Vec<Vector3<f64>> = support.iter().map(|&i| w[i]).collect();
-            let Some(alpha) = affine_minimizer(&pts) else {
-                // The new point is affinely dependent on the support: stop here.
-                support.pop();
-                lambda.pop();
-                break 'major;
-            };
-            if alpha.iter().all(|&a| a > 1e-15) {
-                lambda = alpha;
-                x = combine(&support, &lambda);
-                continue 'major;
-            }
-            let mut theta = 1.0f64;
-            for (l, a) in lambda.iter().zip(&alpha) {
-                if *a <= 1e-15 {
-                    let denom = l - a;
-                    if denom > 0.0 {
-                        theta = theta.min(l / denom);
-                    }
-                }
-            }
-            for (l, a) in lambda.iter_mut().zip(&alpha) {
-                *l = (1.0 - theta) * *l + theta * a;
-            }
-            // Drop the points whose weight reached zero (at least the smallest one).
-            let smallest = (0..lambda.len())
-                .min_by(|&a, &b| lambda[a].total_cmp(&lambda[b]))
-                .unwrap_or(0);
-            let mut keep_support = Vec::with_capacity(support.len());
-            let mut keep_lambda = Vec::with_capacity(support.len());
-            for (idx, (&s, &l)) in support.iter().zip(&lambda).enumerate() {
-                if idx != smallest && l > 1e-15 {
-                    keep_support.push(s);
-                    keep_lambda.push(l);
-                }
-            }
-            if keep_support.is_empty() {
-                keep_support.push(support[smallest]);
-                keep_lambda.push(1.0);
-            }
-            let total: f64 = keep_lambda.iter().sum();
-            keep_lambda.iter_mut().for_each(|l| *l /= total);
-            support = keep_support;
-            lambda = keep_lambda;
-            x = combine(&support, &lambda);
-        }
-    }
-    let mut weights = vec![0.0; m];
-    for (&i, &l) in support.iter().zip(&lambda) {
-        weights[i] += l;
+    let (x, simplex) = wolfe(w);
+    let mut weights = vec![0.0; w.len()];
+    for i in 0..simplex.len {
+        weights[simplex.index[i]] += simplex.weight[i];
     }
     MinNormPoint {
         point: x,
         distance: x.norm(),
         weights,
     }
+}
+
+/// Distance from the origin to `conv(W)` (infinite for an empty `W`), without the weights.
+pub fn hull_distance(w: &[Vector3<f64>]) -> f64 {
+    if w.is_empty() {
+        return f64::INFINITY;
+    }
+    wolfe(w).0.norm()
 }
 
 /// Whether the origin lies in `conv(W)` (some admissible forces balance).
@@ -257,7 +302,7 @@ pub fn is_equilibrium(w: &[Vector3<f64>]) -> bool {
     if w.is_empty() {
         return false;
     }
-    is_force_closure(w) || min_norm_point(w).distance <= EQUILIBRIUM_TOLERANCE * max_norm(w)
+    is_force_closure(w) || hull_distance(w) <= EQUILIBRIUM_TOLERANCE * max_norm(w)
 }
 
 /// Distance from the origin to the nearest facet plane of `conv(W)`, by enumerating
@@ -361,7 +406,7 @@ pub fn signed_epsilon(w: &[Vector3<f64>]) -> f64 {
     if is_force_closure(w) {
         return epsilon(w);
     }
-    let distance = min_norm_point(w).distance;
+    let distance = hull_distance(w);
     if distance <= EQUILIBRIUM_TOLERANCE * max_norm(w) {
         0.0
     } else {

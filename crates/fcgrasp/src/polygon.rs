@@ -19,6 +19,18 @@ pub struct Polygon {
     rho: f64,
     convex: bool,
     boundary: Polyline,
+    /// Per edge: start vertex, edge vector, unit direction, unit inward normal, length.
+    edges: Vec<EdgeFrame>,
+    inverse_perimeter: f64,
+}
+
+/// The precomputed frame of one edge.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct EdgeFrame {
+    start: Point2<f64>,
+    delta: Vector2<f64>,
+    direction: Vector2<f64>,
+    normal: Vector2<f64>,
 }
 
 /// Where a point of the plane projects onto the polygon's boundary.
@@ -174,6 +186,20 @@ impl Polygon {
         });
         let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
         let boundary = Polyline::new(pts.clone(), Some(indices));
+        let edges = (0..n)
+            .map(|i| {
+                let delta = pts[(i + 1) % n] - pts[i];
+                let direction = delta.normalize();
+                // `+ 0.0` turns a negative zero into a positive one.
+                let normal = if ccw {
+                    Vector2::new(-direction.y + 0.0, direction.x + 0.0)
+                } else {
+                    Vector2::new(direction.y + 0.0, -direction.x + 0.0)
+                };
+                EdgeFrame { start: pts[i], delta, direction, normal }
+            })
+            .collect();
+        let inverse_perimeter = 1.0 / cumulative[n];
         Ok(Polygon {
             vertices: pts,
             cumulative,
@@ -182,6 +208,8 @@ impl Polygon {
             rho,
             convex,
             boundary,
+            edges,
+            inverse_perimeter,
         })
     }
 
@@ -280,20 +308,23 @@ impl Polygon {
     pub fn perimeter(&self) -> f64 {
         self.cumulative[self.vertices.len()]
     }
+    fn frame(&self, i: usize) -> &EdgeFrame {
+        let n = self.edges.len();
+        &self.edges[if i < n { i } else { i % n }]
+    }
     /// Endpoints of edge `i` (taken modulo the number of edges).
     pub fn edge(&self, i: usize) -> (Point2<f64>, Point2<f64>) {
-        let n = self.vertices.len();
-        (self.vertices[i % n], self.vertices[(i + 1) % n])
+        let f = self.frame(i);
+        (f.start, f.start + f.delta)
     }
     /// Length of edge `i`.
     pub fn edge_length(&self, i: usize) -> f64 {
-        let (a, b) = self.edge(i);
-        (b - a).norm()
+        let i = i % self.n_edges();
+        self.cumulative[i + 1] - self.cumulative[i]
     }
     /// Unit direction `tau` of edge `i`, from its first to its second vertex.
     pub fn edge_direction(&self, i: usize) -> Vector2<f64> {
-        let (a, b) = self.edge(i);
-        (b - a).normalize()
+        self.frame(i).direction
     }
     /// Unit normal of edge `i` pointing into the polygon.
     ///
@@ -303,17 +334,12 @@ impl Polygon {
     /// assert_eq!(square.inward_normal(0), nalgebra::Vector2::new(0.0, 1.0));
     /// ```
     pub fn inward_normal(&self, i: usize) -> Vector2<f64> {
-        let tau = self.edge_direction(i);
-        if self.is_ccw() {
-            Vector2::new(-tau.y + 0.0, tau.x + 0.0)
-        } else {
-            Vector2::new(tau.y + 0.0, -tau.x + 0.0)
-        }
+        self.frame(i).normal
     }
     /// The point at parameter `t` of edge `i`: `v[i] + t (v[i+1] - v[i])`.
     pub fn point_on_edge(&self, i: usize, t: f64) -> Point2<f64> {
-        let (a, b) = self.edge(i);
-        a + (b - a) * t
+        let f = self.frame(i);
+        f.start + f.delta * t
     }
     /// Perimeter coordinate `s in [0, 1)` of parameter `t` on edge `i`.
     ///
@@ -324,8 +350,13 @@ impl Polygon {
     /// ```
     pub fn perimeter_coordinate(&self, i: usize, t: f64) -> f64 {
         let i = i % self.n_edges();
-        let s = (self.cumulative[i] + t * self.edge_length(i)) / self.perimeter();
-        s.rem_euclid(1.0)
+        let start = self.cumulative[i];
+        let s = (start + t * (self.cumulative[i + 1] - start)) * self.inverse_perimeter;
+        if (0.0..1.0).contains(&s) {
+            s
+        } else {
+            s.rem_euclid(1.0)
+        }
     }
     /// Edge index and parameter of perimeter coordinate `s` (wrapped into `[0, 1)`).
     ///
@@ -336,7 +367,7 @@ impl Polygon {
     /// ```
     pub fn locate(&self, s: f64) -> (usize, f64) {
         let n = self.n_edges();
-        let s = s.rem_euclid(1.0);
+        let s = if (0.0..1.0).contains(&s) { s } else { s.rem_euclid(1.0) };
         let arc = s * self.perimeter();
         // First vertex whose arc length exceeds `arc`, minus one.
         let upper = self.cumulative[1..=n].partition_point(|&c| c <= arc);

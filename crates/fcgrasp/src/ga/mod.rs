@@ -2,14 +2,14 @@
 //!
 //! One gene per finger (a perimeter coordinate in `[0, 1)`, wrapping around);
 //! tournament selection, wrap-aware blend crossover, multi-scale Gaussian mutation
-//! and elitism. The generator is `Pcg64` seeded from [`GaConfig::seed`], so a run is
+//! and elitism. The generator is `Pcg64Mcg` seeded from [`GaConfig::seed`], so a run is
 //! fixed by its seed on every machine and in every thread.
 
 pub mod operators;
 
 use crate::error::{Error, Result};
 use rand::{RngExt, SeedableRng};
-use rand_pcg::Pcg64;
+use rand_pcg::Pcg64Mcg;
 
 /// Settings of one GA run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,7 +30,7 @@ pub struct GaConfig {
     pub tournament: usize,
     /// Stop when the best fitness has not improved for this many generations.
     pub stall_generations: Option<usize>,
-    /// Seed of the `Pcg64` generator.
+    /// Seed of the `Pcg64Mcg` generator.
     pub seed: u64,
 }
 
@@ -134,14 +134,14 @@ fn score(value: f64) -> f64 {
     }
 }
 
+/// `[best, mean]` of a generation's fitness; the mean is over finite values.
 fn summary(fitness: &[f64]) -> [f64; 2] {
     let best = fitness.iter().copied().fold(f64::INFINITY, f64::min);
-    let finite: Vec<f64> = fitness.iter().copied().filter(|f| f.is_finite()).collect();
-    let mean = if finite.is_empty() {
-        f64::INFINITY
-    } else {
-        finite.iter().sum::<f64>() / finite.len() as f64
-    };
+    let (sum, count) = fitness
+        .iter()
+        .filter(|f| f.is_finite())
+        .fold((0.0, 0usize), |(s, c), f| (s + f, c + 1));
+    let mean = if count == 0 { f64::INFINITY } else { sum / count as f64 };
     [best, mean]
 }
 
@@ -168,7 +168,7 @@ pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, mut fitness
         return Err(Error::argument("fingers", "must be at least 1"));
     }
     let size = config.population;
-    let mut rng = Pcg64::seed_from_u64(config.seed);
+    let mut rng = Pcg64Mcg::seed_from_u64(config.seed);
     let mut population: Vec<f64> = (0..size * genes).map(|_| rng.random::<f64>()).collect();
     for individual in population.chunks_mut(genes) {
         individual.sort_by(f64::total_cmp);
@@ -184,7 +184,13 @@ pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, mut fitness
     let mut order: Vec<usize> = (0..size).collect();
     let (mut child_a, mut child_b) = (vec![0.0; genes], vec![0.0; genes]);
     for generation in 1..=config.generations {
-        order.sort_by(|&a, &b| scores[a].total_cmp(&scores[b]));
+        // Only the `elite` best need ordering.
+        if config.elite > 0 {
+            order.select_nth_unstable_by(config.elite - 1, |&a, &b| {
+                scores[a].total_cmp(&scores[b]).then(a.cmp(&b))
+            });
+            order[..config.elite].sort_by(|&a, &b| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)));
+        }
         for (slot, &i) in order.iter().take(config.elite).enumerate() {
             next[slot * genes..(slot + 1) * genes].copy_from_slice(&population[i * genes..(i + 1) * genes]);
             next_scores[slot] = scores[i];

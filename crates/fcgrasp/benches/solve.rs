@@ -1,0 +1,70 @@
+//! Criterion benchmark of `solve` (3 fingers, population 100, 100 generations) on
+//! regular polygons of 4, 10, 100 and 1000 edges, and of how its time grows with
+//! fingers, population and generations.
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
+use fcgrasp::ga::GaConfig;
+use fcgrasp::{solve, Polygon, SolveOptions};
+use std::hint::black_box;
+use std::time::Duration;
+
+fn regular(n: usize) -> Polygon {
+    let v: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            let a = std::f64::consts::TAU * i as f64 / n as f64;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    Polygon::new(&v).expect("a regular polygon is valid")
+}
+
+fn options(fingers: usize, population: usize, generations: usize) -> SolveOptions {
+    SolveOptions {
+        fingers,
+        ga: GaConfig { population, generations, seed: 1, ..GaConfig::default() },
+        ..SolveOptions::default()
+    }
+}
+
+fn bench_edges(c: &mut Criterion) {
+    let mut group = c.benchmark_group("solve_edges");
+    for n in [4, 10, 100, 1000] {
+        let polygon = regular(n);
+        let opts = options(3, 100, 100);
+        group.bench_with_input(BenchmarkId::from_parameter(n), &polygon, |b, p| {
+            b.iter(|| solve(black_box(p), &opts).expect("valid options"))
+        });
+    }
+    group.finish();
+}
+
+fn bench_scaling(c: &mut Criterion) {
+    let polygon = regular(10);
+    let mut group = c.benchmark_group("solve_10gon");
+    for fingers in [2, 3, 4, 6, 8] {
+        let opts = options(fingers, 100, 100);
+        group.bench_with_input(BenchmarkId::new("fingers", fingers), &opts, |b, o| {
+            b.iter(|| solve(black_box(&polygon), o).expect("valid options"))
+        });
+    }
+    for population in [50, 200] {
+        let opts = options(3, population, 100);
+        group.bench_with_input(BenchmarkId::new("population", population), &opts, |b, o| {
+            b.iter(|| solve(black_box(&polygon), o).expect("valid options"))
+        });
+    }
+    for generations in [50, 200] {
+        let opts = options(3, 100, generations);
+        group.bench_with_input(BenchmarkId::new("generations", generations), &opts, |b, o| {
+            b.iter(|| solve(black_box(&polygon), o).expect("valid options"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(20).measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_millis(500));
+    targets = bench_edges, bench_scaling
+}
+criterion_main!(benches);
