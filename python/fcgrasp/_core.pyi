@@ -9,6 +9,11 @@ __version__: str
 __all__ = [
     "GraspAnalysis",
     "Polygon",
+    "Solution",
+    "SolveSettings",
+    "derive_seed",
+    "solve",
+    "solve_many",
     "__version__",
     "analyze",
     "contacts_at",
@@ -89,6 +94,54 @@ class GraspAnalysis:
     def focus_offset(self) -> float: ...
     def to_dict(self) -> dict[str, object]: ...
 
+@final
+class Solution:
+    @property
+    def analysis(self) -> GraspAnalysis: ...
+    @property
+    def fitness(self) -> float: ...
+    @property
+    def history(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def generations(self) -> int: ...
+    @property
+    def evaluations(self) -> int: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def elapsed_s(self) -> float: ...
+    @property
+    def objective(self) -> str: ...
+
+@final
+class SolveSettings:
+    def __new__(
+        cls,
+        fingers: int,
+        mu: float,
+        objective: str,
+        population: int,
+        generations: int,
+        crossover_rate: float,
+        mutation_rate: float,
+        mutation_scale: float,
+        elite: int,
+        tournament: int,
+        immigrant_rate: Optional[float],
+        stall_generations: Optional[int],
+        static_penalty: float,
+        dynamic_penalty: float,
+        margin_threshold: float,
+        finger_extension: Optional[float],
+    ) -> SolveSettings: ...
+    @property
+    def immigrant_rate(self) -> float: ...
+
+def solve(polygon: Polygon, settings: SolveSettings, seed: int) -> Solution: ...
+def solve_many(
+    polygons: list[Polygon], settings: SolveSettings, seeds: list[int], threads: Optional[int] = None
+) -> list[Solution]: ...
+def derive_seed(base: int, index: int) -> int: ...
 def contacts_at(polygon: Polygon, s: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]: ...
 def wrenches(polygon: Polygon, contacts: npt.NDArray[np.float64], mu: float) -> npt.NDArray[np.float64]: ...
 def is_force_closure(polygon: Polygon, contacts: npt.NDArray[np.float64], mu: float) -> npt.NDArray[np.bool_]: ...

@@ -165,7 +165,7 @@ def _settings(
     fingers: Any, mu: Any, objective: Any, population: Any, generations: Any, options: dict[str, Any]
 ) -> tuple[Any, dict[str, Any]]:
     defaults = dict(
-        crossover_rate=0.9, mutation_rate=0.3, mutation_scale=0.1, elite=2, tournament=3,
+        crossover_rate=0.9, mutation_rate=0.3, mutation_scale=0.1, elite=2, tournament=3, immigrant_rate=None,
         stall_generations=None, static_penalty=1.0, dynamic_penalty=0.5, margin_threshold=0.1,
         finger_extension=None,
     )
@@ -186,6 +186,9 @@ def _settings(
         mutation_scale=real(merged["mutation_scale"], "mutation_scale"),
         elite=_integer(merged["elite"], "elite", 0),
         tournament=_integer(merged["tournament"], "tournament", 0),
+        immigrant_rate=None
+        if merged["immigrant_rate"] is None
+        else real(merged["immigrant_rate"], "immigrant_rate"),
         stall_generations=None
         if merged["stall_generations"] is None
         else _integer(merged["stall_generations"], "stall_generations", 1),
@@ -196,7 +199,9 @@ def _settings(
         if merged["finger_extension"] is None
         else real(merged["finger_extension"], "finger_extension"),
     )
-    return _core.SolveSettings(**settings), settings
+    core_settings = _core.SolveSettings(**settings)
+    settings["immigrant_rate"] = core_settings.immigrant_rate
+    return core_settings, settings
 
 
 def solve(
@@ -230,7 +235,9 @@ def solve(
         ``result.seed``).
     **options
         ``crossover_rate`` (0.9), ``mutation_rate`` (0.3 per gene), ``mutation_scale``
-        (0.1 of the perimeter), ``elite`` (2), ``tournament`` (3),
+        (0.1 of the perimeter), ``elite`` (2), ``tournament`` (3), ``immigrant_rate``
+        (share of each generation drawn at random; None: 0.1 for ``"paper"``, 0.3
+        for ``"epsilon"``),
         ``stall_generations`` (None: stop after this many generations without
         improvement), ``static_penalty`` (1.0), ``dynamic_penalty`` (0.5),
         ``margin_threshold`` (0.1), ``finger_extension`` (None = rho).

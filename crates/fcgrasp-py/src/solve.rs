@@ -73,7 +73,7 @@ pub struct PySolveSettings {
 impl PySolveSettings {
     #[new]
     #[pyo3(signature = (fingers, mu, objective, population, generations, crossover_rate, mutation_rate,
-        mutation_scale, elite, tournament, stall_generations, static_penalty, dynamic_penalty,
+        mutation_scale, elite, tournament, immigrant_rate, stall_generations, static_penalty, dynamic_penalty,
         margin_threshold, finger_extension))]
     #[allow(clippy::too_many_arguments)]
     fn new(
@@ -88,16 +88,19 @@ impl PySolveSettings {
         mutation_scale: f64,
         elite: usize,
         tournament: usize,
+        immigrant_rate: Option<f64>,
         stall_generations: Option<usize>,
         static_penalty: f64,
         dynamic_penalty: f64,
         margin_threshold: f64,
         finger_extension: Option<f64>,
     ) -> PyResult<Self> {
+        let objective = Objective::parse(objective).py(py)?;
+        let immigrant_rate = immigrant_rate.unwrap_or(objective.default_immigrant_rate());
         let options = SolveOptions {
             fingers,
             mu,
-            objective: Objective::parse(objective).py(py)?,
+            objective,
             quality: QualityOptions {
                 static_penalty,
                 dynamic_penalty,
@@ -112,12 +115,20 @@ impl PySolveSettings {
                 mutation_scale,
                 elite,
                 tournament,
+                immigrant_rate,
                 stall_generations,
                 seed: 0,
             },
         };
         options.validate().py(py)?;
         Ok(PySolveSettings { options })
+    }
+
+    /// The share of random immigrants actually used (the objective's default when
+    /// none was given).
+    #[getter]
+    fn immigrant_rate(&self) -> f64 {
+        self.options.ga.immigrant_rate
     }
 }
 

@@ -6,7 +6,9 @@
 //! `rand` dependency). Each timed iteration evaluates the *next* grasp of the set
 //! (cycling), so the reported time is the time per test, averaged over a mix of
 //! force-closure and non-force-closure grasps in a fixed order. The `fc` and `not_fc`
-//! variants cycle over one kind only.
+//! variants cycle over one kind only; the `4096` variants cycle over a set too large
+//! for the branch predictor to learn (the first 64 grasps are the same), which is the
+//! situation of a batch or of a GA population.
 //!
 //! Run with `cargo bench -p fcgrasp --bench closure` (about a minute); the targets and
 //! the measured numbers are in `benches/README.md`.
@@ -25,6 +27,9 @@ use nalgebra::Vector3;
 const MU: f64 = 0.3;
 const FINGERS: usize = 3;
 const GRASPS: usize = 64;
+/// A second, larger set: 64 grasps cycled in a fixed order are few enough for the
+/// branch predictor to learn the data-dependent early exits, 4096 are not.
+const MANY_GRASPS: usize = 4096;
 
 /// xorshift64*: a few lines of deterministic randomness, good enough for test data.
 struct XorShift(u64);
@@ -62,11 +67,11 @@ fn regular_polygon(n: usize) -> Polygon {
     Polygon::new(&vertices).expect("a regular polygon is valid")
 }
 
-fn fixture() -> Fixture {
+fn fixture(count: usize) -> Fixture {
     let polygon = regular_polygon(10);
     let mut rng = XorShift(0x9E37_79B9_7F4A_7C15);
-    let mut grasps = Vec::with_capacity(GRASPS);
-    while grasps.len() < GRASPS {
+    let mut grasps = Vec::with_capacity(count);
+    while grasps.len() < count {
         // A perimeter coordinate on a vertex has no normal: draw again (never happens
         // in practice with 53-bit draws, but the bench must not panic on it).
         let contacts: Option<Vec<Contact>> = (0..FINGERS)
@@ -100,31 +105,50 @@ fn cycle<T>(c: &mut Criterion, name: &str, set: &[&Grasp], mut f: impl FnMut(&Gr
 }
 
 fn benches(c: &mut Criterion) {
-    let fx = fixture();
+    let fx = fixture(GRASPS);
+    let large = fixture(MANY_GRASPS);
+    let many: Vec<&Grasp> = large.grasps.iter().collect();
     let all: Vec<&Grasp> = fx.grasps.iter().collect();
     let fc: Vec<&Grasp> = fx.grasps.iter().filter(|g| g.force_closure).collect();
     let not_fc: Vec<&Grasp> = fx.grasps.iter().filter(|g| !g.force_closure).collect();
     println!(
-        "fixture: regular 10-gon, {} random {}-finger grasps at mu = {}: {} force closure, {} not",
+        "fixture: regular 10-gon, {} random {}-finger grasps at mu = {}: {} force closure, {} not \
+         ({} of {} in the large set)",
         all.len(),
         FINGERS,
         MU,
         fc.len(),
-        not_fc.len()
+        not_fc.len(),
+        many.iter().filter(|g| g.force_closure).count(),
+        many.len()
     );
 
-    cycle(c, "is_force_closure/mixed", &all, |g| is_force_closure(&g.wrenches));
-    cycle(c, "is_force_closure/fc", &fc, |g| is_force_closure(&g.wrenches));
-    cycle(c, "is_force_closure/not_fc", &not_fc, |g| is_force_closure(&g.wrenches));
+    cycle(c, "is_force_closure/mixed", &all, |g| {
+        is_force_closure(&g.wrenches)
+    });
+    cycle(c, "is_force_closure/fc", &fc, |g| {
+        is_force_closure(&g.wrenches)
+    });
+    cycle(c, "is_force_closure/not_fc", &not_fc, |g| {
+        is_force_closure(&g.wrenches)
+    });
+    cycle(c, "is_force_closure/mixed_4096", &many, |g| {
+        is_force_closure(&g.wrenches)
+    });
 
     cycle(c, "epsilon/mixed", &all, |g| epsilon(&g.wrenches));
     cycle(c, "epsilon/fc", &fc, |g| epsilon(&g.wrenches));
     cycle(c, "epsilon/not_fc", &not_fc, |g| epsilon(&g.wrenches));
+    cycle(c, "epsilon/mixed_4096", &many, |g| epsilon(&g.wrenches));
 
     // Not in the targets, but they explain `analyze`: both fall back to Wolfe's
     // min-norm point when the grasp is not force closure.
-    cycle(c, "signed_epsilon/mixed", &all, |g| signed_epsilon(&g.wrenches));
-    cycle(c, "is_equilibrium/mixed", &all, |g| is_equilibrium(&g.wrenches));
+    cycle(c, "signed_epsilon/mixed", &all, |g| {
+        signed_epsilon(&g.wrenches)
+    });
+    cycle(c, "is_equilibrium/mixed", &all, |g| {
+        is_equilibrium(&g.wrenches)
+    });
 
     let frame = WrenchFrame::of(&fx.polygon);
     let mut out: Vec<Vector3<f64>> = Vec::with_capacity(2 * FINGERS);
@@ -137,8 +161,13 @@ fn benches(c: &mut Criterion) {
     cycle(c, "contacts_at_points", &all, |g| {
         contacts_at_points(&fx.polygon, &g.points).expect("points lie on the boundary")
     });
+    cycle(c, "contacts_at_points/4096", &many, |g| {
+        contacts_at_points(&large.polygon, &g.points).expect("points lie on the boundary")
+    });
 
-    cycle(c, "required_friction/mixed", &all, |g| required_friction(&fx.polygon, &g.contacts));
+    cycle(c, "required_friction/mixed", &all, |g| {
+        required_friction(&fx.polygon, &g.contacts)
+    });
 
     let options = QualityOptions::default();
     for (label, grasp) in [("fc", fc.first()), ("not_fc", not_fc.first())] {

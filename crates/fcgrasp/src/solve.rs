@@ -44,6 +44,21 @@ impl Objective {
         }
     }
 
+    /// The default share of random immigrants per generation: 0.1 for the paper's
+    /// fitness, 0.3 for epsilon, whose landscape has strong local optima (e.g. all
+    /// fingers at edge midpoints) away from the best grasp.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(fcgrasp::Objective::Epsilon.default_immigrant_rate(), 0.3);
+    /// ```
+    pub fn default_immigrant_rate(self) -> f64 {
+        match self {
+            Objective::Paper => 0.1,
+            Objective::Epsilon => 0.3,
+        }
+    }
+
     /// The objective's name.
     pub fn name(self) -> &'static str {
         match self {
@@ -213,7 +228,11 @@ pub fn solve(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
     options.validate()?;
     let started = Instant::now();
     let mut evaluator = Evaluator::new(polygon, *options);
-    let outcome = ga::run(options.fingers, &options.ga, |genes| evaluator.fitness(genes))?;
+    let knots: Vec<f64> = (0..polygon.n_edges())
+        .map(|i| polygon.perimeter_coordinate(i, 0.0))
+        .chain(std::iter::once(1.0))
+        .collect();
+    let outcome = ga::run_on_boundary(options.fingers, &options.ga, &knots, |genes| evaluator.fitness(genes))?;
     let contacts: Vec<Contact> = outcome.best.iter().map(|&s| contact_for_gene(polygon, s)).collect();
     let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
     Ok(Solution {

@@ -28,6 +28,10 @@ pub struct GaConfig {
     pub elite: usize,
     /// Tournament size (default 3).
     pub tournament: usize,
+    /// Share of each new generation drawn uniformly at random instead of bred
+    /// ("random immigrants", default 0.1), which keeps the search from settling on
+    /// one local optimum.
+    pub immigrant_rate: f64,
     /// Stop when the best fitness has not improved for this many generations.
     pub stall_generations: Option<usize>,
     /// Seed of the `Pcg64Mcg` generator.
@@ -44,6 +48,7 @@ impl Default for GaConfig {
             mutation_scale: 0.1,
             elite: 2,
             tournament: 3,
+            immigrant_rate: 0.1,
             stall_generations: None,
             seed: 0,
         }
@@ -81,7 +86,11 @@ impl GaConfig {
                 format!("must be at most 1000000, got {}", self.generations),
             ));
         }
-        for (name, rate) in [("crossover_rate", self.crossover_rate), ("mutation_rate", self.mutation_rate)] {
+        for (name, rate) in [
+            ("crossover_rate", self.crossover_rate),
+            ("mutation_rate", self.mutation_rate),
+            ("immigrant_rate", self.immigrant_rate),
+        ] {
             if !(0.0..=1.0).contains(&rate) {
                 return Err(Error::argument(name, format!("must lie in [0, 1], got {rate}")));
             }
@@ -162,7 +171,21 @@ fn summary(fitness: &[f64]) -> [f64; 2] {
 /// assert!(out.best_fitness < 1e-3);
 /// assert_eq!(out.history.len(), 101);
 /// ```
-pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, mut fitness: F) -> Result<GaOutcome> {
+pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, fitness: F) -> Result<GaOutcome> {
+    run_on_boundary(genes, config, &[], fitness)
+}
+
+/// [`run`] on a polygon's boundary: `knots` are the perimeter coordinates of its
+/// vertices followed by 1, which lets mutation carry a finger to another edge.
+///
+/// # Errors
+/// As [`run`].
+pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
+    genes: usize,
+    config: &GaConfig,
+    knots: &[f64],
+    mut fitness: F,
+) -> Result<GaOutcome> {
     config.validate()?;
     if genes == 0 {
         return Err(Error::argument("fingers", "must be at least 1"));
@@ -196,6 +219,16 @@ pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, mut fitness
             next_scores[slot] = scores[i];
         }
         let mut filled = config.elite;
+        let immigrants = ((size - config.elite) as f64 * config.immigrant_rate).round() as usize;
+        for _ in 0..immigrants {
+            let child = &mut child_a;
+            child.iter_mut().for_each(|g| *g = rng.random::<f64>());
+            child.sort_by(f64::total_cmp);
+            next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
+            next_scores[filled] = score(fitness(child));
+            evaluations += 1;
+            filled += 1;
+        }
         while filled < size {
             let a = operators::tournament(&mut rng, &scores, config.tournament);
             let b = operators::tournament(&mut rng, &scores, config.tournament);
@@ -210,7 +243,7 @@ pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, mut fitness
                 if filled == size {
                     break;
                 }
-                operators::mutate(&mut rng, child, config.mutation_rate, config.mutation_scale);
+                operators::mutate(&mut rng, child, config.mutation_rate, config.mutation_scale, knots);
                 child.sort_by(f64::total_cmp);
                 next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
                 next_scores[filled] = score(fitness(child));

@@ -63,18 +63,54 @@ pub fn blend(rng: &mut Pcg64Mcg, a: &[f64], b: &[f64], child_a: &mut [f64], chil
     }
 }
 
-/// Mutates each gene with probability `rate` by a random step whose scale is one of
-/// `scale, scale / 2, ..., scale / 1024` (drawn uniformly): coarse steps explore,
-/// fine steps settle fingers precisely (e.g. on edge midpoints). The step has a
-/// triangular distribution of unit variance times that scale.
-pub fn mutate(rng: &mut Pcg64Mcg, genes: &mut [f64], rate: f64, scale: f64) {
+/// Mutates each gene with probability `rate`.
+///
+/// One time in twelve the gene jumps: to a uniformly random place, or (when the
+/// boundary's vertex coordinates `knots` are given, with half of the jumps) to the
+/// same relative position on a random edge, which carries a finger that has settled
+/// (e.g. at a midpoint) over to another edge. Otherwise it takes a random step whose
+/// scale is one of `scale, scale / 2, ..., scale / 1024` (drawn uniformly): coarse
+/// steps explore, fine steps settle fingers precisely. The step has a triangular
+/// distribution of unit variance times that scale.
+///
+/// `knots` are the perimeter coordinates of the vertices followed by 1
+/// (`[0, s_1, ..., s_{n-1}, 1]`), or empty.
+pub fn mutate(rng: &mut Pcg64Mcg, genes: &mut [f64], rate: f64, scale: f64, knots: &[f64]) {
     for g in genes.iter_mut() {
         if rng.random::<f64>() < rate {
-            let level: i32 = rng.random_range(0..=10);
-            let sigma = scale * f64::powi(0.5, level);
-            *g = wrap(*g + sigma * unit_triangular(rng));
+            let level: i32 = rng.random_range(0..12);
+            if level == 11 {
+                *g = if knots.len() >= 2 && rng.random::<bool>() {
+                    edge_jump(rng, *g, knots)
+                } else {
+                    rng.random::<f64>()
+                };
+            } else {
+                let sigma = scale * f64::powi(0.5, level);
+                *g = wrap(*g + sigma * unit_triangular(rng));
+            }
         }
     }
+}
+
+/// Moves perimeter coordinate `s` to the same relative position on a random edge.
+///
+/// # Example
+/// ```
+/// use fcgrasp::ga::operators::edge_jump;
+/// use rand::SeedableRng;
+/// let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(1);
+/// let knots = [0.0, 0.25, 0.5, 0.75, 1.0]; // a square
+/// let s = edge_jump(&mut rng, 0.125, &knots);
+/// assert!([0.125, 0.375, 0.625, 0.875].iter().any(|m| (s - m).abs() < 1e-12));
+/// ```
+pub fn edge_jump(rng: &mut Pcg64Mcg, s: f64, knots: &[f64]) -> f64 {
+    let edges = knots.len() - 1;
+    let edge = knots[1..].partition_point(|&k| k <= s).min(edges - 1);
+    let width = knots[edge + 1] - knots[edge];
+    let t = if width > 0.0 { (s - knots[edge]) / width } else { 0.5 };
+    let target = rng.random_range(0..edges);
+    wrap(knots[target] + t * (knots[target + 1] - knots[target]))
 }
 
 /// A sample of the triangular distribution on `[-sqrt 6, sqrt 6]` (mean 0, variance 1).
@@ -117,7 +153,7 @@ mod tests {
         let mut rng = Pcg64Mcg::seed_from_u64(3);
         let mut genes = [0.0, 0.5, 0.999_999];
         for _ in 0..1000 {
-            mutate(&mut rng, &mut genes, 1.0, 0.5);
+            mutate(&mut rng, &mut genes, 1.0, 0.5, &[0.0, 0.3, 1.0]);
             assert!(genes.iter().all(|g| (0.0..1.0).contains(g)));
         }
     }
