@@ -1,0 +1,209 @@
+"""The GA: quality against independent brute force, reproducibility, solve_many, settings and errors."""
+
+from __future__ import annotations
+
+import itertools
+import json
+import threading
+
+import numpy as np
+import pytest
+from scipy.optimize import linprog
+
+import fcgrasp
+
+GALLERY = fcgrasp.shapes.gallery()
+SEEDS = range(20)
+MU = 0.3
+
+
+def reference_wrenches(vertices: np.ndarray, points: np.ndarray, mu: float) -> np.ndarray:
+    """SPEC section 3 wrenches, written independently of fcgrasp."""
+    v = np.asarray(vertices, float)
+    nxt = np.roll(v, -1, axis=0)
+    cross = v[:, 0] * nxt[:, 1] - nxt[:, 0] * v[:, 1]
+    area2 = cross.sum()
+    c = np.array([((v[:, 0] + nxt[:, 0]) * cross).sum(), ((v[:, 1] + nxt[:, 1]) * cross).sum()]) / (3 * area2)
+    rho = np.linalg.norm(v - c, axis=1).max()
+    cols = []
+    for p in points:
+        # The edge whose segment holds p.
+        d = []
+        for a, b in zip(v, nxt):
+            ab = b - a
+            t = np.clip(np.dot(p - a, ab) / np.dot(ab, ab), 0, 1)
+            d.append(np.linalg.norm(a + t * ab - p))
+        i = int(np.argmin(d))
+        tau = (nxt[i] - v[i]) / np.linalg.norm(nxt[i] - v[i])
+        n = np.array([-tau[1], tau[0]]) if area2 > 0 else np.array([tau[1], -tau[0]])
+        for f in ([n + mu * tau, n - mu * tau] if mu > 0 else [n]):
+            r = p - c
+            cols.append([f[0], f[1], (r[0] * f[1] - r[1] * f[0]) / rho])
+    return np.array(cols).T
+
+
+def lp_force_closure(w: np.ndarray) -> bool:
+    """Origin in the interior of conv(W): rank 3 and a strictly positive null combination."""
+    if np.linalg.matrix_rank(w) < 3:
+        return False
+    m = w.shape[1]
+    # maximise t: W l = 0, sum l = 1, l_i >= t.
+    c = np.zeros(m + 1)
+    c[-1] = -1.0
+    a_eq = np.zeros((4, m + 1))
+    a_eq[:3, :m] = w
+    a_eq[3, :m] = 1.0
+    a_ub = np.hstack([-np.eye(m), np.ones((m, 1))])
+    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(m), A_eq=a_eq, b_eq=[0, 0, 0, 1], bounds=[(0, None)] * m + [(None, None)])
+    return bool(res.status == 0 and -res.fun > 1e-9)
+
+
+def midpoint_triple_exists(vertices: np.ndarray) -> bool:
+    mids = (vertices + np.roll(vertices, -1, axis=0)) / 2
+    return any(
+        lp_force_closure(reference_wrenches(vertices, mids[list(c)], MU))
+        for c in itertools.combinations(range(len(vertices)), 3)
+    )
+
+
+@pytest.mark.parametrize("name", sorted(GALLERY))
+def test_paper_objective_reaches_the_midpoint_optimum(name):
+    vertices = GALLERY[name]
+    results = [fcgrasp.solve(vertices, seed=seed) for seed in SEEDS]
+    for r in results:
+        # The returned grasp's flags agree with the analysis functions and the LP.
+        assert r.force_closure == fcgrasp.is_force_closure(vertices, r.contacts, MU)
+        assert r.equilibrium == fcgrasp.is_equilibrium(vertices, r.contacts, MU)
+        assert r.force_closure == lp_force_closure(reference_wrenches(vertices, r.contacts, MU))
+        assert r.fitness == pytest.approx(r.paper_fitness)
+    if midpoint_triple_exists(vertices):
+        good = sum(r.fitness <= 0.005 and r.force_closure for r in results)
+        assert good >= 19, [round(r.fitness, 4) for r in results]
+
+
+@pytest.mark.parametrize("name", sorted(GALLERY))
+def test_epsilon_objective_near_the_grid_optimum(name):
+    vertices = GALLERY[name]
+    positions = 48
+    # An offset grid never lands on a vertex of the gallery shapes.
+    s = (np.arange(positions) + 0.37) / positions
+    points = fcgrasp.contacts_at(vertices, s)
+    triples = np.array(list(itertools.combinations(range(positions), 3)))
+    grid_best = fcgrasp.epsilon(vertices, points[triples], mu=MU).max()
+    assert grid_best > 0
+    ratios = [fcgrasp.solve(vertices, objective="epsilon", seed=seed).epsilon / grid_best for seed in SEEDS]
+    assert sum(r >= 0.95 for r in ratios) >= 19, np.round(ratios, 3)
+
+
+def test_same_seed_same_result_and_different_seeds_differ():
+    v = GALLERY["irregular"]
+    a = fcgrasp.solve(v, seed=123)
+    b = fcgrasp.solve(v, seed=123)
+    np.testing.assert_array_equal(a.contacts, b.contacts)
+    np.testing.assert_array_equal(a.history, b.history)
+    assert a.evaluations == b.evaluations
+    c = fcgrasp.solve(v, seed=124)
+    assert not np.array_equal(a.history, c.history)
+
+
+def test_solve_many_equals_solve_with_the_reported_seeds():
+    shapes = [GALLERY[n] for n in ("square", "l_shape", "circle", "trapezoid", "irregular")]
+    many = fcgrasp.solve_many(shapes, seed=99, generations=30)
+    one_thread = fcgrasp.solve_many(shapes, seed=99, generations=30, threads=1)
+    assert len({r.seed for r in many}) == len(shapes)
+    for shape, r, r1 in zip(shapes, many, one_thread):
+        alone = fcgrasp.solve(shape, seed=r.seed, generations=30)
+        np.testing.assert_array_equal(r.contacts, alone.contacts)
+        np.testing.assert_array_equal(r.history, alone.history)
+        np.testing.assert_array_equal(r.contacts, r1.contacts)
+
+
+def test_threads_at_once_give_the_same_results():
+    v = GALLERY["hexagon"]
+    expected = [fcgrasp.solve(v, seed=s, generations=40).contacts for s in range(8)]
+    got = [None] * 8
+
+    def work(i):
+        got[i] = fcgrasp.solve(v, seed=i, generations=40).contacts
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(8)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for e, g in zip(expected, got):
+        np.testing.assert_array_equal(e, g)
+
+
+def test_result_fields_and_json():
+    r = fcgrasp.solve(GALLERY["square"], fingers=4, mu=0.5, population=40, generations=25, seed=5, elite=3)
+    assert r.history.shape == (26, 2)
+    assert r.generations == 25 and r.seed == 5 and r.n_fingers == 4 and r.mu == 0.5
+    assert r.contacts.shape == (4, 2) and r.forces.shape == (4, 2)
+    assert r.evaluations == 40 + 25 * (40 - 3)
+    # Best fitness never gets worse (elitism); mean >= best.
+    assert np.all(np.diff(r.history[:, 0]) <= 0)
+    assert np.all(r.history[:, 1] >= r.history[:, 0])
+    assert r.settings["population"] == 40 and r.settings["elite"] == 3
+    d = json.loads(json.dumps(r.to_dict(), allow_nan=False))
+    assert d["seed"] == 5 and len(d["history"]) == 26 and d["settings"]["fingers"] == 4
+    assert "GraspResult(" in repr(r) and "seed=5" in repr(r)
+    with pytest.raises(AttributeError):
+        r.seed = 3  # type: ignore[misc]
+
+
+def test_seed_none_is_reported_and_repeatable():
+    v = GALLERY["pentagon"]
+    r = fcgrasp.solve(v, generations=10)
+    again = fcgrasp.solve(v, generations=10, seed=r.seed)
+    np.testing.assert_array_equal(r.contacts, again.contacts)
+
+
+def test_stall_generations_stop_early():
+    r = fcgrasp.solve(GALLERY["square"], generations=500, stall_generations=5, seed=1)
+    assert r.generations < 500 and r.history.shape == (r.generations + 1, 2)
+
+
+def test_more_fingers():
+    r = fcgrasp.solve(GALLERY["octagon"], fingers=6, seed=2)
+    assert r.n_fingers == 6 and r.force_closure
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, fragment",
+    [
+        (dict(fingers=1), fcgrasp.InvalidArgumentError, "fingers"),
+        (dict(fingers=17), fcgrasp.InvalidArgumentError, "fingers"),
+        (dict(fingers=3, mu=0.0), fcgrasp.InvalidArgumentError, "needs at least 4 fingers"),
+        (dict(population=1), fcgrasp.InvalidArgumentError, "population"),
+        (dict(generations=-1), fcgrasp.InvalidArgumentError, "generations"),
+        (dict(objective="fastest"), fcgrasp.InvalidArgumentError, "objective"),
+        (dict(seed=-1), fcgrasp.InvalidArgumentError, "seed"),
+        (dict(seed=2**64), fcgrasp.InvalidArgumentError, "seed"),
+        (dict(seed=1.5), TypeError, "seed"),
+        (dict(fingers=3.0), TypeError, "fingers"),
+        (dict(mutation_rate=1.5), fcgrasp.InvalidArgumentError, "mutation_rate"),
+        (dict(elite=100), fcgrasp.InvalidArgumentError, "elite"),
+        (dict(colour="red"), TypeError, "colour"),
+    ],
+)
+def test_bad_settings(kwargs, error, fragment):
+    with pytest.raises(error) as info:
+        fcgrasp.solve(GALLERY["square"], **kwargs)
+    assert fragment in str(info.value)
+
+
+def test_solve_many_names_the_bad_polygon_before_working():
+    shapes = [GALLERY["square"], [[0, 0], [1, 1], [1, 0], [0, 1]], GALLERY["hexagon"]]
+    with pytest.raises(fcgrasp.InvalidPolygonError, match="polygon 1: .*edges 0 and 2 intersect"):
+        fcgrasp.solve_many(shapes, seed=1)
+
+
+def test_gallery_shapes_are_valid_and_named():
+    assert len(GALLERY) >= 14
+    for name, v in GALLERY.items():
+        p = fcgrasp.Polygon(v)
+        assert p.area > 0, name
+    assert fcgrasp.shapes.get("circle").shape == (32, 2)
+    with pytest.raises(fcgrasp.InvalidArgumentError, match="unknown shape 'blob'"):
+        fcgrasp.shapes.get("blob")
