@@ -16,7 +16,7 @@ from .errors import FcgraspError, InvalidArgumentError, InvalidPolygonError
 __all__ = ["solve", "solve_many", "GraspResult"]
 
 _ANALYSIS_FIELDS = (
-    "contacts", "edges", "t", "s", "normals", "forces", "n_fingers", "mu", "force_closure",
+    "vertices", "centroid", "rho", "contacts", "edges", "t", "s", "normals", "forces", "n_fingers", "mu", "force_closure",
     "equilibrium", "epsilon", "signed_epsilon", "required_friction", "force_arrangement_fit",
     "grasping_margin", "margins", "real_focus_fit", "q1", "q2", "q3", "focus", "focus_offset",
 )

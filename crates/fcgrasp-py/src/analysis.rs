@@ -147,7 +147,7 @@ pub fn analyze(
             fcgrasp::analyze(inner, &cs, mu, &options)
         })
         .py(py)?;
-    Ok(PyGraspAnalysis { inner: analysis })
+    Ok(PyGraspAnalysis::new(analysis, inner))
 }
 
 fn finite(x: f64) -> Option<f64> {
@@ -158,9 +158,23 @@ fn finite(x: f64) -> Option<f64> {
 #[pyclass(name = "GraspAnalysis", module = "fcgrasp._core", frozen)]
 pub struct PyGraspAnalysis {
     pub inner: Analysis,
+    vertices: Vec<[f64; 2]>,
+    centroid: [f64; 2],
+    rho: f64,
 }
 
 impl PyGraspAnalysis {
+    /// Wraps an analysis of a grasp on `polygon`.
+    pub fn new(inner: Analysis, polygon: &fcgrasp::Polygon) -> Self {
+        let c = polygon.centroid();
+        PyGraspAnalysis {
+            inner,
+            vertices: polygon.vertices().iter().map(|p| [p.x, p.y]).collect(),
+            centroid: [c.x, c.y],
+            rho: polygon.rho(),
+        }
+    }
+
     fn forces_rows(&self) -> Vec<[f64; 2]> {
         match &self.inner.forces {
             Some(f) => f.iter().map(|v| [v.x, v.y]).collect(),
@@ -171,6 +185,18 @@ impl PyGraspAnalysis {
 
 #[pymethods]
 impl PyGraspAnalysis {
+    #[getter]
+    fn vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        array_of(py, self.vertices.iter().copied())
+    }
+    #[getter]
+    fn centroid<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
+        PyArray1::from_vec(py, self.centroid.to_vec())
+    }
+    #[getter]
+    fn rho(&self) -> f64 {
+        self.rho
+    }
     #[getter]
     fn contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         array_of(py, self.inner.contacts.iter().map(|c| [c.point.x, c.point.y]))
@@ -273,6 +299,9 @@ impl PyGraspAnalysis {
             v.into_iter().map(|r| vec![finite(r[0]), finite(r[1])]).collect()
         };
         d.set_item("n_fingers", a.contacts.len())?;
+        d.set_item("vertices", self.vertices.iter().map(|v| v.to_vec()).collect::<Vec<_>>())?;
+        d.set_item("centroid", self.centroid.to_vec())?;
+        d.set_item("rho", self.rho)?;
         d.set_item("mu", a.mu)?;
         d.set_item("contacts", rows(a.contacts.iter().map(|c| [c.point.x, c.point.y]).collect()))?;
         d.set_item("edges", a.contacts.iter().map(|c| c.edge).collect::<Vec<_>>())?;

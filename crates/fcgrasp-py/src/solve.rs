@@ -12,15 +12,14 @@ use pyo3::prelude::*;
 #[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
 pub struct PySolution {
     inner: Solution,
+    polygon: Polygon,
 }
 
 #[pymethods]
 impl PySolution {
     #[getter]
     fn analysis(&self) -> PyGraspAnalysis {
-        PyGraspAnalysis {
-            inner: self.inner.analysis.clone(),
-        }
+        PyGraspAnalysis::new(self.inner.analysis.clone(), &self.polygon)
     }
     #[getter]
     fn fitness(&self) -> f64 {
@@ -139,7 +138,10 @@ pub fn solve(py: Python<'_>, polygon: &PyPolygon, settings: &PySolveSettings, se
     options.ga.seed = seed;
     let inner = &polygon.inner;
     let solution = py.detach(|| fcgrasp::solve(inner, &options)).py(py)?;
-    Ok(PySolution { inner: solution })
+    Ok(PySolution {
+        inner: solution,
+        polygon: inner.clone(),
+    })
 }
 
 /// Runs the GA on many polygons in parallel, polygon `i` with `seeds[i]`.
@@ -165,7 +167,11 @@ pub fn solve_many(
             None => run(),
         })
         .py(py)?;
-    Ok(solutions.into_iter().map(|inner| PySolution { inner }).collect())
+    Ok(solutions
+        .into_iter()
+        .zip(shapes)
+        .map(|(inner, polygon)| PySolution { inner, polygon })
+        .collect())
 }
 
 /// The seed `solve_many` gives shape `index` for base seed `base`.
