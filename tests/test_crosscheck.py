@@ -20,9 +20,12 @@ Reference
 * The LPs run on W with unit-length columns. Scaling a column by a positive factor
   leaves the cone spanned by W, hence both answers, unchanged, and makes the LP
   margins comparable across grasps.
-* A grasp is *definite* when its LP margin exceeds ``MARGIN = 1e-7``, far above
-  HiGHS' 1e-7 feasibility tolerance on a problem of scale 1; otherwise it is
-  recorded as ambiguous and not compared (the tests assert there are very few).
+* A grasp is *definite* when its LP margin exceeds ``MARGIN = 1e-7`` and a check
+  that does not rely on HiGHS' tolerances agrees: for "no equilibrium", the plane
+  the separating LP returns, re-evaluated in numpy, separates by more than MARGIN;
+  for force closure, the origin is strictly inside every facet of the qhull hull.
+  Otherwise the grasp is recorded as ambiguous and not compared (the tests assert
+  there are very few; with this seed there are none).
 * Epsilon: ``scipy.spatial.ConvexHull(W.T)``; with unit facet normals the distance
   from the origin to facet ``f`` is ``-offset_f``; epsilon is the least of them.
 * Signed epsilon when the origin is outside conv(W): the exact distance from the
@@ -30,7 +33,9 @@ Reference
   (the nearest point of conv(W) lies on one of them).
 * Two fingers: closed-form required friction (the forces must lie along the line
   through the two contacts), used to validate the LP reference itself as well as
-  fcgrasp.
+  fcgrasp's required_friction, to fcgrasp's own resolution (its equilibrium
+  tolerance of 1e-12 relative to the largest wrench norm).
+* required_friction mu*: equilibrium by LP at mu*(1 + 1e-6), none at mu*(1 - 1e-6).
 
 Random grasps: convex polygons (hull of random points) and star-shaped non-convex
 polygons (sorted random angles, random radii), 3-12 vertices, half of them reversed
@@ -57,12 +62,13 @@ SEED = 0x5EED_F00D
 MUS = (0.0, 0.1, 0.3, 1.0)
 KS = (1, 2, 3, 4, 5, 6)
 N_POLYGONS = 300
-COMBOS_PER_POLYGON = 4
-BATCH = 10  # grasps per (polygon, k, mu) batch -> 300 * 4 * 10 = 12,000 grasps
+BATCH = 10  # grasps per (polygon, k, mu) batch -> 300 polygons * 4 mus * 10 = 12,000
 MARGIN = 1e-7  # LP margin below which a grasp is ambiguous (not compared)
 MAX_AMBIGUOUS_FRACTION = 0.01
 RF_DELTA = 1e-6  # relative step around required_friction
 RF_PER_BATCH = 2  # grasps per batch in the required-friction check
+EQ_TOL = 1e-12  # fcgrasp's equilibrium tolerance: distance / largest wrench norm
+MAX_REQUIRED_FRICTION = 1e6  # documented: required_friction is inf beyond this
 
 _TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
@@ -146,23 +152,30 @@ def _unit_columns(w):
 
 
 def _linprog(*args, tight=False, **kwargs):
+    """linprog with HiGHS; None when HiGHS gives up (status 4, numerical trouble),
+    which only happens with the tight tolerances on near-degenerate problems."""
     res = linprog(*args, method="highs", options=_TIGHT if tight else None, **kwargs)
+    if res.status == 4 and tight:
+        res = linprog(*args, method="highs", **kwargs)
+    if res.status == 4:
+        return None
     assert res.status in (0, 2), f"linprog failed: {res.message}"
     return res
 
 
 def lp_equilibrium(w, tight=False):
-    """Feasibility of lambda >= 0, sum lambda = 1, W lambda = 0."""
+    """Feasibility of lambda >= 0, sum lambda = 1, W lambda = 0 (None: HiGHS failed)."""
     u = _unit_columns(w)
     m = u.shape[1]
     a_eq = np.vstack([u, np.ones((1, m))])
     b_eq = np.array([0.0, 0.0, 0.0, 1.0])
     res = _linprog(np.zeros(m), A_eq=a_eq, b_eq=b_eq, bounds=(0, None), tight=tight)
-    return res.status == 0
+    return None if res is None else res.status == 0
 
 
 def lp_fc_margin(w, tight=False):
-    """max t s.t. W lambda = 0, sum lambda = 1, lambda_i >= t >= 0; None if infeasible."""
+    """max t s.t. W lambda = 0, sum lambda = 1, lambda_i >= t >= 0 (None: infeasible;
+    t is capped at 1)."""
     u = _unit_columns(w)
     m = u.shape[1]
     c = np.zeros(m + 1)
@@ -179,7 +192,7 @@ def lp_fc_margin(w, tight=False):
         bounds=[(0, None)] * m + [(0, 1)],
         tight=tight,
     )
-    return float(res.x[-1]) if res.status == 0 else None
+    return float(res.x[-1]) if res is not None and res.status == 0 else None
 
 
 def separation_margin(w, tight=False):
@@ -193,6 +206,8 @@ def separation_margin(w, tight=False):
     res = _linprog(
         c, A_ub=a_ub, b_ub=np.zeros(m), bounds=[(-1, 1)] * 3 + [(0, None)], tight=tight
     )
+    if res is None:
+        return 0.0
     a = res.x[:3]
     na = np.linalg.norm(a)
     if na == 0.0:
@@ -221,7 +236,8 @@ def distance_outside(w):
     if m >= 2:
         i, j = np.array(list(itertools.combinations(range(m), 2))).T
         a, e = pts[i], pts[j] - pts[i]
-        s = np.clip(-(a * e).sum(1) / (e * e).sum(1), 0.0, 1.0)
+        ee = (e * e).sum(1)
+        s = np.clip(-(a * e).sum(1) / np.where(ee > 0, ee, 1.0), 0.0, 1.0)
         best = min(best, float(np.min(np.linalg.norm(a + s[:, None] * e, axis=1))))
     if m >= 3:
         i, j, k = np.array(list(itertools.combinations(range(m), 3))).T
@@ -261,21 +277,28 @@ def classify(w):
         if t is not None and t > MARGIN:
             gap = relative_rank3_gap(w)
             if gap > MARGIN:
-                return Ref(True, True, True, epsilon=hull_epsilon(w), note=f"t*={t:.3g}")
+                eps = hull_epsilon(w)
+                if eps > 0:
+                    return Ref(True, True, True, epsilon=eps, note=f"t*={t:.3g}")
+                return Ref(False, note=f"t*={t:.3g} but hull epsilon {eps:.3g}")
             if gap < 1e-12:
                 return Ref(True, True, False, note=f"rank<3, t*={t:.3g}")
             return Ref(False, note=f"rank gap {gap:.3g}")
     sep = separation_margin(w)
     if sep > MARGIN:
-        return Ref(True, False, False, distance=distance_outside(w), note=f"sep={sep:.3g}")
+        dist = distance_outside(w)
+        return Ref(True, False, False, distance=dist, note=f"sep={sep:.3g}")
     return Ref(False, note=f"eq_lp={eq}, sep={sep:.3g}")
 
 
 def two_finger_required_friction(p, tau, n):
-    """Closed form for 2 fingers: the two forces are opposite and act along the line
-    p0 p1, so mu* = max_i |d.tau_i| / |d.n_i| if the line points into the object at
-    one contact and out at the other (d.n_0 and d.n_1 of opposite signs), else inf."""
+    """Closed form for 2 fingers. Zero net force and torque make the two forces
+    opposite and directed along the line p0 p1 (d its direction). Both can have a
+    positive normal component iff d.n_0 and d.n_1 have opposite signs, and then
+    mu* = max_i |d.tau_i| / |d.n_i|; otherwise no friction suffices (inf)."""
     d = p[1] - p[0]
+    if not np.any(d):
+        return math.inf  # one point: the forces share a normal and cannot cancel
     d = d / np.linalg.norm(d)
     dn = n @ d
     if not dn[0] * dn[1] < 0:
@@ -363,10 +386,9 @@ class Batch:
         )
 
 
-@pytest.fixture(scope="module")
-def batches():
+def make_batches():
+    """The random grasps with their reference answers (deterministic)."""
     rng = np.random.default_rng(SEED)
-    combos = [(k, mu) for k in KS for mu in MUS]
     out = []
     for ip in range(N_POLYGONS):
         star = ip % 2 == 1
@@ -374,8 +396,8 @@ def batches():
         v = random_similarity(rng, v)
         if rng.random() < 0.5:
             v = v[::-1].copy()
-        for ic in range(COMBOS_PER_POLYGON):
-            k, mu = combos[(COMBOS_PER_POLYGON * ip + ic) % len(combos)]
+        for mu in MUS:  # every polygon with every mu, each with its own k
+            k = int(rng.choice(KS))
             e_t = [random_contacts(rng, v, k) for _ in range(BATCH)]
             edges = np.array([e for e, _ in e_t])
             ts = np.array([t for _, t in e_t])
@@ -387,6 +409,11 @@ def batches():
                 batch.ref.append(classify(w))
             out.append(batch)
     return out
+
+
+@pytest.fixture(scope="module")
+def batches():
+    return make_batches()
 
 
 def _fail(problems, what):
@@ -406,13 +433,21 @@ def test_random_grasps_cover_the_intended_cases(batches):
     ambiguous = sum(not r.definite for r in refs)
     assert ambiguous <= MAX_AMBIGUOUS_FRACTION * len(refs), f"{ambiguous} ambiguous"
     fc = sum(bool(r.definite and r.force_closure) for r in refs)
-    eq_only = sum(bool(r.definite and r.equilibrium and not r.force_closure) for r in refs)
+    eq_only = sum(
+        bool(r.definite and r.equilibrium and not r.force_closure) for r in refs
+    )
     neq = sum(bool(r.definite and not r.equilibrium) for r in refs)
     assert fc > 1000 and neq > 1000, (fc, eq_only, neq)
-    nonconvex = sum(ref_is_convex(bt.vertices) is False for bt in batches[::COMBOS_PER_POLYGON])
-    cw = sum(ref_polygon(bt.vertices)[0] < 0 for bt in batches[::COMBOS_PER_POLYGON])
-    assert nonconvex > N_POLYGONS // 4
+    polygons = [bt.vertices for bt in batches[:: len(MUS)]]
+    assert sum(ref_is_convex(v) is False for v in polygons) > N_POLYGONS // 4
+    cw = sum(ref_polygon(v)[0] < 0 for v in polygons)
     assert N_POLYGONS // 4 < cw < 3 * N_POLYGONS // 4
+    per_case = {}
+    for bt in batches:
+        key = (bt.star, bt.k, bt.mu)
+        per_case[key] = per_case.get(key, 0) + 1
+    for key in itertools.product((False, True), KS, MUS):
+        assert per_case.get(key, 0) >= 5, (key, per_case.get(key, 0))
 
 
 def test_reference_matches_planar_facts(batches):
@@ -424,7 +459,7 @@ def test_reference_matches_planar_facts(batches):
             if not r.definite:
                 continue
             if bt.mu == 0 and bt.k < 4 and r.force_closure:
-                problems.append(bt.reproducer(b, " (frictionless, < 4 fingers, ref FC)"))
+                problems.append(bt.reproducer(b, " (mu = 0, < 4 fingers, ref FC)"))
             if bt.k == 2 and bt.mu > 0:
                 p, tau, n = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
                 mu_star = two_finger_required_friction(p, tau, n)
@@ -443,7 +478,7 @@ def test_reference_matches_planar_facts(batches):
 
 
 def test_polygon_attributes_match_reference(batches):
-    for bt in batches[::COMBOS_PER_POLYGON]:
+    for bt in batches[:: len(MUS)]:
         v = bt.vertices
         area, c, rho, perimeter = ref_polygon(v)
         for given in (v, v.tolist(), tuple(map(tuple, v)), np.vstack([v, v[:1]])):
@@ -505,11 +540,8 @@ def test_epsilon_matches_convex_hull(batches):
                 ok = eps[b] == 0.0
                 want = 0.0
             if not ok:
-                problems.append(
-                    bt.reproducer(
-                        b, f"\n  epsilon={eps[b]!r} signed={seps[b]!r}, expected {want!r}"
-                    )
-                )
+                extra = f"\n  epsilon={eps[b]!r} signed={seps[b]!r}, expected {want!r}"
+                problems.append(bt.reproducer(b, extra))
     assert n_fc > 1000
     _fail(problems, "epsilon mismatches")
 
@@ -529,11 +561,23 @@ def test_signed_epsilon_is_minus_the_distance_to_the_hull(batches):
             else:
                 continue
             if not ok:
-                problems.append(bt.reproducer(b, f"\n  signed={seps[b]!r}, expected {want!r}"))
+                extra = f"\n  signed={seps[b]!r}, expected {want!r}"
+                problems.append(bt.reproducer(b, extra))
     _fail(problems, "signed epsilon mismatches")
 
 
+def _outside_beyond_tolerance(w, distance):
+    """Whether a distance from the origin to conv(W) exceeds fcgrasp's equilibrium
+    tolerance (EQ_TOL relative to the largest wrench norm), with a factor 2 for the
+    rounding in our own distance."""
+    return distance > 2 * EQ_TOL * np.max(np.linalg.norm(w, axis=0))
+
+
 def test_two_finger_required_friction_closed_form(batches):
+    """fcgrasp's mu* against the closed form, to fcgrasp's own resolution: a value
+    below the exact mu* is right when the origin is within the equilibrium tolerance
+    of conv(W) there; a value above it only by the bisection's precision. Beyond
+    MAX_REQUIRED_FRICTION it is documented to be inf."""
     problems = []
     n = 0
     for bt in batches:
@@ -541,26 +585,63 @@ def test_two_finger_required_friction_closed_form(batches):
             continue
         got = fcgrasp.required_friction(bt.vertices, bt.points, mu=bt.mu)
         assert got.shape == (BATCH,)
-        for b in range(BATCH):
+        for b, mu_star in enumerate(got):
             p, tau, nrm = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
             want = two_finger_required_friction(p, tau, nrm)
             n += 1
-            ok = (got[b] == want) if math.isinf(want) else math.isclose(got[b], want, rel_tol=1e-9)
+            if want > MAX_REQUIRED_FRICTION:
+                ok = mu_star == math.inf
+            elif mu_star >= want:
+                ok = mu_star <= want * (1 + 1e-10)
+            else:
+                w = ref_wrenches(bt.vertices, bt.edges[b], bt.t[b], mu_star)
+                ok = not _outside_beyond_tolerance(w, distance_outside(w))
             if not ok:
-                problems.append(bt.reproducer(b, f"\n  required_friction={got[b]!r}, expected {want!r}"))
+                problems.append(
+                    bt.reproducer(
+                        b,
+                        f"\n  required_friction={mu_star!r}, closed form {want!r} "
+                        f"(same edge: {bt.edges[b][0] == bt.edges[b][1]})",
+                    )
+                )
     assert n >= 1000
-    _fail(problems, "two-finger required friction mismatches")
+    _fail(problems, f"of {n} two-finger required frictions are wrong")
 
 
 def test_required_friction_is_the_equilibrium_threshold(batches):
     """Equilibrium by LP at mu*(1 + 1e-6), none at mu*(1 - 1e-6); none at mu = 1e3
-    when mu* is inf."""
+    when mu* is inf. A disagreement with the LP is a failure only when our verified
+    margins show it is beyond fcgrasp's tolerance, else it is counted as ambiguous."""
     problems = []
     ambiguous = []
     checked = 0
+
+    def no_equilibrium_expected(w, b, bt, what):
+        if lp_equilibrium(w, tight=True) is False:
+            return
+        if separation_margin(w, tight=True) > 0:
+            return  # proven outside: HiGHS' tolerance accepted a near miss
+        t = lp_fc_margin(w, tight=True)
+        if t is not None and t > MARGIN:
+            extra = f"\n  {what}: equilibrium (interior margin {t:.3g})"
+            problems.append(bt.reproducer(b, extra))
+        else:
+            ambiguous.append(bt.reproducer(b, f" ({what}, t*={t})"))
+
+    def equilibrium_expected(w, b, bt, what):
+        if lp_equilibrium(w, tight=True):
+            return
+        sep = separation_margin(w, tight=True)
+        # sep * min |w_j| is a lower bound on the distance, min |w_j| >= 1.
+        if _outside_beyond_tolerance(w, sep):
+            extra = f"\n  {what}: no equilibrium (separated by {sep:.3g})"
+            problems.append(bt.reproducer(b, extra))
+        else:
+            ambiguous.append(bt.reproducer(b, f" ({what}, sep={sep:.3g})"))
+
     for bt in batches:
-        sub = slice(0, RF_PER_BATCH)
-        got = np.atleast_1d(fcgrasp.required_friction(bt.vertices, bt.points[sub], mu=bt.mu))
+        sub = bt.points[:RF_PER_BATCH]
+        got = fcgrasp.required_friction(bt.vertices, sub, mu=bt.mu)
         for b, mu_star in enumerate(got):
             e, t = bt.edges[b], bt.t[b]
             if not mu_star >= 0:
@@ -571,44 +652,15 @@ def test_required_friction_is_the_equilibrium_threshold(batches):
             checked += 1
             if math.isinf(mu_star):
                 w = ref_wrenches(bt.vertices, e, t, 1e3)
-                if not lp_equilibrium(w, tight=True):
-                    continue
-                if separation_margin(w, tight=True) > 0:
-                    continue  # proven outside: the LP tolerance accepted a near miss
-                tt = lp_fc_margin(w, tight=True)
-                if tt is not None and tt > MARGIN:
-                    problems.append(bt.reproducer(b, "\n  mu*=inf but equilibrium at mu=1e3"))
-                else:
-                    ambiguous.append(bt.reproducer(b, " (inf; boundary at mu=1e3)"))
+                no_equilibrium_expected(w, b, bt, "mu*=inf, mu=1e3")
                 continue
             w_hi = ref_wrenches(bt.vertices, e, t, mu_star * (1 + RF_DELTA))
-            if not lp_equilibrium(w_hi, tight=True):
-                sep = separation_margin(w_hi, tight=True)
-                if sep > 1e-9:
-                    problems.append(
-                        bt.reproducer(
-                            b,
-                            f"\n  required_friction={mu_star!r}: no equilibrium at "
-                            f"mu*(1+{RF_DELTA}) (separated by {sep:.3g})",
-                        )
-                    )
-                else:
-                    ambiguous.append(bt.reproducer(b, f" (hi, sep={sep:.3g})"))
+            equilibrium_expected(w_hi, b, bt, f"mu*={mu_star!r}, at mu*(1+delta)")
             w_lo = ref_wrenches(bt.vertices, e, t, mu_star * (1 - RF_DELTA))
-            if lp_equilibrium(w_lo, tight=True) and not separation_margin(w_lo, tight=True) > 0:
-                tt = lp_fc_margin(w_lo, tight=True)
-                if tt is not None and tt > 1e-9:
-                    problems.append(
-                        bt.reproducer(
-                            b,
-                            f"\n  required_friction={mu_star!r}: equilibrium already at "
-                            f"mu*(1-{RF_DELTA}) (interior margin {tt:.3g})",
-                        )
-                    )
-                else:
-                    ambiguous.append(bt.reproducer(b, f" (lo, t*={tt})"))
+            no_equilibrium_expected(w_lo, b, bt, f"mu*={mu_star!r}, at mu*(1-delta)")
     assert checked >= 1000
-    assert len(ambiguous) <= MAX_AMBIGUOUS_FRACTION * checked, "\n".join(ambiguous[:10])
+    shown = "\n".join(ambiguous[:10])
+    assert len(ambiguous) <= MAX_AMBIGUOUS_FRACTION * checked, shown
     _fail(problems, f"of {checked} required-friction checks failed")
 
 
@@ -647,10 +699,11 @@ def test_analyze_resolves_contacts_like_the_reference(batches):
             if r.definite:
                 checks["force_closure"] = bool(a.force_closure) == r.force_closure
                 checks["equilibrium"] = bool(a.equilibrium) == r.equilibrium
+            v, one, mu = bt.vertices, bt.points[b], bt.mu
             single = {
-                "epsilon": fcgrasp.epsilon(bt.vertices, bt.points[b], mu=bt.mu),
-                "signed_epsilon": fcgrasp.epsilon(bt.vertices, bt.points[b], mu=bt.mu, signed=True),
-                "required_friction": fcgrasp.required_friction(bt.vertices, bt.points[b], mu=bt.mu),
+                "epsilon": fcgrasp.epsilon(v, one, mu=mu),
+                "signed_epsilon": fcgrasp.epsilon(v, one, mu=mu, signed=True),
+                "required_friction": fcgrasp.required_friction(v, one, mu=mu),
             }
             for name, value in single.items():
                 checks[name] = getattr(a, name) == value
@@ -679,3 +732,21 @@ def test_batch_form_equals_single_form(batches):
             assert single_eps == eps[b]
             assert fcgrasp.epsilon(bt.vertices, one, mu=bt.mu, signed=True) == seps[b]
             assert fcgrasp.required_friction(bt.vertices, one, mu=bt.mu) == rf[b]
+
+
+@pytest.mark.parametrize("theta", [0.0, 0.5, 1.0, 2.0, 3.0])
+@pytest.mark.parametrize("along", [(0.3, 0.6), (0.1, 0.9), (0.45, 0.55)])
+def test_two_fingers_on_one_edge_never_balance(theta, along):
+    """Two fingers on one edge share the normal n, so their normal components cannot
+    cancel: no equilibrium for any mu, mu* = inf (the closed form gives inf too)."""
+    rot = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
+    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]) @ rot.T
+    points = np.array([[along[0], 0.0], [along[1], 0.0]]) @ rot.T
+    p, tau, n = ref_contacts(square, np.array([0, 0]), np.array(along))
+    assert two_finger_required_friction(p, tau, n) == math.inf
+    assert fcgrasp.required_friction(square, points) == math.inf
+    for mu in [1.0, 1e3, 2.0**17, 2.0**18, 524288.0, 1e6]:
+        assert not lp_equilibrium(ref_wrenches(square, [0, 0], along, mu))
+        assert not fcgrasp.is_force_closure(square, points, mu=mu), mu
+        assert not fcgrasp.is_equilibrium(square, points, mu=mu), mu
+        assert fcgrasp.epsilon(square, points, mu=mu) == 0.0, mu

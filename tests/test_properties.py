@@ -18,6 +18,7 @@ Polygons are convex (hull of random points) or star-shaped, generally non-convex
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 from hypothesis import assume, given, settings
@@ -26,10 +27,22 @@ from scipy.spatial import ConvexHull
 
 import fcgrasp
 
+# Hypothesis turns failing examples into patches with libcst, imported lazily inside
+# pytest's report hook; there, `filterwarnings = error` makes libcst's import-time
+# DeprecationWarning (mypy_extensions.TypedDict) an INTERNALERROR that hides the
+# actual failure. Importing it here, once, with that warning ignored avoids this.
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore", DeprecationWarning)
+    try:
+        import libcst  # noqa: F401
+    except ImportError:
+        pass
+
 SETTINGS = settings(max_examples=200, deadline=None)
 MARGINAL = 1e-9
 RTOL = 1e-7
 ATOL = 1e-10
+NEAR_FRICTION_LIMIT = 5e5  # a factor 2 below required_friction's limit of 1e6
 
 
 # --------------------------------------------------------------------------------------
@@ -108,7 +121,7 @@ def grasps(draw):
 
 @st.composite
 def similarities(draw):
-    """(theta, scale, shift in units of the scale, reverse) — each possibly trivial."""
+    """(theta, scale, shift in units of the scale, reverse), each possibly trivial."""
     theta = draw(st.one_of(st.just(0.0), st.floats(0.0, 2 * np.pi)))
     scale = 10.0 ** draw(st.one_of(st.just(0.0), st.floats(-3.0, 3.0)))
     shift = np.array(
@@ -162,13 +175,10 @@ def test_grasp_results_are_invariant_under_similarity_and_reversal(grasp, sim):
         assert math.isclose(after[name], before[name], rel_tol=RTOL, abs_tol=ATOL), name
 
     mu0, mu1 = before["required_friction"], after["required_friction"]
-    if math.isinf(mu0) or math.isinf(mu1):
-        # A finite mu* this large means a contact force almost tangent to the
-        # boundary: marginal, rounding may turn it into "no equilibrium at all".
-        assume(not (min(mu0, mu1) > 1e6))
-        assert mu0 == mu1
-    else:
-        assume(mu0 <= 1e6)
+    if not (math.isinf(mu0) and math.isinf(mu1)):
+        # required_friction reports inf beyond 1e6 (documented); only a grasp needing
+        # friction near that limit may flip between finite and inf by rounding.
+        assume(math.isfinite(mu0 + mu1) or min(mu0, mu1) < NEAR_FRICTION_LIMIT)
         assert math.isclose(mu1, mu0, rel_tol=RTOL, abs_tol=ATOL)
 
 
@@ -189,7 +199,7 @@ def test_contacts_at_lies_on_the_boundary(v, s, closed):
     perimeter = np.hypot(*(np.roll(v, -1, axis=0) - v).T).sum()
     assert np.all(boundary_distance(v, pts).min(axis=1) < 1e-9 * rho)
     ref = point_at_arc_length(v, s)
-    # s within rounding of an integer may land on either end of the last edge (both v[0]).
+    # s within rounding of an integer may give either end of the last edge (both v[0]).
     assert np.all(np.hypot(*(pts - ref).T) < 1e-9 * perimeter)
 
 

@@ -64,15 +64,20 @@ pub fn is_force_closure(w: &[Vector3<f64>]) -> bool {
     for i in 0..m {
         for j in (i + 1)..m {
             let d = w[i].cross(&w[j]);
-            let dn = d.norm();
-            if dn <= PLANE_TOLERANCE * norms[i] * norms[j] {
+            // The cross product's rounding error scales with |w_i| |w_j|, not |d|:
+            // nearly parallel pairs span a poorly determined plane.
+            let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
+            if d.norm() <= scale_ij {
                 continue;
             }
             independent_pair = true;
             let (mut above, mut below) = (false, false);
-            for (x, &xn) in w.iter().zip(norms) {
+            for (l, (x, &xn)) in w.iter().zip(norms).enumerate() {
+                if l == i || l == j {
+                    continue;
+                }
                 let side = d.dot(x);
-                let tol = PLANE_TOLERANCE * dn * xn;
+                let tol = scale_ij * xn;
                 if side > tol {
                     above = true;
                 } else if side < -tol {
@@ -132,13 +137,14 @@ fn affine_minimizer(points: &[Vector3<f64>]) -> Option<[f64; 4]> {
     let r = k - 1;
     let mut beta = [0.0; 3];
     let trace: f64 = d[..r].iter().map(|x| x.norm_squared()).sum();
-    match r {
+    if !(trace > 0.0) {
+        return None;
+    }
+    // Fast path: normal equations, when they are well conditioned.
+    let solved = match r {
         1 => {
-            let g = d[0].norm_squared();
-            if !(g > 0.0) {
-                return None;
-            }
-            beta[0] = -d[0].dot(&p0) / g;
+            beta[0] = -d[0].dot(&p0) / trace;
+            true
         }
         2 => {
             let g = nalgebra::Matrix2::new(
@@ -147,31 +153,80 @@ fn affine_minimizer(points: &[Vector3<f64>]) -> Option<[f64; 4]> {
                 d[1].dot(&d[0]),
                 d[1].norm_squared(),
             );
-            if !(g.determinant().abs() > 1e-13 * trace * trace) {
-                return None;
+            let ok = g.determinant() > 1e-8 * trace * trace;
+            if ok {
+                let b = g.try_inverse()? * nalgebra::Vector2::new(-d[0].dot(&p0), -d[1].dot(&p0));
+                beta[..2].copy_from_slice(b.as_slice());
             }
-            let b = g.try_inverse()? * nalgebra::Vector2::new(-d[0].dot(&p0), -d[1].dot(&p0));
-            beta[..2].copy_from_slice(b.as_slice());
+            ok
         }
         _ => {
             let g = Matrix3::from_fn(|a, b| d[a].dot(&d[b]));
-            if !(g.determinant().abs() > 1e-13 * trace * trace * trace) {
+            let ok = g.determinant() > 1e-8 * trace * trace * trace;
+            if ok {
+                let b = g.try_inverse()? * Vector3::new(-d[0].dot(&p0), -d[1].dot(&p0), -d[2].dot(&p0));
+                beta.copy_from_slice(b.as_slice());
+            }
+            ok
+        }
+    };
+    if !solved {
+        // Ill-conditioned (a thin simplex): least squares by SVD of the edge matrix,
+        // which does not square its condition number; give up only when singular.
+        let solution = if r == 2 {
+            let svd = nalgebra::Matrix3x2::from_columns(&[d[0], d[1]]).svd(true, true);
+            if !(svd.singular_values.min() > 1e-14 * svd.singular_values.max()) {
                 return None;
             }
-            let b = g.try_inverse()? * Vector3::new(-d[0].dot(&p0), -d[1].dot(&p0), -d[2].dot(&p0));
-            beta.copy_from_slice(b.as_slice());
-        }
+            svd.solve(&-p0, 0.0).ok().map(|b| [b[0], b[1], 0.0])
+        } else {
+            let svd = Matrix3::from_columns(&[d[0], d[1], d[2]]).svd(true, true);
+            if !(svd.singular_values.min() > 1e-14 * svd.singular_values.max()) {
+                return None;
+            }
+            svd.solve(&-p0, 0.0).ok().map(|b| [b[0], b[1], b[2]])
+        };
+        beta = solution?;
     }
     alpha[0] = 1.0 - beta[..r].iter().sum::<f64>();
     alpha[1..k].copy_from_slice(&beta[..r]);
     Some(alpha)
 }
 
+/// The nearest point to the origin of `conv(support)` over the faces (subsets) of the
+/// support whose affine minimiser is well conditioned and has positive weights.
+fn nearest_face(w: &[Vector3<f64>], support: &Simplex) -> Option<Simplex> {
+    let k = support.len;
+    let mut best: Option<(f64, Simplex)> = None;
+    for mask in 1u32..(1 << k) {
+        let mut face = Simplex { index: [0; 4], weight: [0.0; 4], len: 0 };
+        let mut pts = [Vector3::zeros(); 4];
+        for bit in 0..k {
+            if mask & (1 << bit) != 0 {
+                face.index[face.len] = support.index[bit];
+                pts[face.len] = w[support.index[bit]];
+                face.len += 1;
+            }
+        }
+        let Some(alpha) = affine_minimizer(&pts[..face.len]) else {
+            continue;
+        };
+        if !alpha[..face.len].iter().all(|&a| a > 0.0) {
+            continue;
+        }
+        face.weight[..face.len].copy_from_slice(&alpha[..face.len]);
+        let norm = face.point(w).norm_squared();
+        if best.as_ref().is_none_or(|(b, _)| norm < *b) {
+            best = Some((norm, face));
+        }
+    }
+    best.map(|(_, face)| face)
+}
+
 /// Wolfe's minimum-norm-point algorithm on `conv(W)` (non-empty `W`); allocation-free.
 fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
     let m = w.len();
     let scale = max_norm(w);
-    let scale2 = scale * scale;
     let start = (0..m)
         .min_by(|&a, &b| w[a].norm_squared().total_cmp(&w[b].norm_squared()))
         .unwrap_or(0);
@@ -186,7 +241,12 @@ fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
             .map(|l| (l, x.dot(&w[l])))
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .unwrap_or((start, xx));
-        if xx - xj <= 1e-15 * scale2 || simplex.index[..simplex.len].contains(&j) || simplex.len >= 4 {
+        // |x|^2 - x.w_j bounds |x| (|x| - distance): stop when x is within about
+        // 1e-14 scale of the true distance.
+        if xx - xj <= 1e-14 * scale * xx.sqrt()
+            || simplex.index[..simplex.len].contains(&j)
+            || simplex.len >= 4
+        {
             break;
         }
         simplex.index[simplex.len] = j;
@@ -199,13 +259,27 @@ fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
                 *slot = w[i];
             }
             let Some(alpha) = affine_minimizer(&pts[..k]) else {
-                // The new point is affinely dependent on the support: stop here.
-                simplex.len -= 1;
-                break 'major;
+                // The support is (nearly) affinely dependent, so the affine solve is
+                // ill-conditioned: take the nearest point of conv(support) from its
+                // well-conditioned faces instead.
+                match nearest_face(w, &simplex) {
+                    Some(face) if face.point(w).norm_squared() < xx * (1.0 - 1e-15) => {
+                        simplex = face;
+                        x = simplex.point(w);
+                        continue 'major;
+                    }
+                    _ => {
+                        simplex.len -= 1;
+                        break 'major;
+                    }
+                }
             };
             if alpha[..k].iter().all(|&a| a > 1e-15) {
                 simplex.weight[..k].copy_from_slice(&alpha[..k]);
-                x = simplex.point(w);
+                // Four affinely independent points span R^3: their affine minimiser is
+                // the origin itself, inside the tetrahedron (the combination would only
+                // add rounding).
+                x = if k == 4 { Vector3::zeros() } else { simplex.point(w) };
                 continue 'major;
             }
             let mut theta = 1.0f64;
@@ -502,5 +576,92 @@ mod tests {
         let single = [v(0., 0., 0.)];
         assert!(!is_force_closure(&single));
         assert!(min_norm_point(&single).distance == 0.0);
+    }
+
+    /// Distance from the origin to triangle / segment / point, by an independent
+    /// route: clamped barycentric projection on every face of every subset.
+    fn brute_force_distance(w: &[Vector3<f64>]) -> f64 {
+        let seg = |a: Vector3<f64>, b: Vector3<f64>| {
+            let ab = b - a;
+            let t = (-a.dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+            (a + ab * t).norm()
+        };
+        // Carathéodory: the origin is in conv(W) iff it is in some tetrahedron.
+        let det = |a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>| a.dot(&b.cross(&c));
+        for i in 0..w.len() {
+            for j in (i + 1)..w.len() {
+                for k in (j + 1)..w.len() {
+                    for l in (k + 1)..w.len() {
+                        let (a, b, c, d) = (w[i], w[j], w[k], w[l]);
+                        let signs = [det(b - a, c - a, d - a), det(b, c, d), det(a, d, c), det(a, b, d), det(a, c, b)];
+                        let total = signs[0];
+                        if total.abs() > 1e-12 && signs[1..].iter().all(|x| x * total >= 0.0) {
+                            return 0.0;
+                        }
+                    }
+                }
+            }
+        }
+        let mut best = w.iter().map(|p| p.norm()).fold(f64::INFINITY, f64::min);
+        for i in 0..w.len() {
+            for j in (i + 1)..w.len() {
+                best = best.min(seg(w[i], w[j]));
+                for k in (j + 1)..w.len() {
+                    // Projection onto the plane, kept only when inside the triangle.
+                    let (a, b, c) = (w[i], w[j], w[k]);
+                    let n = (b - a).cross(&(c - a));
+                    if n.norm() < 1e-12 {
+                        continue;
+                    }
+                    let q = n * (a.dot(&n) / n.norm_squared());
+                    let inside = [(a, b), (b, c), (c, a)]
+                        .iter()
+                        .all(|(p, r)| (r - p).cross(&(q - p)).dot(&n) >= 0.0);
+                    if inside {
+                        best = best.min(q.norm());
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn wolfe_matches_brute_force_on_clouds_off_the_origin() {
+        let mut state = 99u64;
+        let mut next = || {
+            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        for case in 0..2000 {
+            let m = 1 + case % 9;
+            let shift = v(next(), next(), next()) * 1.5;
+            // Some clouds are squashed flat to provoke nearly degenerate supports.
+            let flat = if case % 3 == 0 { 1e-7 } else { 1.0 };
+            let pts: Vec<_> = (0..m).map(|_| v(next(), next(), next() * flat) + shift).collect();
+            let expected = brute_force_distance(&pts);
+            let got = min_norm_point(&pts).distance;
+            if expected > 1e-9 {
+                assert!((got - expected).abs() <= 1e-9 * expected.max(1.0), "case {case}: {got} vs {expected}");
+            } else {
+                assert!(got < 1e-9, "case {case}: {got} vs {expected}");
+            }
+        }
+    }
+
+    #[test]
+    fn nearly_parallel_pair_does_not_hide_a_separating_plane_issue_a() {
+        // Two fingers on one edge of a rotated square at huge friction: all normal
+        // parts point the same way, so no closure (found by the SciPy cross-check).
+        let (c, s) = (0.5f64.cos(), 0.5f64.sin());
+        let rot = |x: f64, y: f64| [c * x - s * y, s * x + c * y];
+        let sq = crate::Polygon::new(&[rot(0., 0.), rot(1., 0.), rot(1., 1.), rot(0., 1.)]).unwrap();
+        let cs = crate::contact::contacts_at_points(&sq, &[rot(0.3, 0.), rot(0.6, 0.)]).unwrap();
+        for mu in [0.3, 1e3, 524288.0] {
+            let w = crate::primitive_wrenches(&sq, &cs, mu);
+            assert!(!is_force_closure(&w), "mu = {mu}");
+            assert_eq!(epsilon(&w), 0.0);
+        }
+        assert_eq!(crate::quality::required_friction(&sq, &cs).0, f64::INFINITY);
     }
 }

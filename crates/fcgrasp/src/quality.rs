@@ -139,7 +139,10 @@ fn cone_wrenches(pairs: &[(Vector3<f64>, Vector3<f64>)], mu: f64, out: &mut Vec<
 /// equilibrium forces there (normal components summing to 1).
 ///
 /// Found by bisection on `mu` (equilibrium is monotone in `mu`) to a relative
-/// precision of about 1e-13; `inf` and `None` beyond [`MAX_REQUIRED_FRICTION`].
+/// precision of about 1e-13 of the equilibrium test; `inf` and `None` beyond
+/// [`MAX_REQUIRED_FRICTION`]. Above about 1e3 the cone wrenches become nearly
+/// coplanar and the answer is resolved less finely (a few per cent at 1e5), never
+/// below the true value by more than the equilibrium tolerance.
 ///
 /// # Example
 /// ```
@@ -167,10 +170,10 @@ pub fn required_friction(polygon: &Polygon, contacts: &[Contact]) -> (f64, Optio
     } else {
         let mut hi = 1.0;
         while !holds(hi) {
-            hi *= 2.0;
-            if hi > MAX_REQUIRED_FRICTION {
+            if hi >= MAX_REQUIRED_FRICTION {
                 return (f64::INFINITY, None);
             }
+            hi = (hi * 2.0).min(MAX_REQUIRED_FRICTION);
         }
         let mut lo = if hi > 1.0 { hi / 2.0 } else { 0.0 };
         for _ in 0..200 {
@@ -542,5 +545,18 @@ mod tests {
             .collect();
         let err = analyze(&p, &cs, 0.3, &QualityOptions::default()).unwrap_err();
         assert!(err.to_string().contains("1 to 16 contacts, got 17"), "{err}");
+    }
+
+    #[test]
+    fn required_friction_just_below_the_cap_is_finite_issue_c() {
+        // A 1e6 x 1 sliver; contacts at x = 1e5 (bottom) and 6.3e5 (top): the segment
+        // leans by 5.3e5, the friction it needs.
+        let p = Polygon::new(&[[0.0, 0.0], [1e6, 0.0], [1e6, 1.0], [0.0, 1.0]]).unwrap();
+        let cs = contacts_at_points(&p, &[[1e5, 0.0], [6.3e5, 1.0]]).unwrap();
+        // At such friction the cone wrenches are nearly coplanar and the equilibrium
+        // test is only resolved to a few per cent of mu, but it can never pass below
+        // the true value by more than its tolerance, and it must not give up at 2^19.
+        let (mu, _) = required_friction(&p, &cs);
+        assert!(mu.is_finite() && mu >= 5.3e5 * (1.0 - 1e-6) && mu < 1e6, "{mu}");
     }
 }
