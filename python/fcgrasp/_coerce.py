@@ -20,7 +20,7 @@ def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
     except ValueError as exc:  # ragged nested sequences
         raise error(f"{name} must be a rectangular array of numbers ({exc})") from None
     if arr.dtype == object:
-        raise error(f"{name} must be a rectangular array of numbers; got a ragged or mixed sequence")
+        raise TypeError(f"{name} must be an array of real numbers; got Python objects (dtype object)")
     if arr.dtype.kind == "b" or arr.dtype.kind not in "iuf":
         raise TypeError(f"{name} must contain real numbers, got dtype {arr.dtype}")
     return np.ascontiguousarray(arr, dtype=np.float64)

@@ -1,7 +1,7 @@
 //! `solve` and `solve_many`: the GA run with the GIL released, and its raw result class.
 
 use crate::analysis::PyGraspAnalysis;
-use crate::error::IntoPyResult;
+use crate::error::{run_interruptible, IntoPyResult};
 use crate::polygon::PyPolygon;
 use fcgrasp::ga::GaConfig;
 use fcgrasp::{Objective, Polygon, QualityOptions, Solution, SolveOptions};
@@ -137,7 +137,12 @@ pub fn solve(py: Python<'_>, polygon: &PyPolygon, settings: &PySolveSettings, se
     let mut options = settings.options;
     options.ga.seed = seed;
     let inner = &polygon.inner;
-    let solution = py.detach(|| fcgrasp::solve(inner, &options)).py(py)?;
+    let work = options.ga.population.saturating_mul(options.ga.generations + 1);
+    let solution = if work > 200_000 {
+        run_interruptible(py, |cancel| fcgrasp::solve::solve_cancellable(inner, &options, cancel))?
+    } else {
+        py.detach(|| fcgrasp::solve(inner, &options)).py(py)?
+    };
     Ok(PySolution {
         inner: solution,
         polygon: inner.clone(),
@@ -156,17 +161,17 @@ pub fn solve_many(
 ) -> PyResult<Vec<PySolution>> {
     let shapes: Vec<Polygon> = polygons.iter().map(|p| p.inner.clone()).collect();
     let options = settings.options;
-    let run = || fcgrasp::solve_many(&shapes, &options, &seeds);
-    let solutions = py
-        .detach(|| match threads {
+    let solutions = run_interruptible(py, |cancel| {
+        let run = || fcgrasp::solve::solve_many_cancellable(&shapes, &options, &seeds, cancel);
+        match threads {
             Some(n) => rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
                 .build()
                 .map_err(|e| fcgrasp::Error::argument("threads", e.to_string()))
                 .and_then(|pool| pool.install(run)),
             None => run(),
-        })
-        .py(py)?;
+        }
+    })?;
     Ok(solutions
         .into_iter()
         .zip(shapes)

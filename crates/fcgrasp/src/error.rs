@@ -13,6 +13,9 @@ pub enum Error {
     /// A contact point cannot be placed on the polygon.
     #[error("invalid contact: {0}")]
     InvalidContact(String),
+    /// The computation was cancelled through its cancellation flag.
+    #[error("cancelled")]
+    Cancelled,
     /// A numeric or named argument is out of its admissible range.
     #[error("invalid argument `{name}`: {message}")]
     InvalidArgument {

@@ -1,9 +1,14 @@
 //! A validated simple polygon with its mass properties, boundary coordinates and projection.
 
-use crate::error::{Error, Result};
+use crate::error::{short, Error, Result};
 use nalgebra::{Point2, Vector2};
 use parry2d_f64::query::PointQueryWithLocation;
 use parry2d_f64::shape::{Polyline, SegmentPointLocation};
+
+/// Largest admissible coordinate magnitude (the centroid sums cubes of coordinates).
+pub const MAX_COORDINATE: f64 = 1e100;
+/// Smallest admissible polygon extent (squares of lengths must not underflow).
+pub const MIN_SIZE: f64 = 1e-150;
 
 /// A simple polygon (no self-intersections), in the caller's vertex order.
 ///
@@ -84,7 +89,8 @@ impl Polygon {
     ///
     /// # Errors
     /// [`Error::InvalidPolygon`] naming the vertex or edges at fault for: a
-    /// non-finite coordinate, fewer than 3 vertices, a zero-length edge, a repeated
+    /// non-finite coordinate or one beyond [`MAX_COORDINATE`], an extent below
+    /// [`MIN_SIZE`], fewer than 3 vertices, a zero-length edge, a repeated
     /// vertex, (nearly) collinear vertices enclosing no area, or two edges that cross,
     /// touch or overlap.
     ///
@@ -102,6 +108,15 @@ impl Polygon {
                 return bad(format!(
                     "vertex {i} is ({}, {}); coordinates must be finite numbers",
                     v[0], v[1]
+                ));
+            }
+        }
+        for (i, v) in vertices.iter().enumerate() {
+            if v[0].abs() > MAX_COORDINATE || v[1].abs() > MAX_COORDINATE {
+                return bad(format!(
+                    "vertex {i} is ({}, {}); coordinates must lie within +-{MAX_COORDINATE:e} so that areas and torques do not overflow",
+                    short(v[0]),
+                    short(v[1])
                 ));
             }
         }
@@ -144,6 +159,12 @@ impl Polygon {
             hi = hi.sup(p);
         }
         let diagonal = (hi - lo).norm();
+        if diagonal < MIN_SIZE {
+            return bad(format!(
+                "the polygon is {} across; it must be at least {MIN_SIZE:e} so that lengths and normals do not underflow",
+                short(diagonal)
+            ));
+        }
         let twice_area = Self::twice_signed_area(&pts);
         let far = (1..n)
             .max_by(|&a, &b| {
@@ -170,10 +191,19 @@ impl Polygon {
         let signed_area = 0.5 * twice_area;
         let centroid = Self::area_centroid(&pts, lo);
         let rho = pts.iter().map(|p| (p - centroid).norm()).fold(0.0, f64::max);
+        if !(rho.is_finite() && rho > 0.0 && centroid.x.is_finite() && centroid.y.is_finite()) {
+            return bad(format!(
+                "the polygon's centroid or size is not representable (centroid ({}, {}), rho {}); rescale the coordinates",
+                short(centroid.x),
+                short(centroid.y),
+                short(rho)
+            ));
+        }
         let mut cumulative = Vec::with_capacity(n + 1);
         cumulative.push(0.0);
         for i in 0..n {
-            let len = (pts[(i + 1) % n] - pts[i]).norm();
+            let delta = pts[(i + 1) % n] - pts[i];
+            let len = delta.x.hypot(delta.y);
             cumulative.push(cumulative[i] + len);
         }
         let convex = (0..n).all(|i| {
@@ -184,12 +214,20 @@ impl Polygon {
                 o <= 0.0
             }
         });
+        // The projection index is built on centred coordinates in units of rho, where
+        // every coordinate is at most 1 in magnitude whatever the caller's scale.
         let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
-        let boundary = Polyline::new(pts.clone(), Some(indices));
+        let unit: Vec<Point2<f64>> = pts.iter().map(|p| Point2::from((p - centroid) / rho)).collect();
+        let boundary = std::panic::catch_unwind(move || Polyline::new(unit, Some(indices))).map_err(|_| {
+            Error::InvalidPolygon(
+                "the boundary could not be indexed for projection; the coordinates are too extreme".into(),
+            )
+        })?;
         let edges = (0..n)
             .map(|i| {
                 let delta = pts[(i + 1) % n] - pts[i];
-                let direction = delta.normalize();
+                // hypot does not underflow for tiny edges, unlike x^2 + y^2.
+                let direction = delta / delta.x.hypot(delta.y);
                 // `+ 0.0` turns a negative zero into a positive one.
                 let normal = if ccw {
                     Vector2::new(-direction.y + 0.0, direction.x + 0.0)
@@ -381,7 +419,8 @@ impl Polygon {
         let (edge, t) = self.locate(s);
         self.point_on_edge(edge, t)
     }
-    /// Projects `p` onto the boundary (parry's polyline projection).
+    /// Projects `p` onto the boundary (parry's polyline projection). A point more than
+    /// `1e100 rho` away (or not finite) gets its distance to the centroid and vertex 0.
     ///
     /// # Example
     /// ```
@@ -390,8 +429,21 @@ impl Polygon {
     /// assert_eq!((proj.edge, proj.t, proj.distance), (0, 0.25, 0.5));
     /// ```
     pub fn project(&self, p: Point2<f64>) -> BoundaryProjection {
+        let offset = p - self.centroid;
+        let far = offset.x.hypot(offset.y);
+        if !(far <= 1e100 * self.rho) {
+            // So far away (or not finite) that squared distances would overflow inside
+            // the projection: every boundary point is at distance far +- rho.
+            return BoundaryProjection {
+                edge: 0,
+                t: 0.0,
+                point: self.vertices[0],
+                distance: far,
+            };
+        }
+        let local = Point2::from(offset / self.rho);
         let (proj, (segment, location)) =
-            self.boundary.project_local_point_and_get_location(&p, false);
+            self.boundary.project_local_point_and_get_location(&local, false);
         let edge = segment as usize;
         let t = match location {
             SegmentPointLocation::OnVertex(0) => 0.0,
@@ -401,8 +453,8 @@ impl Polygon {
         BoundaryProjection {
             edge,
             t,
-            point: proj.point,
-            distance: (proj.point - p).norm(),
+            point: self.centroid + proj.point.coords * self.rho,
+            distance: (proj.point - local).norm() * self.rho,
         }
     }
 }

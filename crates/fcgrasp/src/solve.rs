@@ -8,6 +8,7 @@ use crate::polygon::Polygon;
 use crate::quality::{analyze, fitness_from_tests, Analysis, QualityOptions, MAX_FINGERS};
 use crate::wrench::{push_primitive_wrenches, WrenchFrame};
 use rayon::prelude::*;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// What the GA minimises.
@@ -225,6 +226,25 @@ impl<'a> Evaluator<'a> {
 /// assert!(found.fitness < 0.01);
 /// ```
 pub fn solve(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
+    solve_cancellable(polygon, options, &AtomicBool::new(false))
+}
+
+/// [`solve`] that stops with [`Error::Cancelled`] soon after `cancel` is set (it is
+/// checked once per generation).
+///
+/// # Errors
+/// As [`solve`], and [`Error::Cancelled`].
+///
+/// # Example
+/// ```
+/// use fcgrasp::{solve::{solve_cancellable, SolveOptions}, Error, Polygon};
+/// use std::sync::atomic::AtomicBool;
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let stop = AtomicBool::new(true);
+/// let err = solve_cancellable(&square, &SolveOptions::default(), &stop).unwrap_err();
+/// assert_eq!(err, Error::Cancelled);
+/// ```
+pub fn solve_cancellable(polygon: &Polygon, options: &SolveOptions, cancel: &AtomicBool) -> Result<Solution> {
     options.validate()?;
     let started = Instant::now();
     let mut evaluator = Evaluator::new(polygon, *options);
@@ -232,7 +252,9 @@ pub fn solve(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
         .map(|i| polygon.perimeter_coordinate(i, 0.0))
         .chain(std::iter::once(1.0))
         .collect();
-    let outcome = ga::run_on_boundary(options.fingers, &options.ga, &knots, |genes| evaluator.fitness(genes))?;
+    let outcome = ga::run_on_boundary(options.fingers, &options.ga, &knots, Some(cancel), |genes| {
+        evaluator.fitness(genes)
+    })?;
     let contacts: Vec<Contact> = outcome.best.iter().map(|&s| contact_for_gene(polygon, s)).collect();
     let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
     Ok(Solution {
@@ -283,6 +305,19 @@ pub fn derive_seed(base: u64, index: u64) -> u64 {
 /// assert_eq!((&many[1].analysis.contacts, many[1].fitness), (&alone.analysis.contacts, alone.fitness));
 /// ```
 pub fn solve_many(polygons: &[Polygon], options: &SolveOptions, seeds: &[u64]) -> Result<Vec<Solution>> {
+    solve_many_cancellable(polygons, options, seeds, &AtomicBool::new(false))
+}
+
+/// [`solve_many`] that stops with [`Error::Cancelled`] soon after `cancel` is set.
+///
+/// # Errors
+/// As [`solve_many`], and [`Error::Cancelled`].
+pub fn solve_many_cancellable(
+    polygons: &[Polygon],
+    options: &SolveOptions,
+    seeds: &[u64],
+    cancel: &AtomicBool,
+) -> Result<Vec<Solution>> {
     options.validate()?;
     if seeds.len() != polygons.len() {
         return Err(Error::argument(
@@ -296,7 +331,7 @@ pub fn solve_many(polygons: &[Polygon], options: &SolveOptions, seeds: &[u64]) -
         .map(|(polygon, &seed)| {
             let mut one = *options;
             one.ga.seed = seed;
-            solve(polygon, &one)
+            solve_cancellable(polygon, &one, cancel)
         })
         .collect()
 }

@@ -10,6 +10,7 @@ pub mod operators;
 use crate::error::{Error, Result};
 use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Settings of one GA run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -172,18 +173,20 @@ fn summary(fitness: &[f64]) -> [f64; 2] {
 /// assert_eq!(out.history.len(), 101);
 /// ```
 pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, fitness: F) -> Result<GaOutcome> {
-    run_on_boundary(genes, config, &[], fitness)
+    run_on_boundary(genes, config, &[], None, fitness)
 }
 
 /// [`run`] on a polygon's boundary: `knots` are the perimeter coordinates of its
 /// vertices followed by 1, which lets mutation carry a finger to another edge.
+/// When `cancel` is given, it is checked once per generation.
 ///
 /// # Errors
-/// As [`run`].
+/// As [`run`], and [`Error::Cancelled`] once `cancel` is set.
 pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
     genes: usize,
     config: &GaConfig,
     knots: &[f64],
+    cancel: Option<&AtomicBool>,
     mut fitness: F,
 ) -> Result<GaOutcome> {
     config.validate()?;
@@ -207,6 +210,9 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
     let mut order: Vec<usize> = (0..size).collect();
     let (mut child_a, mut child_b) = (vec![0.0; genes], vec![0.0; genes]);
     for generation in 1..=config.generations {
+        if cancel.is_some_and(|flag| flag.load(Ordering::Relaxed)) {
+            return Err(Error::Cancelled);
+        }
         // Only the `elite` best need ordering.
         if config.elite > 0 {
             order.select_nth_unstable_by(config.elite - 1, |&a, &b| {

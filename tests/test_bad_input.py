@@ -1,0 +1,183 @@
+"""A catalogue of bad inputs to every public function and the CLI: each raises the
+right exception with a message naming the problem; and extreme but valid inputs work."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import fcgrasp
+from fcgrasp import InvalidArgumentError as Arg
+from fcgrasp import InvalidContactError as Contact
+from fcgrasp import InvalidPolygonError as Poly
+
+SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
+GOOD = [[0.5, 0.0], [0.5, 1.0]]
+
+fc = fcgrasp.is_force_closure
+CASES = [
+    # --- polygons: shapes and types
+    ("(n,3) vertices", lambda: fcgrasp.Polygon([[0, 0, 0], [1, 0, 0], [0, 1, 0]]), Poly, "(n, 2)"),
+    ("1-D vertices", lambda: fcgrasp.Polygon([0, 1, 2, 3]), Poly, "(n, 2)"),
+    ("empty list", lambda: fcgrasp.Polygon([]), Poly, "(n, 2)"),
+    ("(0,2) array", lambda: fcgrasp.Polygon(np.zeros((0, 2))), Poly, "at least 3"),
+    ("ragged list", lambda: fcgrasp.Polygon([[0, 0], [1, 0], [0]]), Poly, "rectangular"),
+    ("strings", lambda: fcgrasp.Polygon([["a", "b"], ["c", "d"], ["e", "f"]]), TypeError, "real numbers"),
+    ("a string", lambda: fcgrasp.Polygon("square"), TypeError, "array of numbers"),
+    ("objects", lambda: fcgrasp.Polygon(np.array([[0, 0], [1, None], [0, 1]], dtype=object)), TypeError, "objects"),
+    ("complex", lambda: fcgrasp.Polygon(np.array(SQUARE, dtype=complex)), TypeError, "complex"),
+    ("booleans", lambda: fcgrasp.Polygon(np.ones((4, 2), dtype=bool)), TypeError, "bool"),
+    ("a dict", lambda: fcgrasp.Polygon({"x": 1}), TypeError, "objects"),
+    ("None", lambda: fcgrasp.Polygon(None), TypeError, "objects"),
+    # --- polygons: values
+    ("NaN vertex", lambda: fcgrasp.Polygon([[0, 0], [1, 0], [np.nan, 1]]), Poly, "vertex 2"),
+    ("inf vertex", lambda: fcgrasp.Polygon([[0, 0], [np.inf, 0], [0, 1]]), Poly, "vertex 1"),
+    ("huge vertex", lambda: fcgrasp.Polygon([[0, 0], [1e120, 0], [0, 1]]), Poly, "vertex 1"),
+    ("vanishing polygon", lambda: fcgrasp.Polygon([[0, 0], [1e-200, 0], [0, 1e-200]]), Poly, "across"),
+    ("two vertices", lambda: fcgrasp.Polygon([[0, 0], [1, 0]]), Poly, "at least 3"),
+    ("two plus closing", lambda: fcgrasp.Polygon([[0, 0], [1, 0], [0, 0]]), Poly, "at least 3"),
+    ("repeated vertex", lambda: fcgrasp.Polygon([[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 1]]), Poly, "vertex 2 and vertex 5"),
+    ("zero-length edge", lambda: fcgrasp.Polygon([[0, 0], [1, 0], [1, 0], [0, 1]]), Poly, "edge 1 has zero length"),
+    ("collinear", lambda: fcgrasp.Polygon([[0, 0], [1, 1], [2, 2], [3, 3]]), Poly, "zero area"),
+    ("bow-tie", lambda: fcgrasp.Polygon([[0, 0], [1, 1], [1, 0], [0, 1]]), Poly, "edges 0 and 2 intersect"),
+    ("spike crossing back", lambda: fcgrasp.Polygon([[0, 0], [4, 0], [4, 4], [2, 4], [2, -1], [0, 4]]), Poly, "edges 0 and"),
+    ("fold back", lambda: fcgrasp.Polygon([[0, 0], [2, 0], [1, 0], [1, 1]]), Poly, "fold"),
+    ("touching vertex", lambda: fcgrasp.Polygon([[0, 0], [2, 0], [2, 2], [1, 0], [0, 2]]), Poly, "intersect"),
+    # --- perimeter coordinates
+    ("s string", lambda: fcgrasp.contacts_at(SQUARE, "a"), TypeError, "s"),
+    ("s NaN", lambda: fcgrasp.contacts_at(SQUARE, [0.1, np.nan]), Arg, "perimeter coordinate 1"),
+    ("s 2-D", lambda: fcgrasp.contacts_at(SQUARE, [[0.1, 0.2]]), Arg, "1-D"),
+    # --- contacts
+    ("contact off boundary", lambda: fc(SQUARE, [[0.5, 0], [0.5, 0.5]]), Contact, "contact 1 at (0.5, 0.5) is 0.5 from the boundary"),
+    ("contact at vertex", lambda: fc(SQUARE, [[0.5, 0], [1.0, 1.0]]), Contact, "vertex 2"),
+    ("contact NaN", lambda: fc(SQUARE, [[0.5, 0], [np.nan, 1.0]]), Contact, "contact 1"),
+    ("contact inf", lambda: fcgrasp.analyze(SQUARE, [[np.inf, 0]]), Contact, "contact 0"),
+    ("contacts (k,3)", lambda: fc(SQUARE, [[0.5, 0, 0], [0.5, 1, 0]]), Contact, "(k, 2)"),
+    ("contacts 1-D", lambda: fc(SQUARE, [0.5, 0.0]), Contact, "(k, 2)"),
+    ("contacts empty", lambda: fc(SQUARE, np.zeros((0, 2))), Contact, "empty"),
+    ("contacts strings", lambda: fc(SQUARE, [["a", "b"]]), TypeError, "real numbers"),
+    ("bad grasp in batch", lambda: fcgrasp.epsilon(SQUARE, [GOOD, [[0.5, 0], [0.5, 0.5]]]), Contact, "grasp 1"),
+    ("17 contacts", lambda: fcgrasp.analyze(SQUARE, fcgrasp.contacts_at(SQUARE, (np.arange(17) + 0.5) / 17)), Arg, "1 to 16 contacts, got 17"),
+    ("wrenches of a batch", lambda: fcgrasp.wrenches(SQUARE, [GOOD, GOOD]), TypeError, "one grasp"),
+    # --- friction and options
+    ("mu negative", lambda: fc(SQUARE, GOOD, mu=-0.1), Arg, "mu"),
+    ("mu NaN", lambda: fcgrasp.epsilon(SQUARE, GOOD, mu=math.nan), Arg, "mu"),
+    ("mu inf", lambda: fcgrasp.is_equilibrium(SQUARE, GOOD, mu=math.inf), Arg, "mu"),
+    ("mu string", lambda: fcgrasp.wrenches(SQUARE, GOOD, mu="0.3"), TypeError, "mu"),
+    ("mu in required_friction", lambda: fcgrasp.required_friction(SQUARE, GOOD, mu=-1), Arg, "mu"),
+    ("signed not bool", lambda: fcgrasp.epsilon(SQUARE, GOOD, signed="yes"), TypeError, "signed"),
+    ("static penalty", lambda: fcgrasp.analyze(SQUARE, GOOD, static_penalty=-1), Arg, "static_penalty"),
+    ("finger extension", lambda: fcgrasp.analyze(SQUARE, GOOD, finger_extension=0), Arg, "finger_extension"),
+    # --- solve
+    ("fingers 1", lambda: fcgrasp.solve(SQUARE, fingers=1), Arg, "fingers"),
+    ("fingers 17", lambda: fcgrasp.solve(SQUARE, fingers=17), Arg, "fingers"),
+    ("fingers float", lambda: fcgrasp.solve(SQUARE, fingers=3.0), TypeError, "fingers"),
+    ("frictionless 3", lambda: fcgrasp.solve(SQUARE, fingers=3, mu=0), Arg, "needs at least 4 fingers"),
+    ("population 1", lambda: fcgrasp.solve(SQUARE, population=1), Arg, "population"),
+    ("population huge", lambda: fcgrasp.solve(SQUARE, population=10**7), Arg, "population"),
+    ("generations -1", lambda: fcgrasp.solve(SQUARE, generations=-1), Arg, "generations"),
+    ("objective", lambda: fcgrasp.solve(SQUARE, objective="best"), Arg, "objective"),
+    ("objective type", lambda: fcgrasp.solve(SQUARE, objective=3), TypeError, "objective"),
+    ("seed negative", lambda: fcgrasp.solve(SQUARE, seed=-1), Arg, "seed"),
+    ("seed too big", lambda: fcgrasp.solve(SQUARE, seed=2**64), Arg, "seed"),
+    ("seed float", lambda: fcgrasp.solve(SQUARE, seed=1.0), TypeError, "seed"),
+    ("seed string", lambda: fcgrasp.solve(SQUARE, seed="7"), TypeError, "seed"),
+    ("crossover rate", lambda: fcgrasp.solve(SQUARE, crossover_rate=2), Arg, "crossover_rate"),
+    ("mutation scale", lambda: fcgrasp.solve(SQUARE, mutation_scale=0), Arg, "mutation_scale"),
+    ("immigrant rate", lambda: fcgrasp.solve(SQUARE, immigrant_rate=-0.5), Arg, "immigrant_rate"),
+    ("elite", lambda: fcgrasp.solve(SQUARE, elite=100), Arg, "elite"),
+    ("tournament", lambda: fcgrasp.solve(SQUARE, tournament=0), Arg, "tournament"),
+    ("stall", lambda: fcgrasp.solve(SQUARE, stall_generations=0), Arg, "stall_generations"),
+    ("unknown option", lambda: fcgrasp.solve(SQUARE, colour="red"), TypeError, "colour"),
+    ("bad polygon to solve", lambda: fcgrasp.solve([[0, 0], [1, 1], [1, 0], [0, 1]]), Poly, "intersect"),
+    ("solve_many bad polygon", lambda: fcgrasp.solve_many([SQUARE, [[0, 0], [1, 0]]]), Poly, "polygon 1"),
+    ("solve_many threads", lambda: fcgrasp.solve_many([SQUARE], threads=0), Arg, "threads"),
+    # --- shapes
+    ("unknown shape", lambda: fcgrasp.shapes.get("blob"), Arg, "unknown shape 'blob'"),
+    ("regular 2-gon", lambda: fcgrasp.shapes.regular_polygon(2), Arg, "n >= 3"),
+]
+
+
+@pytest.mark.parametrize("name, call, error, fragment", CASES, ids=[c[0] for c in CASES])
+def test_bad_input_is_named(name, call, error, fragment):
+    with pytest.raises(error) as info:
+        call()
+    assert fragment in str(info.value), f"{name}: {info.value}"
+    if error is not TypeError:
+        assert isinstance(info.value, fcgrasp.FcgraspError) and isinstance(info.value, ValueError)
+
+
+def test_catalogue_size():
+    assert len(CASES) >= 40
+
+
+@pytest.mark.parametrize(
+    "args, fragment",
+    [
+        (["solve", "missing.json"], "neither a file nor a gallery shape"),
+        (["solve", "square", "--seed", "-4"], "seed"),
+        (["solve", "square", "--objective", "best"], "invalid choice"),
+        (["solve", "square", "--generations", "-2"], "generations"),
+    ],
+)
+def test_cli_bad_input(args, fragment):
+    out = subprocess.run([sys.executable, "-m", "fcgrasp", *args], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2, out
+    assert fragment in out.stderr and "Traceback" not in out.stderr
+
+
+# ---------------------------------------------------------------- extreme but valid
+
+
+@pytest.mark.parametrize("scale", [1e-9, 1e9])
+def test_tiny_and_huge_coordinates(scale):
+    base = fcgrasp.solve(SQUARE, seed=3)
+    scaled = fcgrasp.solve(np.array(SQUARE) * scale, seed=3)
+    assert scaled.force_closure == base.force_closure
+    np.testing.assert_allclose(scaled.contacts / scale, base.contacts, atol=1e-9)
+    assert scaled.epsilon == pytest.approx(base.epsilon, rel=1e-9)
+
+
+def test_ten_thousand_vertices():
+    circle = fcgrasp.shapes.regular_polygon(10_000)
+    p = fcgrasp.Polygon(circle)
+    assert p.n_edges == 10_000 and p.area == pytest.approx(math.pi, rel=1e-6)
+    r = fcgrasp.solve(circle, seed=1, generations=30)
+    assert r.force_closure
+    assert fcgrasp.is_force_closure(circle, r.contacts, 0.3)
+
+
+def test_ten_thousand_vertex_star_is_validated():
+    # A non-convex star: the simplicity check must stay fast and correct.
+    k = 5_000
+    angles = 2 * np.pi * np.arange(2 * k) / (2 * k)
+    radii = np.where(np.arange(2 * k) % 2 == 0, 1.0, 0.9)
+    star = np.stack([radii * np.cos(angles), radii * np.sin(angles)], 1)
+    assert not fcgrasp.Polygon(star).is_convex
+    bad = star.copy()
+    bad[10] = [-1.5, 0.0]  # a spike through the body and out past the far side
+    with pytest.raises(Poly, match="intersect"):
+        fcgrasp.Polygon(bad)
+
+
+def test_sliver_aspect_one_million():
+    sliver = [[0, 0], [1e6, 0], [1e6, 1], [0, 1]]
+    p = fcgrasp.Polygon(sliver)
+    assert p.area == 1e6
+    # Opposite contacts across the thin direction close the grasp (cone rule).
+    assert fcgrasp.is_force_closure(sliver, [[5e5, 0], [5e5, 1]], mu=0.3)
+    r = fcgrasp.solve(sliver, seed=2)
+    assert r.force_closure == fcgrasp.is_force_closure(sliver, r.contacts, 0.3)
+
+
+def test_collinear_consecutive_edges_and_cw_input():
+    with_collinear = [[0, 0], [0.5, 0], [1, 0], [1, 1], [0, 1], [0, 0.5]]
+    assert fcgrasp.Polygon(with_collinear).n_edges == 6
+    cw = SQUARE[::-1]
+    for contacts in ([[0.3, 0], [0.3, 1]], [[0.2, 0], [0.9, 1]]):
+        for mu in (0.0, 0.3):
+            assert fc(cw, contacts, mu) == fc(SQUARE, contacts, mu) == fc(with_collinear, contacts, mu)
