@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV   := .venv
 VPY    := $(VENV)/bin/python
 
-.PHONY: help venv develop test test-rust test-python bench lint clean
+.PHONY: help venv develop test test-rust test-python fuzz bench lint clean
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -28,6 +28,10 @@ test-python: develop  ## pytest, the package doctests and the stub check
 	$(VPY) -m mypy.stubtest fcgrasp._core
 
 test: test-rust test-python  ## every test (what CI runs)
+
+fuzz: develop  ## longer fuzzing: 100k proptest cases, 5000 Hypothesis examples per test
+	PROPTEST_CASES=100000 cargo test --release -p fcgrasp --test fuzz
+	$(VPY) -m pytest -q tests/test_fuzz.py --hypothesis-profile=fuzz
 
 bench: develop  ## criterion benches and the Python comparison
 	cargo bench -p fcgrasp

@@ -165,7 +165,7 @@ def _settings(
     fingers: Any, mu: Any, objective: Any, population: Any, generations: Any, options: dict[str, Any]
 ) -> tuple[Any, dict[str, Any]]:
     defaults = dict(
-        crossover_rate=0.9, mutation_rate=0.3, mutation_scale=0.1, elite=2, tournament=3, immigrant_rate=None,
+        crossover_rate=0.9, mutation_rate=0.3, mutation_scale=0.1, elite=None, tournament=3, immigrant_rate=None,
         stall_generations=None, static_penalty=1.0, dynamic_penalty=0.5, margin_threshold=0.1,
         finger_extension=None,
     )
@@ -184,7 +184,9 @@ def _settings(
         crossover_rate=real(merged["crossover_rate"], "crossover_rate"),
         mutation_rate=real(merged["mutation_rate"], "mutation_rate"),
         mutation_scale=real(merged["mutation_scale"], "mutation_scale"),
-        elite=_integer(merged["elite"], "elite", 0),
+        elite=min(2, max(int(population) - 1, 0))
+        if merged["elite"] is None and isinstance(population, numbers.Integral)
+        else _integer(merged["elite"], "elite", 0),
         tournament=_integer(merged["tournament"], "tournament", 0),
         immigrant_rate=None
         if merged["immigrant_rate"] is None
@@ -235,7 +237,7 @@ def solve(
         ``result.seed``).
     **options
         ``crossover_rate`` (0.9), ``mutation_rate`` (0.3 per gene), ``mutation_scale``
-        (0.1 of the perimeter), ``elite`` (2), ``tournament`` (3), ``immigrant_rate``
+        (0.1 of the perimeter), ``elite`` (2, or population - 1 if smaller), ``tournament`` (3), ``immigrant_rate``
         (share of each generation drawn at random; None: 0.1 for ``"paper"``, 0.3
         for ``"epsilon"``),
         ``stall_generations`` (None: stop after this many generations without

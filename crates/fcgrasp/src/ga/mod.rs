@@ -27,7 +27,7 @@ pub struct GaConfig {
     pub mutation_scale: f64,
     /// Best individuals copied unchanged into the next generation (default 2).
     pub elite: usize,
-    /// Tournament size (default 3).
+    /// Tournament size (default 3; drawn with replacement).
     pub tournament: usize,
     /// Share of each new generation drawn uniformly at random instead of bred
     /// ("random immigrants", default 0.1), which keeps the search from settling on
@@ -108,10 +108,11 @@ impl GaConfig {
                 format!("must be smaller than the population ({}), got {}", self.population, self.elite),
             ));
         }
-        if self.tournament < 1 || self.tournament > self.population {
+        // Tournaments draw with replacement, so they may be larger than the population.
+        if self.tournament < 1 || self.tournament > 1_000_000 {
             return Err(Error::argument(
                 "tournament",
-                format!("must lie in 1..={}, got {}", self.population, self.tournament),
+                format!("must lie in 1..=1000000, got {}", self.tournament),
             ));
         }
         if self.stall_generations == Some(0) {
