@@ -67,7 +67,7 @@ pub fn is_force_closure(w: &[Vector3<f64>]) -> bool {
             // The cross product's rounding error scales with |w_i| |w_j|, not |d|:
             // nearly parallel pairs span a poorly determined plane.
             let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
-            if d.norm() <= scale_ij {
+            if d.norm_squared() <= scale_ij * scale_ij {
                 continue;
             }
             independent_pair = true;

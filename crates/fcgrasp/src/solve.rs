@@ -6,7 +6,7 @@ use crate::error::{check_mu, Error, Result};
 use crate::ga::{self, GaConfig};
 use crate::polygon::Polygon;
 use crate::quality::{analyze, fitness_from_tests, Analysis, QualityOptions, MAX_FINGERS};
-use crate::wrench::{push_primitive_wrenches, WrenchFrame};
+use crate::wrench::WrenchFrame;
 use rayon::prelude::*;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -176,7 +176,6 @@ struct Evaluator<'a> {
     polygon: &'a Polygon,
     frame: WrenchFrame,
     options: SolveOptions,
-    contacts: Vec<Contact>,
     wrenches: Vec<nalgebra::Vector3<f64>>,
 }
 
@@ -186,23 +185,38 @@ impl<'a> Evaluator<'a> {
             polygon,
             frame: WrenchFrame::of(polygon),
             options,
-            contacts: Vec::with_capacity(options.fingers),
             wrenches: Vec::with_capacity(2 * options.fingers),
         }
     }
 
     fn fitness(&mut self, genes: &[f64]) -> f64 {
-        self.contacts.clear();
-        self.contacts.extend(genes.iter().map(|&s| contact_for_gene(self.polygon, s)));
+        // The same wrenches as `push_primitive_wrenches` of `contact_for_gene`, without
+        // building the contacts.
+        let polygon = self.polygon;
+        let mu = self.options.mu;
+        let margin_min = 1e3 * VERTEX_TOLERANCE;
         self.wrenches.clear();
-        push_primitive_wrenches(&self.frame, &self.contacts, self.options.mu, &mut self.wrenches);
+        let mut margin = 0.0;
+        for &s in genes {
+            let (edge, t) = polygon.locate(s);
+            let t = t.clamp(margin_min, 1.0 - margin_min);
+            margin += (2.0 * t - 1.0).abs();
+            let point = polygon.point_on_edge(edge, t);
+            let normal = polygon.inward_normal(edge);
+            if mu > 0.0 {
+                let tangent = polygon.edge_direction(edge);
+                self.wrenches.push(self.frame.wrench(point, normal + tangent * mu));
+                self.wrenches.push(self.frame.wrench(point, normal - tangent * mu));
+            } else {
+                self.wrenches.push(self.frame.wrench(point, normal));
+            }
+        }
         match self.options.objective {
             Objective::Paper => {
                 let force_closure = is_force_closure(&self.wrenches);
                 let equilibrium = force_closure || is_equilibrium(&self.wrenches);
-                let margin = self.contacts.iter().map(|c| (2.0 * c.t - 1.0).abs()).sum::<f64>()
-                    / self.contacts.len() as f64;
-                fitness_from_tests(equilibrium, force_closure, margin, &self.options.quality)
+                let mean_margin = margin / genes.len() as f64;
+                fitness_from_tests(equilibrium, force_closure, mean_margin, &self.options.quality)
             }
             Objective::Epsilon => -signed_epsilon(&self.wrenches),
         }
