@@ -442,19 +442,23 @@ impl Polygon {
             };
         }
         let local = Point2::from(offset / self.rho);
-        let (proj, (segment, location)) =
-            self.boundary.project_local_point_and_get_location(&local, false);
+        let (_, (segment, location)) = self.boundary.project_local_point_and_get_location(&local, false);
+        // parry picks the edge; the parameter and point are recomputed in the caller's
+        // coordinates, so that e.g. an exact midpoint gives t = 0.5 exactly.
         let edge = segment as usize;
+        let f = self.frame(edge);
         let t = match location {
             SegmentPointLocation::OnVertex(0) => 0.0,
             SegmentPointLocation::OnVertex(_) => 1.0,
-            SegmentPointLocation::OnEdge(bary) => bary[1],
+            SegmentPointLocation::OnEdge(_) => ((p - f.start).dot(&f.delta) / f.delta.norm_squared()).clamp(0.0, 1.0),
         };
+        let point = f.start + f.delta * t;
+        let gap = p - point;
         BoundaryProjection {
             edge,
             t,
-            point: self.centroid + proj.point.coords * self.rho,
-            distance: (proj.point - local).norm() * self.rho,
+            point,
+            distance: gap.x.hypot(gap.y),
         }
     }
 }
