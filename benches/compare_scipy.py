@@ -171,9 +171,11 @@ def median_time(fn, repeat: int) -> tuple[float, object]:
 
 
 def fmt_time(seconds: float) -> str:
+    """Three significant digits in the largest unit that keeps the value >= 1."""
     for unit, scale in (("s", 1.0), ("ms", 1e-3), ("µs", 1e-6), ("ns", 1e-9)):
-        if seconds >= scale or unit == "ns":
-            return f"{seconds / scale:.3g} {unit}"
+        text = f"{seconds / scale:.3g}"
+        if float(text) >= 1 or unit == "ns":
+            return f"{text} {unit}"
     raise AssertionError
 
 
@@ -195,7 +197,7 @@ def main() -> int:
     polygon = fcgrasp.Polygon(vertices)
     assert polygon.is_convex and polygon.n_edges == 8
     s = random_perimeter_coordinates(rng, vertices, args.grasps * FINGERS)
-    contacts = fcgrasp.contacts_at(polygon, s).reshape(args.grasps, FINGERS, 2)
+    contacts = fcgrasp.contacts_at(vertices, s).reshape(args.grasps, FINGERS, 2)
     sub = np.ascontiguousarray(contacts[: args.scipy_grasps])
     frame = Frame(vertices)
     mu = args.mu

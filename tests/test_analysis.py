@@ -184,3 +184,51 @@ def test_invalid_contacts_and_arguments():
         fcgrasp.is_force_closure(SQUARE, [[0.5, 0], [0.5, 1]], mu="0.3")
     with pytest.raises(TypeError):
         fcgrasp.Polygon(np.array(SQUARE, dtype=complex))
+
+
+def test_q2_q3_and_focus_on_an_acute_triangle_by_hand():
+    # Isosceles triangle with base angles 70 degrees and apex 40 degrees. At its edge
+    # midpoints the inward normals are the perpendicular bisectors: they meet at the
+    # circumcentre, so without friction they balance (required friction 0) and the
+    # focus is the circumcentre. Consecutive normals turn by pi - (interior angle), so
+    # Q2 = (pi^3 / 27) / (A B C) - 1.
+    a, b, c = np.radians([70.0, 70.0, 40.0])
+    h = 0.5 * math.tan(a)
+    v = np.array([[0.0, 0.0], [1.0, 0.0], [0.5, h]])
+    mids = (v + np.roll(v, -1, axis=0)) / 2
+    mu, eta = 0.4, 2.5
+    r = fcgrasp.analyze(v, mids, mu=mu, finger_extension=eta)
+    assert r.required_friction == 0.0
+    assert r.q2 == pytest.approx(math.pi**3 / 27 / (a * b * c) - 1, rel=1e-9)
+    # Circumcentre on the axis x = 0.5 at equal distance from (0, 0) and the apex.
+    y = (h * h - 0.25) / (2 * h)
+    np.testing.assert_allclose(r.focus, [0.5, y], atol=1e-9)
+    centroid = v.mean(axis=0)  # a triangle's area centroid is its vertex mean
+    rho = np.linalg.norm(v - centroid, axis=1).max()
+    offset = np.linalg.norm(np.array([0.5, y]) - centroid)
+    assert r.focus_offset == pytest.approx(offset / rho, rel=1e-9)
+    assert r.q3 == pytest.approx(offset / (eta * mu / 2), rel=1e-9)
+    # With the default finger extension (rho).
+    assert fcgrasp.analyze(v, mids, mu=mu).q3 == pytest.approx(offset / (rho * mu / 2), rel=1e-9)
+    # Q2 is for three fingers only.
+    four = fcgrasp.contacts_at(v, [0.1, 0.3, 0.55, 0.8])
+    assert math.isnan(fcgrasp.analyze(v, four, mu=mu).q2)
+
+
+def test_epsilon_with_many_fingers_matches_scipy_hull():
+    # Above 12 wrenches epsilon comes from parry's 3D hull: check it against SciPy's.
+    from scipy.spatial import ConvexHull
+
+    rng = np.random.default_rng(21)
+    v = fcgrasp.shapes.regular_polygon(9)
+    checked = 0
+    for k in (7, 8, 12, 16):
+        for _ in range(25):
+            contacts = fcgrasp.contacts_at(v, rng.uniform(0, 1, k))
+            w = fcgrasp.wrenches(v, contacts, mu=0.3)
+            hull = ConvexHull(w.T)
+            offsets = hull.equations[:, -1]
+            if np.all(offsets < -1e-9):
+                checked += 1
+                assert fcgrasp.epsilon(v, contacts, mu=0.3) == pytest.approx(-offsets.max(), rel=1e-9)
+    assert checked > 50

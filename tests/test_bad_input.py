@@ -62,7 +62,9 @@ CASES = [
     ("contacts strings", lambda: fc(SQUARE, [["a", "b"]]), TypeError, "real numbers"),
     ("bad grasp in batch", lambda: fcgrasp.epsilon(SQUARE, [GOOD, [[0.5, 0], [0.5, 0.5]]]), Contact, "grasp 1"),
     ("17 contacts", lambda: fcgrasp.analyze(SQUARE, fcgrasp.contacts_at(SQUARE, (np.arange(17) + 0.5) / 17)), Arg, "1 to 16 contacts, got 17"),
-    ("wrenches of a batch", lambda: fcgrasp.wrenches(SQUARE, [GOOD, GOOD]), TypeError, "one grasp"),
+    ("wrenches of a batch", lambda: fcgrasp.wrenches(SQUARE, [GOOD, GOOD]), Contact, "one grasp"),
+    ("analyze of a batch", lambda: fcgrasp.analyze(SQUARE, [GOOD, GOOD]), Contact, "one grasp"),
+    ("batch of 17 fingers", lambda: fc(SQUARE, [fcgrasp.contacts_at(SQUARE, (np.arange(17) + 0.5) / 17)]), Arg, "1 to 16 contacts"),
     # --- friction and options
     ("mu negative", lambda: fc(SQUARE, GOOD, mu=-0.1), Arg, "mu"),
     ("mu NaN", lambda: fcgrasp.epsilon(SQUARE, GOOD, mu=math.nan), Arg, "mu"),
@@ -79,6 +81,11 @@ CASES = [
     ("frictionless 3", lambda: fcgrasp.solve(SQUARE, fingers=3, mu=0), Arg, "needs at least 4 fingers"),
     ("population 1", lambda: fcgrasp.solve(SQUARE, population=1), Arg, "population"),
     ("population huge", lambda: fcgrasp.solve(SQUARE, population=10**7), Arg, "population"),
+    ("population 2**64", lambda: fcgrasp.solve(SQUARE, population=2**64), Arg, "population"),
+    ("generations 2**70", lambda: fcgrasp.solve(SQUARE, generations=2**70), Arg, "generations"),
+    ("fingers 2**64", lambda: fcgrasp.solve(SQUARE, fingers=2**64), Arg, "fingers"),
+    ("threads 2**64", lambda: fcgrasp.solve_many([SQUARE], threads=2**64), Arg, "threads"),
+    ("tournament huge", lambda: fcgrasp.solve(SQUARE, tournament=10**6), Arg, "tournament"),
     ("generations -1", lambda: fcgrasp.solve(SQUARE, generations=-1), Arg, "generations"),
     ("objective", lambda: fcgrasp.solve(SQUARE, objective="best"), Arg, "objective"),
     ("objective type", lambda: fcgrasp.solve(SQUARE, objective=3), TypeError, "objective"),
@@ -95,10 +102,14 @@ CASES = [
     ("unknown option", lambda: fcgrasp.solve(SQUARE, colour="red"), TypeError, "colour"),
     ("bad polygon to solve", lambda: fcgrasp.solve([[0, 0], [1, 1], [1, 0], [0, 1]]), Poly, "intersect"),
     ("solve_many bad polygon", lambda: fcgrasp.solve_many([SQUARE, [[0, 0], [1, 0]]]), Poly, "polygon 1"),
+    ("solve_many strings", lambda: fcgrasp.solve_many([SQUARE, [["a", "b"], ["c", "d"], ["e", "f"]]]), TypeError, "polygon 1"),
     ("solve_many threads", lambda: fcgrasp.solve_many([SQUARE], threads=0), Arg, "threads"),
     # --- shapes
     ("unknown shape", lambda: fcgrasp.shapes.get("blob"), Arg, "unknown shape 'blob'"),
-    ("regular 2-gon", lambda: fcgrasp.shapes.regular_polygon(2), Arg, "n >= 3"),
+    ("regular 2-gon", lambda: fcgrasp.shapes.regular_polygon(2), Arg, "3 <= n"),
+    ("regular float n", lambda: fcgrasp.shapes.regular_polygon(3.0), TypeError, "integer"),
+    ("shape name type", lambda: fcgrasp.shapes.get(3), TypeError, "string"),
+    ("private core shape", lambda: fcgrasp._core.Polygon(np.zeros((3, 1))), ValueError, "(n, 2)"),
 ]
 
 
@@ -107,7 +118,7 @@ def test_bad_input_is_named(name, call, error, fragment):
     with pytest.raises(error) as info:
         call()
     assert fragment in str(info.value), f"{name}: {info.value}"
-    if error is not TypeError:
+    if error is not TypeError and not name.startswith("private"):
         assert isinstance(info.value, fcgrasp.FcgraspError) and isinstance(info.value, ValueError)
 
 
@@ -122,6 +133,7 @@ def test_catalogue_size():
         (["solve", "square", "--seed", "-4"], "seed"),
         (["solve", "square", "--objective", "best"], "invalid choice"),
         (["solve", "square", "--generations", "-2"], "generations"),
+        (["solve", "square", "--population", "99999999999999999999999"], "population"),
     ],
 )
 def test_cli_bad_input(args, fragment):

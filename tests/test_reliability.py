@@ -55,11 +55,14 @@ def _rss_bytes() -> int:
 def test_memory_stays_flat_over_100k_solves():
     square = fcgrasp.Polygon(fcgrasp.shapes.get("square"))
     for i in range(10_000):
-        fcgrasp.solve(square, population=2, generations=0, seed=i)
+        fcgrasp.solve(square, population=4, generations=2, seed=i)
     before = _rss_bytes()
     for i in range(100_000):
-        r = fcgrasp.solve(square, population=2, generations=0, seed=i)
+        r = fcgrasp.solve(square, population=4, generations=2, seed=i)
         r.to_dict()
+    # solve_many goes through the interruptible worker thread.
+    for i in range(2_000):
+        fcgrasp.solve_many([square] * 4, population=4, generations=2, seed=i)
     growth = _rss_bytes() - before
     # 100k results of ~1 kB each would be ~100 MB if they leaked.
     assert growth < 8 * 2**20, f"RSS grew by {growth / 2**20:.1f} MiB"

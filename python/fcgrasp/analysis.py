@@ -8,6 +8,7 @@ import numpy as np
 
 from . import _core
 from ._coerce import contact_array, core_polygon, friction, real
+from .errors import InvalidContactError
 
 __all__ = [
     "wrenches",
@@ -49,7 +50,7 @@ def wrenches(vertices: Any, contacts: Any, mu: float = 0.3) -> np.ndarray:
     polygon = core_polygon(vertices)
     arr = contact_array(contacts)
     if arr.ndim != 2:
-        raise TypeError("wrenches takes one grasp: contacts of shape (k, 2)")
+        raise InvalidContactError(f"wrenches takes one grasp: contacts of shape (k, 2), got shape {arr.shape}")
     return _core.wrenches(polygon, arr, friction(mu))
 
 
@@ -114,9 +115,10 @@ def epsilon(vertices: Any, contacts: Any, mu: float = 0.3, signed: bool = False)
     return float(out[0]) if single else out
 
 
-def required_friction(vertices: Any, contacts: Any, mu: Optional[float] = None) -> FloatResult:
+def required_friction(vertices: Any, contacts: Any, mu: float = 0.3) -> FloatResult:
     """The least friction coefficient at which the contacts admit an equilibrium
-    (``inf`` if none up to 1e6). ``mu`` is accepted for a uniform signature and ignored.
+    (``inf`` if none up to 1e6). ``mu`` is accepted (and checked) for a signature
+    uniform with the other tests; the answer does not depend on it.
 
     Examples
     --------
@@ -127,8 +129,7 @@ def required_friction(vertices: Any, contacts: Any, mu: Optional[float] = None) 
     """
     polygon = core_polygon(vertices)
     batch, single = _batch(contacts)
-    if mu is not None:
-        friction(mu)
+    friction(mu)
     out = _core.required_friction(polygon, batch)
     return float(out[0]) if single else out
 
@@ -177,7 +178,7 @@ def analyze(
     polygon = core_polygon(vertices)
     arr = contact_array(contacts)
     if arr.ndim != 2:
-        raise TypeError("analyze takes one grasp: contacts of shape (k, 2)")
+        raise InvalidContactError(f"analyze takes one grasp: contacts of shape (k, 2), got shape {arr.shape}")
     extension = None if finger_extension is None else real(finger_extension, "finger_extension")
     return _core.analyze(
         polygon,

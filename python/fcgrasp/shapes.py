@@ -19,8 +19,10 @@ def regular_polygon(n: int, radius: float = 1.0) -> np.ndarray:
     >>> shapes.regular_polygon(4).round(12).tolist()
     [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [-0.0, -1.0]]
     """
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 3:
-        raise InvalidArgumentError(f"invalid argument `n`: a regular polygon needs an integer n >= 3, got {n!r}")
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise TypeError(f"n must be an integer, got {type(n).__name__}")
+    if not 3 <= n <= 10**7:
+        raise InvalidArgumentError(f"invalid argument `n`: a regular polygon needs 3 <= n <= 10**7, got {n!r}")
     angles = 2.0 * np.pi * np.arange(n) / n
     return radius * np.stack([np.cos(angles), np.sin(angles)], axis=1)
 
@@ -84,6 +86,8 @@ def get(name: str) -> np.ndarray:
     >>> shapes.get("rectangle").tolist()
     [[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]
     """
+    if not isinstance(name, str):
+        raise TypeError(f"the shape name must be a string, got {type(name).__name__}")
     shapes = _all()
     if name not in shapes:
         raise InvalidArgumentError(f"unknown shape {name!r}; the gallery has: {', '.join(sorted(shapes))}")

@@ -141,12 +141,12 @@ for _name in _ANALYSIS_FIELDS:
     setattr(GraspResult, _name, _delegate(_name))
 
 
-def _integer(value: Any, name: str, minimum: int) -> int:
+def _integer(value: Any, name: str, minimum: int, maximum: int = 10**6) -> int:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
     value = int(value)
-    if value < minimum:
-        raise InvalidArgumentError(f"invalid argument `{name}`: must be at least {minimum}, got {value}")
+    if not minimum <= value <= maximum:
+        raise InvalidArgumentError(f"invalid argument `{name}`: must lie in {minimum}..={maximum}, got {value}")
     return value
 
 
@@ -294,7 +294,9 @@ def solve_many(
     for index, vertices in enumerate(polygons):
         try:
             shapes.append(core_polygon(vertices))
-        except (FcgraspError, ValueError, TypeError) as err:
+        except TypeError as err:
+            raise TypeError(f"polygon {index}: {err}") from err
+        except (FcgraspError, ValueError) as err:
             raise InvalidPolygonError(f"polygon {index}: {err}") from err
     core_settings, settings = _settings(fingers, mu, objective, population, generations, options)
     base = _seed(seed)

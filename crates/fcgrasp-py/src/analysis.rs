@@ -8,14 +8,21 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 /// `(B, k, 2)` contacts as a flat list of points and the number of fingers `k`.
-fn batch_of(contacts: &PyReadonlyArray3<'_, f64>) -> (Vec<[f64; 2]>, usize) {
+fn batch_of(contacts: &PyReadonlyArray3<'_, f64>) -> PyResult<(Vec<[f64; 2]>, usize)> {
     let view = contacts.as_array();
-    let fingers = view.shape()[1];
+    let shape = view.shape();
+    if shape[2] != 2 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "expected a (B, k, 2) array of grasps, got shape ({}, {}, {})",
+            shape[0], shape[1], shape[2]
+        )));
+    }
+    let fingers = shape[1];
     let points = view
         .outer_iter()
         .flat_map(|grasp| grasp.rows().into_iter().map(|r| [r[0], r[1]]).collect::<Vec<_>>())
         .collect();
-    (points, fingers)
+    Ok((points, fingers))
 }
 
 /// Runs a measure over a batch with the GIL released and returns a 1-D array.
@@ -30,7 +37,7 @@ where
     T: numpy::Element + Send,
     F: Fn(&[nalgebra::Vector3<f64>]) -> T + Sync + Send,
 {
-    let (points, fingers) = batch_of(&contacts);
+    let (points, fingers) = batch_of(&contacts)?;
     if fingers == 0 {
         return Ok(PyArray1::from_vec(py, Vec::new()));
     }
@@ -49,7 +56,7 @@ pub fn wrenches<'py>(
     mu: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     fcgrasp::error::check_mu(mu).py(py)?;
-    let points = points_of(&contacts);
+    let points = points_of(&contacts)?;
     let cs = contacts_at_points(&polygon.inner, &points).py(py)?;
     let w = fcgrasp::primitive_wrenches(&polygon.inner, &cs, mu);
     let m = w.len();
@@ -105,7 +112,7 @@ pub fn required_friction<'py>(
     polygon: &PyPolygon,
     contacts: PyReadonlyArray3<'_, f64>,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let (points, fingers) = batch_of(&contacts);
+    let (points, fingers) = batch_of(&contacts)?;
     if fingers == 0 {
         return Ok(PyArray1::from_vec(py, Vec::new()));
     }
@@ -132,7 +139,7 @@ pub fn analyze(
     margin_threshold: f64,
     finger_extension: Option<f64>,
 ) -> PyResult<PyGraspAnalysis> {
-    let points = points_of(&contacts);
+    let points = points_of(&contacts)?;
     let options = QualityOptions {
         static_penalty,
         dynamic_penalty,

@@ -52,8 +52,12 @@ where
     std::thread::scope(|scope| {
         let cancel = &cancel;
         scope.spawn(move || {
-            // The receiver outlives this thread; a failed send cannot happen.
-            let _ = sender.send(work(cancel));
+            // A panic in the core must not cross into Python: catch it here, and the
+            // dropped sender reports it below as a disconnection.
+            if let Ok(outcome) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(cancel))) {
+                // The receiver outlives this thread; a failed send cannot happen.
+                let _ = sender.send(outcome);
+            }
         });
         let mut interrupted: Option<PyErr> = None;
         let mut receiver = receiver;

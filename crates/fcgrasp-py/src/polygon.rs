@@ -6,8 +6,19 @@ use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArra
 use pyo3::prelude::*;
 
 /// Copies an `(n, 2)` float array into points.
-pub fn points_of(array: &PyReadonlyArray2<'_, f64>) -> Vec<[f64; 2]> {
-    array.as_array().rows().into_iter().map(|r| [r[0], r[1]]).collect()
+///
+/// # Errors
+/// `ValueError` when the array does not have 2 columns.
+pub fn points_of(array: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64; 2]>> {
+    let view = array.as_array();
+    if view.ncols() != 2 {
+        return Err(pyo3::exceptions::PyValueError::new_err(format!(
+            "expected an (n, 2) array of points, got shape ({}, {})",
+            view.nrows(),
+            view.ncols()
+        )));
+    }
+    Ok(view.rows().into_iter().map(|r| [r[0], r[1]]).collect())
 }
 
 /// A `(k, 2)` numpy array from points.
@@ -30,7 +41,7 @@ pub struct PyPolygon {
 impl PyPolygon {
     #[new]
     fn new(py: Python<'_>, vertices: PyReadonlyArray2<'_, f64>) -> PyResult<Self> {
-        let points = points_of(&vertices);
+        let points = points_of(&vertices)?;
         let inner = py.detach(|| Polygon::new(&points)).py(py)?;
         Ok(PyPolygon { inner })
     }

@@ -95,7 +95,7 @@ impl PySolveSettings {
         finger_extension: Option<f64>,
     ) -> PyResult<Self> {
         let objective = Objective::parse(objective).py(py)?;
-        let immigrant_rate = immigrant_rate.unwrap_or(objective.default_immigrant_rate());
+        let immigrant_rate = Some(immigrant_rate.unwrap_or(objective.default_immigrant_rate()));
         let options = SolveOptions {
             fingers,
             mu,
@@ -127,7 +127,7 @@ impl PySolveSettings {
     /// none was given).
     #[getter]
     fn immigrant_rate(&self) -> f64 {
-        self.options.ga.immigrant_rate
+        self.options.ga.immigrant_rate.unwrap_or(self.options.objective.default_immigrant_rate())
     }
 }
 

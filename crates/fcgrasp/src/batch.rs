@@ -8,7 +8,8 @@ use nalgebra::Vector3;
 use rayon::prelude::*;
 
 fn check_split(points: usize, fingers: usize) -> Result<()> {
-    if fingers == 0 || points % fingers != 0 {
+    crate::quality::check_finger_count(fingers)?;
+    if points % fingers != 0 {
         return Err(Error::argument(
             "contacts",
             format!("{points} points do not split into grasps of {fingers} contacts"),

@@ -189,7 +189,9 @@ impl Polygon {
         }
         let ccw = twice_area > 0.0;
         let signed_area = 0.5 * twice_area;
-        let centroid = Self::area_centroid(&pts, lo);
+        // A power of two near the size: scaling by it is exact.
+        let unit = 2f64.powi(diagonal.log2().round() as i32);
+        let centroid = Self::area_centroid(&pts, lo, unit);
         let rho = pts.iter().map(|p| (p - centroid).norm()).fold(0.0, f64::max);
         if !(rho.is_finite() && rho > 0.0 && centroid.x.is_finite() && centroid.y.is_finite()) {
             return bad(format!(
@@ -259,19 +261,21 @@ impl Polygon {
             .sum()
     }
 
-    /// Area centroid, computed relative to `origin` to avoid cancellation far from zero.
-    fn area_centroid(pts: &[Point2<f64>], origin: Point2<f64>) -> Point2<f64> {
+    /// Area centroid, computed relative to `origin` (against cancellation far from
+    /// zero) and in units of `scale` (its sums are cubic in the size: they would
+    /// underflow for tiny polygons and overflow for huge ones).
+    fn area_centroid(pts: &[Point2<f64>], origin: Point2<f64>, scale: f64) -> Point2<f64> {
         let n = pts.len();
         let (mut a2, mut cx, mut cy) = (0.0, 0.0, 0.0);
         for i in 0..n {
-            let p = pts[i] - origin;
-            let q = pts[(i + 1) % n] - origin;
+            let p = (pts[i] - origin) / scale;
+            let q = (pts[(i + 1) % n] - origin) / scale;
             let cross = p.perp(&q);
             a2 += cross;
             cx += (p.x + q.x) * cross;
             cy += (p.y + q.y) * cross;
         }
-        origin + Vector2::new(cx / (3.0 * a2), cy / (3.0 * a2))
+        origin + Vector2::new(cx / (3.0 * a2), cy / (3.0 * a2)) * scale
     }
 
     /// Rejects touching or crossing edges with a sweep over the edges' x-extents.
@@ -565,6 +569,15 @@ mod tests {
         for scale in [1e-9, 1e9] {
             let p = Polygon::new(&[[0., 0.], [scale, 0.], [scale, scale], [0., scale]]).unwrap();
             assert!((p.area() / (scale * scale) - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn centroid_of_tiny_and_huge_polygons_scales_issue_1_1() {
+        for scale in [1e-140, 1e-110, 1e90] {
+            let v = [[0., 0.], [2. * scale, 0.], [2. * scale, scale], [0., scale]];
+            let c = Polygon::new(&v).unwrap().centroid();
+            assert!((c.x / scale - 1.0).abs() < 1e-12 && (c.y / scale - 0.5).abs() < 1e-12, "{scale}: {c}");
         }
     }
 

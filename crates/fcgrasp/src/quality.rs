@@ -99,7 +99,8 @@ pub struct Analysis {
     pub paper_fitness: f64,
     /// Q1, the empirical grasping margin `sum q_i`.
     pub q1: f64,
-    /// Q2, the force arrangement of 3 equilibrium forces (NaN otherwise).
+    /// Q2, the force arrangement of a 3-finger grasp's equilibrium forces (NaN for
+    /// other finger counts or when fewer than 3 forces are non-zero).
     pub q2: f64,
     /// Q3, the real focus deviation `|c - focus| / (eta mu / 2)` (NaN without a focus).
     pub q3: f64,
@@ -360,7 +361,11 @@ pub fn analyze(
     let paper_fitness = fitness_from_tests(equilibrium, force_closure, grasping_margin, options);
     let t: Vec<f64> = contacts.iter().map(|c| c.t).collect();
     let q1 = q1_grasping_margin(&t, options.margin_threshold);
-    let q2 = forces.as_ref().map_or(f64::NAN, |f| q2_force_arrangement(f));
+    // Q2 is defined for three fingers (SPEC section 4).
+    let q2 = match &forces {
+        Some(f) if contacts.len() == 3 => q2_force_arrangement(f),
+        _ => f64::NAN,
+    };
     let eta = options.finger_extension.unwrap_or(frame.rho);
     let q3 = focus.map_or(f64::NAN, |f| {
         let deviation = (frame.centroid - f).norm();

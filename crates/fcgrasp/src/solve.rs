@@ -261,6 +261,9 @@ pub fn solve(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
 pub fn solve_cancellable(polygon: &Polygon, options: &SolveOptions, cancel: &AtomicBool) -> Result<Solution> {
     options.validate()?;
     let started = Instant::now();
+    let mut options = *options;
+    options.ga.immigrant_rate = Some(options.ga.immigrant_rate.unwrap_or(options.objective.default_immigrant_rate()));
+    let options = &options;
     let mut evaluator = Evaluator::new(polygon, *options);
     let knots: Vec<f64> = (0..polygon.n_edges())
         .map(|i| polygon.perimeter_coordinate(i, 0.0))

@@ -30,9 +30,9 @@ pub struct GaConfig {
     /// Tournament size (default 3; drawn with replacement).
     pub tournament: usize,
     /// Share of each new generation drawn uniformly at random instead of bred
-    /// ("random immigrants", default 0.1), which keeps the search from settling on
-    /// one local optimum.
-    pub immigrant_rate: f64,
+    /// ("random immigrants"), which keeps the search from settling on one local
+    /// optimum; `None` means 0.1 here and the objective's default in `solve`.
+    pub immigrant_rate: Option<f64>,
     /// Stop when the best fitness has not improved for this many generations.
     pub stall_generations: Option<usize>,
     /// Seed of the `Pcg64Mcg` generator.
@@ -49,7 +49,7 @@ impl Default for GaConfig {
             mutation_scale: 0.1,
             elite: 2,
             tournament: 3,
-            immigrant_rate: 0.1,
+            immigrant_rate: None,
             stall_generations: None,
             seed: 0,
         }
@@ -90,7 +90,7 @@ impl GaConfig {
         for (name, rate) in [
             ("crossover_rate", self.crossover_rate),
             ("mutation_rate", self.mutation_rate),
-            ("immigrant_rate", self.immigrant_rate),
+            ("immigrant_rate", self.immigrant_rate.unwrap_or(0.1)),
         ] {
             if !(0.0..=1.0).contains(&rate) {
                 return Err(Error::argument(name, format!("must lie in [0, 1], got {rate}")));
@@ -109,10 +109,10 @@ impl GaConfig {
             ));
         }
         // Tournaments draw with replacement, so they may be larger than the population.
-        if self.tournament < 1 || self.tournament > 1_000_000 {
+        if self.tournament < 1 || self.tournament > 1000 {
             return Err(Error::argument(
                 "tournament",
-                format!("must lie in 1..=1000000, got {}", self.tournament),
+                format!("must lie in 1..=1000, got {}", self.tournament),
             ));
         }
         if self.stall_generations == Some(0) {
@@ -125,7 +125,7 @@ impl GaConfig {
 /// What a GA run found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaOutcome {
-    /// Genes of the best individual (sorted perimeter coordinates).
+    /// Genes of the best individual ever evaluated (sorted perimeter coordinates).
     pub best: Vec<f64>,
     /// Its fitness (lower is better).
     pub best_fitness: f64,
@@ -204,6 +204,8 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
     let mut evaluations = size;
     let mut history = vec![summary(&scores)];
     let mut best_so_far = history[0][0];
+    let first = (0..size).min_by(|&a, &b| scores[a].total_cmp(&scores[b])).unwrap_or(0);
+    let mut best_genes = population[first * genes..(first + 1) * genes].to_vec();
     let mut last_improvement = 0;
     let mut generations = 0;
     let mut next = vec![0.0; size * genes];
@@ -226,7 +228,7 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
             next_scores[slot] = scores[i];
         }
         let mut filled = config.elite;
-        let immigrants = ((size - config.elite) as f64 * config.immigrant_rate).round() as usize;
+        let immigrants = ((size - config.elite) as f64 * config.immigrant_rate.unwrap_or(0.1)).round() as usize;
         for _ in 0..immigrants {
             let child = &mut child_a;
             child.iter_mut().for_each(|g| *g = rng.random::<f64>());
@@ -266,6 +268,8 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
         if row[0] < best_so_far {
             best_so_far = row[0];
             last_improvement = generation;
+            let i = (0..size).min_by(|&a, &b| scores[a].total_cmp(&scores[b])).unwrap_or(0);
+            best_genes.copy_from_slice(&population[i * genes..(i + 1) * genes]);
         }
         if let Some(stall) = config.stall_generations {
             if generation - last_improvement >= stall {
@@ -273,10 +277,10 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
             }
         }
     }
-    let best_index = (0..size).min_by(|&a, &b| scores[a].total_cmp(&scores[b])).unwrap_or(0);
+    // The best individual ever evaluated (without elitism it may have been lost).
     Ok(GaOutcome {
-        best: population[best_index * genes..(best_index + 1) * genes].to_vec(),
-        best_fitness: scores[best_index],
+        best: best_genes,
+        best_fitness: best_so_far,
         history,
         generations,
         evaluations,
