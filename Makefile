@@ -20,7 +20,7 @@ develop: venv  ## build the extension (release) into .venv
 	$(VENV)/bin/maturin develop --release --quiet
 
 test-rust:  ## Rust unit tests and doctests of the core
-	cargo test -p fcgrasp
+	cargo test -p fcgrasp --all-features
 
 test-python: develop  ## pytest, the package doctests and the stub check
 	$(VPY) -m pytest -q
@@ -34,7 +34,7 @@ bench: develop  ## criterion benches and the Python comparison
 	$(VPY) benches/compare_scipy.py
 
 lint:  ## clippy and rustfmt
-	cargo clippy -p fcgrasp -p fcgrasp-py --all-targets -- -D warnings
+	cargo clippy -p fcgrasp -p fcgrasp-py --all-targets --all-features -- -D warnings
 	cargo fmt --all --check
 
 clean:

@@ -10,6 +10,7 @@ pub fn to_py_err(py: Python<'_>, err: fcgrasp::Error) -> PyErr {
         fcgrasp::Error::InvalidPolygon(_) => "InvalidPolygonError",
         fcgrasp::Error::InvalidContact(_) => "InvalidContactError",
         fcgrasp::Error::InvalidArgument { .. } => "InvalidArgumentError",
+        fcgrasp::Error::InvalidImage(_) => "InvalidImageError",
     };
     let message = err.to_string();
     match py

@@ -13,6 +13,9 @@ pub enum Error {
     /// A contact point cannot be placed on the polygon.
     #[error("invalid contact: {0}")]
     InvalidContact(String),
+    /// An image cannot be read or decoded, or holds no object to outline.
+    #[error("invalid image: {0}")]
+    InvalidImage(String),
     /// A numeric or named argument is out of its admissible range.
     #[error("invalid argument `{name}`: {message}")]
     InvalidArgument {

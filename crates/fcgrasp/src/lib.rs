@@ -8,7 +8,8 @@
 //! * [`wrench`]: primitive wrenches of Coulomb friction cones;
 //! * [`closure`]: equilibrium, force closure and the Ferrari–Canny epsilon;
 //! * [`quality`]: required friction, equilibrium forces, focus, the paper's three
-//!   stability measures and the empirical measures Q1–Q3.
+//!   stability measures and the empirical measures Q1–Q3;
+//! * `outline` (cargo feature `image`): polygons from images.
 //!
 //! # Example
 //! ```
@@ -28,6 +29,8 @@ pub mod closure;
 pub mod contact;
 pub mod error;
 pub mod ga;
+#[cfg(feature = "image")]
+pub mod outline;
 pub mod polygon;
 pub mod quality;
 pub mod solve;
