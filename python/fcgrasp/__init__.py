@@ -20,8 +20,15 @@ from .analysis import (
     required_friction,
     wrenches,
 )
-from .errors import FcgraspError, InvalidArgumentError, InvalidContactError, InvalidPolygonError
-from . import shapes
+from .errors import (
+    FcgraspError,
+    InvalidArgumentError,
+    InvalidContactError,
+    InvalidImageError,
+    InvalidPolygonError,
+)
+from . import io, shapes
+from .imaging import ImageOutline, image_outline, polygon_from_image, read_image
 from .geometry import Polygon, contacts_at
 from .solve import GraspResult, solve, solve_many
 
@@ -40,8 +47,14 @@ __all__ = [
     "solve_many",
     "GraspResult",
     "shapes",
+    "io",
+    "polygon_from_image",
+    "image_outline",
+    "ImageOutline",
+    "read_image",
     "FcgraspError",
     "InvalidPolygonError",
     "InvalidContactError",
     "InvalidArgumentError",
+    "InvalidImageError",
 ]

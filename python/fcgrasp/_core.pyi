@@ -17,9 +17,11 @@ __all__ = [
     "__version__",
     "analyze",
     "contacts_at",
+    "decode_image",
     "epsilon",
     "is_equilibrium",
     "is_force_closure",
+    "outline",
     "required_friction",
     "wrenches",
 ]
@@ -163,3 +165,11 @@ def analyze(
     margin_threshold: float,
     finger_extension: Optional[float] = None,
 ) -> GraspAnalysis: ...
+def decode_image(data: bytes) -> npt.NDArray[np.uint8]: ...
+def outline(
+    pixels: npt.NDArray[np.uint8],
+    threshold: Optional[float] = None,
+    tolerance: Optional[float] = None,
+    max_vertices: Optional[int] = None,
+    invert: bool = False,
+) -> tuple[npt.NDArray[np.float64], float, float, int]: ...

@@ -1,60 +1,30 @@
-"""The `fcgrasp` command: solve a gallery shape or a shape file, print the grasp, write a plot."""
+"""The `fcgrasp` command: solve a shape, a photo or a batch of shapes, reproduce the paper's Figure 6."""
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
+import time
 from pathlib import Path
-from typing import Any, Optional, Sequence
-
-import numpy as np
+from typing import Any, NoReturn, Optional, Sequence, TextIO
 
 from . import shapes
 from .errors import FcgraspError
+from .io import IMAGE_SUFFIXES, load_shape  # noqa: F401  (load_shape: re-exported for scripts)
+
+__all__ = ["build_parser", "load_shape", "main"]
+
+#: The five gallery shapes of ``fcgrasp demo`` (the paper's kinds of objects).
+DEMO_SHAPES = ("equilateral_triangle", "rectangle", "hexagon", "circle", "irregular")
 
 
-def load_shape(spec: str) -> np.ndarray:
-    """Vertices from a gallery name, a JSON file (``{"vertices": ...}`` or a GeoJSON
-    Polygon) or a text file of ``x y`` (or ``x,y``) lines.
+class _Parser(argparse.ArgumentParser):
+    """argparse with a one-line error message (exit code 2, no usage dump)."""
 
-    Examples
-    --------
-    >>> from fcgrasp.cli import load_shape
-    >>> load_shape("square").shape
-    (4, 2)
-    """
-    path = Path(spec)
-    if not path.exists():
-        if spec in shapes.names():
-            return shapes.get(spec)
-        raise FcgraspError(f"{spec!r} is neither a file nor a gallery shape ({', '.join(shapes.names())})")
-    text = path.read_text()
-    if path.suffix.lower() in (".json", ".geojson"):
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise FcgraspError(f"{spec}: not valid JSON ({exc})") from None
-        if isinstance(data, dict) and data.get("type") == "Feature":
-            data = data.get("geometry", {})
-        if isinstance(data, dict) and data.get("type") == "Polygon":
-            return np.asarray(data["coordinates"][0], dtype=float)
-        if isinstance(data, dict) and "vertices" in data:
-            return np.asarray(data["vertices"], dtype=float)
-        raise FcgraspError(f"{spec}: expected {{\"vertices\": [[x, y], ...]}} or a GeoJSON Polygon")
-    rows = []
-    for number, line in enumerate(text.splitlines(), 1):
-        line = line.split("#")[0].strip()
-        if not line:
-            continue
-        parts = line.replace(",", " ").split()
-        try:
-            rows.append([float(x) for x in parts])
-        except ValueError:
-            raise FcgraspError(f"{spec}, line {number}: expected two numbers, got {line!r}") from None
-        if len(parts) != 2:
-            raise FcgraspError(f"{spec}, line {number}: expected two numbers (x y), got {len(parts)}")
-    return np.asarray(rows, dtype=float)
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
 def _table(result: Any) -> str:
@@ -86,12 +56,8 @@ def _table(result: Any) -> str:
     return "\n".join(lines)
 
 
-def _solve(args: argparse.Namespace) -> int:
-    from .solve import solve
-
-    vertices = load_shape(args.shape)
-    result = solve(
-        vertices,
+def _ga_options(args: argparse.Namespace) -> dict[str, Any]:
+    return dict(
         fingers=args.fingers,
         mu=args.mu,
         objective=args.objective,
@@ -99,47 +65,285 @@ def _solve(args: argparse.Namespace) -> int:
         generations=args.generations,
         seed=args.seed,
     )
-    print(json.dumps(result.to_dict(), indent=2) if args.json else _table(result))
-    if args.plot:
-        from . import plot
 
-        plt = plot._pyplot()
-        fig, (left, right) = plt.subplots(1, 2, figsize=(11, 5))
-        plot.grasp(result, ax=left)
-        plot.convergence(result, ax=right)
-        fig.tight_layout()
-        fig.savefig(args.plot, dpi=120)
-        plt.close(fig)
+
+def _image_options(args: argparse.Namespace) -> dict[str, Any]:
+    return dict(threshold=args.threshold, tolerance=args.tolerance, max_vertices=args.max_vertices, invert=args.invert)
+
+
+def _is_image(spec: str) -> bool:
+    return Path(spec).suffix.lower() in IMAGE_SUFFIXES and Path(spec).exists()
+
+
+def _write_plot(result: Any, path: str, outline: Any = None) -> None:
+    from . import plot
+
+    plt = plot._pyplot()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5.5), gridspec_kw=dict(width_ratios=[1.15, 1]))
+    plot.grasp(result, ax=left, background=outline)
+    plot.convergence(result, ax=right)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def _report(result: Any, args: argparse.Namespace, outline: Any = None) -> int:
+    from .io import save_result
+
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=2))
+    else:
+        if outline is not None:
+            h, w = outline.image.shape
+            print(
+                f"{args.shape}: {w} x {h} pixels, threshold {outline.threshold:g}, "
+                f"{len(outline.vertices)} vertices within {outline.tolerance:.3g} px\n"
+            )
+        print(_table(result))
+    if args.out:
+        save_result(result, args.out)
         if not args.json:
-            print(f"\nplot written to {args.plot}")
+            print(f"\nresult written to {args.out}")
+    if args.plot:
+        _write_plot(result, args.plot, outline)
+        if not args.json:
+            print(f"plot written to {args.plot}")
     return 0
 
 
+def _solve(args: argparse.Namespace) -> int:
+    from .solve import solve
+
+    if _is_image(args.shape):
+        return _image(args)
+    image_options = {k: v for k, v in _image_options(args).items() if v not in (None, False)}
+    if image_options:
+        raise FcgraspError(f"--{next(iter(image_options)).replace('_', '-')} applies to image files only")
+    result = solve(load_shape(args.shape), **_ga_options(args))
+    return _report(result, args)
+
+
+def _image(args: argparse.Namespace) -> int:
+    from .imaging import image_outline
+    from .solve import solve
+
+    path = Path(args.shape)
+    if not path.exists():
+        raise FileNotFoundError(f"no such image: {args.shape}")
+    outline = image_outline(path, **_image_options(args))
+    result = solve(outline.vertices, **_ga_options(args))
+    return _report(result, args, outline)
+
+
+def _demo(args: argparse.Namespace) -> int:
+    from . import plot
+    from .io import save_results
+    from .solve import solve_many
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    results = solve_many(
+        [shapes.get(name) for name in DEMO_SHAPES],
+        fingers=3,
+        mu=args.mu,
+        population=args.population,
+        generations=args.generations,
+        seed=args.seed,
+    )
+    print(f"the paper's Figure 6: 3 fingers, mu = {args.mu:g}, {args.generations} generations, seed = {args.seed}\n")
+    print(f"  {'shape':<22}{'force closure':>14}{'fitness':>11}{'epsilon':>10}{'focus offset':>14}{'time':>10}")
+    for name, r in zip(DEMO_SHAPES, results):
+        print(
+            f"  {name:<22}{str(r.force_closure):>14}{r.fitness:>11.4g}{r.epsilon:>10.4g}"
+            f"{r.focus_offset:>14.3g}{r.elapsed_s * 1e3:>8.1f}ms"
+        )
+    figure_path = out / "figure6.png"
+    plt = plot._pyplot()
+    fig = plot.figure6(results, [name.replace("_", " ") for name in DEMO_SHAPES])
+    fig.savefig(figure_path, dpi=110)
+    plt.close(fig)
+    records = [dict(name=name, **r.to_dict()) for name, r in zip(DEMO_SHAPES, results)]
+    save_results(records, out / "figure6.jsonl")
+    print(f"\nfigure written to {figure_path}, results to {out / 'figure6.jsonl'}")
+    return 0
+
+
+def _progress(stream: TextIO, done: int, total: int, started: float) -> None:
+    width = 30
+    filled = width * done // max(total, 1)
+    elapsed = time.monotonic() - started
+    stream.write(f"\r  [{'#' * filled}{'.' * (width - filled)}] {done}/{total} shapes  {elapsed:5.1f}s")
+    if done == total:
+        stream.write("\n")
+    stream.flush()
+
+
+def _batch(args: argparse.Namespace) -> int:
+    from ._coerce import core_polygon
+    from .io import read_shape_lines
+    from .solve import _integer, _run_many, _seed, _settings
+
+    source = Path(args.shapes)
+    if not source.exists():
+        raise FileNotFoundError(f"no such file: {args.shapes}")
+    lines = read_shape_lines(source)
+    if not lines:
+        raise FcgraspError(f"{args.shapes}: no shapes (expected one JSON object per line)")
+    polygons = []
+    for number, _, vertices in lines:
+        try:
+            polygons.append(core_polygon(vertices))
+        except (FcgraspError, ValueError, TypeError) as err:
+            raise FcgraspError(f"{args.shapes}, line {number}: {err}") from None
+    options = _ga_options(args)
+    core_settings, settings = _settings(
+        options["fingers"], options["mu"], options["objective"], options["population"], options["generations"], {}
+    )
+    base = _seed(args.seed)
+    threads = None if args.threads is None else _integer(args.threads, "threads", 1)
+    show = sys.stderr.isatty() and not args.quiet
+    chunk = max(4 * (threads or os.cpu_count() or 1), 8)
+    started = time.monotonic()
+    out: TextIO = sys.stdout if args.out == "-" else open(args.out, "w")
+    try:
+        if show:
+            _progress(sys.stderr, 0, len(polygons), started)
+        closures = 0
+        for first in range(0, len(polygons), chunk):
+            results = _run_many(polygons[first:first + chunk], core_settings, settings, base, first, threads)
+            for (number, name, _), result in zip(lines[first:first + chunk], results):
+                record: dict[str, Any] = {"line": number}
+                if name is not None:
+                    record["name"] = name
+                record.update(result.to_dict())
+                out.write(json.dumps(record, allow_nan=False) + "\n")
+                closures += bool(result.force_closure)
+            if show:
+                _progress(sys.stderr, min(first + chunk, len(polygons)), len(polygons), started)
+    finally:
+        if out is not sys.stdout:
+            out.close()
+    if args.out != "-":
+        print(
+            f"{len(polygons)} shapes solved in {time.monotonic() - started:.2f} s (seed {base}), "
+            f"{closures} force closure; results written to {args.out}"
+        )
+    return 0
+
+
+def _add_ga_arguments(p: argparse.ArgumentParser, seed_default: Optional[int] = None) -> None:
+    ga = p.add_argument_group("genetic algorithm")
+    ga.add_argument("--fingers", type=int, default=3, help="number of fingers, 2-16 (default 3)")
+    ga.add_argument("--mu", type=float, default=0.3, help="friction coefficient (default 0.3)")
+    ga.add_argument("--objective", choices=["paper", "epsilon"], default="paper", help="what to optimise (default paper)")
+    ga.add_argument("--population", type=int, default=100, help="individuals per generation (default 100)")
+    ga.add_argument("--generations", type=int, default=100, help="generations (default 100, as in the paper)")
+    ga.add_argument(
+        "--seed", type=int, default=seed_default,
+        help="seed for a reproducible run" + (f" (default {seed_default})" if seed_default is not None else ""),
+    )
+
+
+def _add_image_arguments(p: argparse.ArgumentParser) -> None:
+    im = p.add_argument_group("image (PNG, JPEG or BMP)")
+    im.add_argument("--invert", action="store_true", help="the object is darker than its background")
+    im.add_argument("--threshold", type=float, help="grey level 0-255 between object and background (default Otsu's)")
+    im.add_argument("--tolerance", type=float, help="largest distance of the outline from the polygon, in pixels")
+    im.add_argument("--max-vertices", type=int, help="at most this many polygon vertices")
+
+
+def _add_output_arguments(p: argparse.ArgumentParser) -> None:
+    o = p.add_argument_group("output")
+    o.add_argument("--json", action="store_true", help="print the result as JSON instead of a table")
+    o.add_argument("--out", metavar="RESULT.json", help="also write the result as JSON (read it back with fcgrasp.io.load_result)")
+    o.add_argument("--plot", metavar="PATH", help="write a PNG of the grasp and the GA's convergence")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    """The ``fcgrasp`` argument parser (four commands: solve, image, demo, batch).
+
+    Examples
+    --------
+    >>> from fcgrasp.cli import build_parser
+    >>> build_parser().parse_args(["demo"]).out
+    '.'
+    """
+    raw = argparse.RawDescriptionHelpFormatter
+    parser = _Parser(
         prog="fcgrasp",
         description="Find and analyse force-closure point grasps on 2D polygons.",
-        epilog="example: fcgrasp solve l_shape --seed 1 --plot grasp.png",
+        epilog="examples:\n  fcgrasp demo\n  fcgrasp solve l_shape --seed 1 --plot grasp.png\n"
+        "  fcgrasp image part.png --invert --plot part_grasp.png\n  fcgrasp batch shapes.jsonl --out results.jsonl",
+        formatter_class=raw,
     )
-    commands = parser.add_subparsers(dest="command", required=True)
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
     solve = commands.add_parser(
         "solve",
-        help="find a grasp with the paper's genetic algorithm",
+        help="find a grasp of a gallery shape, a shape file or an image",
         description="Find a grasp with the paper's genetic algorithm and print it.",
         epilog="examples:\n  fcgrasp solve square\n  fcgrasp solve part.json --fingers 4 --plot part.png\n"
+        "  fcgrasp solve part.png --invert --out part_result.json\n\n"
+        "SHAPE: a gallery name, a JSON file ({\"vertices\": [[x, y], ...]} or a GeoJSON Polygon),\n"
+        "a text file of 'x y' lines, or a PNG/JPEG/BMP image.\n"
         f"gallery shapes: {', '.join(shapes.names())}",
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+        formatter_class=raw,
     )
-    solve.add_argument("shape", help="a gallery name, a JSON file or an 'x y' text file")
-    solve.add_argument("--fingers", type=int, default=3, help="number of fingers, 2-16 (default 3)")
-    solve.add_argument("--mu", type=float, default=0.3, help="friction coefficient (default 0.3)")
-    solve.add_argument("--objective", choices=["paper", "epsilon"], default="paper")
-    solve.add_argument("--population", type=int, default=100)
-    solve.add_argument("--generations", type=int, default=100)
-    solve.add_argument("--seed", type=int, default=None, help="seed for a reproducible run")
-    solve.add_argument("--json", action="store_true", help="print the result as JSON")
-    solve.add_argument("--plot", metavar="PATH", help="write a PNG of the grasp and the convergence")
+    solve.add_argument("shape", metavar="SHAPE", help="a gallery name, a JSON or 'x y' text file, or an image")
+    _add_ga_arguments(solve)
+    _add_image_arguments(solve)
+    _add_output_arguments(solve)
     solve.set_defaults(run=_solve)
+
+    image = commands.add_parser(
+        "image",
+        help="outline the object in a photo and grasp it",
+        description="Outline the largest object in a photo (PNG, JPEG or BMP) with few straight edges, "
+        "find a grasp of it, and draw the grasp over the photo. Coordinates are pixels, y up.",
+        epilog="examples:\n  fcgrasp image part.png --plot part_grasp.png\n"
+        "  fcgrasp image dark_part_on_paper.jpg --invert --max-vertices 8 --plot grasp.png",
+        formatter_class=raw,
+    )
+    image.add_argument("shape", metavar="PHOTO", help="a PNG, JPEG or BMP image")
+    _add_ga_arguments(image)
+    _add_image_arguments(image)
+    _add_output_arguments(image)
+    image.set_defaults(run=_image)
+
+    demo = commands.add_parser(
+        "demo",
+        help="reproduce the paper's Figure 6 (five shapes, one PNG)",
+        description="Reproduce the paper's Figure 6: the GA's convergence over 100 generations and the "
+        f"optimal grasp points for five gallery shapes ({', '.join(DEMO_SHAPES)}), in one PNG "
+        "(DIR/figure6.png), with the results as JSON lines (DIR/figure6.jsonl).",
+        epilog="examples:\n  fcgrasp demo\n  fcgrasp demo --out docs --seed 1",
+        formatter_class=raw,
+    )
+    demo.add_argument("--out", metavar="DIR", default=".", help="folder for figure6.png and figure6.jsonl (default .)")
+    demo.add_argument("--mu", type=float, default=0.3, help="friction coefficient (default 0.3)")
+    demo.add_argument("--population", type=int, default=100, help="individuals per generation (default 100)")
+    demo.add_argument("--generations", type=int, default=100, help="generations (default 100)")
+    demo.add_argument("--seed", type=int, default=1, help="seed (default 1: the same figure every time)")
+    demo.set_defaults(run=_demo)
+
+    batch = commands.add_parser(
+        "batch",
+        help="solve many shapes in parallel (JSON lines in, JSON lines out)",
+        description="Solve every shape of a JSON-lines file in parallel and write one result per line. "
+        'Each input line is an object with "vertices": [[x, y], ...] (and optionally a "name"), '
+        'a GeoJSON Polygon, or just the "name" of a gallery shape. Each output line is the result '
+        '(as fcgrasp solve --json) with the input\'s "line" number and "name". Shape i gets the seed '
+        "derived from --seed and i, so a run is reproducible. A progress bar shows on a terminal.",
+        epilog='examples:\n  fcgrasp batch shapes.jsonl --out results.jsonl --seed 7\n\n'
+        'shapes.jsonl:\n  {"name": "square"}\n  {"name": "part 7", "vertices": [[0, 0], [3, 0], [3, 1], [0, 1]]}',
+        formatter_class=raw,
+    )
+    batch.add_argument("shapes", metavar="SHAPES.jsonl", help="one JSON object per line")
+    batch.add_argument("--out", metavar="RESULTS.jsonl", required=True, help="where to write the results ('-': stdout)")
+    _add_ga_arguments(batch)
+    batch.add_argument("--threads", type=int, default=None, help="worker threads (default: all cores)")
+    batch.add_argument("--quiet", action="store_true", help="no progress bar")
+    batch.set_defaults(run=_batch)
     return parser
 
 
@@ -157,8 +361,17 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     try:
         return int(args.run(args))
     except (FcgraspError, ValueError, TypeError, OSError) as err:
-        print(f"fcgrasp: error: {err}", file=sys.stderr)
+        message = str(err).replace("\n", " ")
+        if isinstance(err, OSError) and err.filename is not None and err.strerror:
+            message = f"{err.strerror}: {err.filename}"
+        print(f"fcgrasp: error: {message}", file=sys.stderr)
         return 2
+    except ImportError as err:
+        print(f"fcgrasp: error: {err}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("fcgrasp: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

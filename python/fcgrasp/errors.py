@@ -7,6 +7,7 @@ __all__ = [
     "InvalidPolygonError",
     "InvalidContactError",
     "InvalidArgumentError",
+    "InvalidImageError",
 ]
 
 
@@ -36,3 +37,8 @@ class InvalidContactError(FcgraspError, ValueError):
 
 class InvalidArgumentError(FcgraspError, ValueError):
     """A numeric or named argument (``mu``, ``fingers``, ...) is out of range."""
+
+
+class InvalidImageError(FcgraspError, ValueError):
+    """An image cannot be decoded (corrupt, empty, not PNG/JPEG/BMP) or holds no
+    object to outline; the message says which and, for files, names the path."""

@@ -298,6 +298,14 @@ def solve_many(
     base = _seed(seed)
     if threads is not None:
         threads = _integer(threads, "threads", 1)
-    seeds = [_core.derive_seed(base, i) for i in range(len(shapes))]
+    return _run_many(shapes, core_settings, settings, base, 0, threads)
+
+
+def _run_many(
+    shapes: list[Any], core_settings: Any, settings: dict[str, Any], base: int, first: int, threads: Optional[int]
+) -> list[GraspResult]:
+    """Solve validated core polygons ``shapes``, numbered from ``first`` for the seeds
+    (so that solving a long list in chunks gives what one ``solve_many`` call gives)."""
+    seeds = [_core.derive_seed(base, first + i) for i in range(len(shapes))]
     solutions = _core.solve_many(shapes, core_settings, seeds, threads)
     return [GraspResult(solution, settings) for solution in solutions]

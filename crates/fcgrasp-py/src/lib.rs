@@ -5,6 +5,7 @@
 
 mod analysis;
 mod error;
+mod outline;
 mod polygon;
 mod solve;
 
@@ -27,6 +28,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::solve_many, m)?)?;
     m.add_function(wrap_pyfunction!(solve::derive_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(outline::decode_image, m)?)?;
+    m.add_function(wrap_pyfunction!(outline::outline, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -54,7 +54,9 @@ pub struct OutlineOptions {
     /// Grey level in `[0, 255]` separating object and background; `None`: Otsu's.
     pub threshold: Option<f64>,
     /// Largest distance, in pixels, of the object's border pixels from the polygon;
-    /// `None`: 1 % of the object's bounding-box diagonal, at least 1 pixel.
+    /// `None`: 2 % of the object's bounding-box diagonal, at least 1.5 pixels
+    /// (enough to ride over the few pixels of roughness that noise leaves on a
+    /// thresholded border, small enough to keep every corner of a part).
     pub tolerance: Option<f64>,
     /// At most this many vertices (at least 3): the tolerance grows until it holds.
     pub max_vertices: Option<usize>,
@@ -78,6 +80,11 @@ pub struct Outline {
     /// Image height in pixels.
     pub height: u32,
 }
+
+/// Default tolerance as a share of the object's bounding-box diagonal.
+pub const DEFAULT_TOLERANCE: f64 = 0.02;
+/// Smallest default tolerance, in pixels.
+pub const MIN_TOLERANCE: f64 = 1.5;
 
 fn image_error(message: impl Into<String>) -> Error {
     Error::InvalidImage(message.into())
@@ -277,7 +284,7 @@ pub fn outline(image: &GrayImage, options: &OutlineOptions) -> Result<Outline> {
         .map(|p| [f64::from(p.x - 1) + 0.5, h - (f64::from(p.y - 1) + 0.5)])
         .collect();
     let diagonal = f64::from(x1 - x0).hypot(f64::from(y1 - y0));
-    let mut tolerance = options.tolerance.unwrap_or((0.01 * diagonal).max(1.0));
+    let mut tolerance = options.tolerance.unwrap_or((DEFAULT_TOLERANCE * diagonal).max(MIN_TOLERANCE));
     let mut breaks = breakpoints(border, &points, tolerance);
     if let Some(max) = options.max_vertices {
         if breaks.len() > max {
@@ -300,7 +307,11 @@ pub fn outline(image: &GrayImage, options: &OutlineOptions) -> Result<Outline> {
             breaks = found;
         }
     }
-    let fitted = fit_vertices(&points, &breaks, tolerance);
+    // Rounded to 1e-9 px, so that exact inputs give clean numbers.
+    let fitted: Vec<[f64; 2]> = fit_vertices(&points, &breaks, tolerance)
+        .into_iter()
+        .map(|p| [(p[0] * 1e9).round() / 1e9, (p[1] * 1e9).round() / 1e9])
+        .collect();
     let polygon = match Polygon::new(&fitted) {
         Ok(p) => p,
         Err(_) => {

@@ -1,0 +1,48 @@
+//! Polygons from images: decoding and outlining with the GIL released.
+
+use crate::error::IntoPyResult;
+use crate::polygon::array_of;
+use fcgrasp::outline::{self as outlining, OutlineOptions};
+use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
+use pyo3::prelude::*;
+
+/// Decodes PNG, JPEG or BMP bytes into an `(h, w)` `uint8` grey image.
+#[pyfunction]
+pub fn decode_image<'py>(py: Python<'py>, data: &[u8]) -> PyResult<Bound<'py, PyArray2<u8>>> {
+    let data = data.to_vec();
+    let image = py.detach(|| outlining::decode(&data)).py(py)?;
+    let (w, h) = image.dimensions();
+    PyArray1::from_vec(py, image.into_raw()).reshape([h as usize, w as usize])
+}
+
+/// The largest object's outline in an `(h, w)` `uint8` grey image:
+/// `(vertices, threshold, tolerance, border_pixels)`.
+#[pyfunction]
+#[pyo3(signature = (pixels, threshold=None, tolerance=None, max_vertices=None, invert=false))]
+pub fn outline<'py>(
+    py: Python<'py>,
+    pixels: PyReadonlyArray2<'_, u8>,
+    threshold: Option<f64>,
+    tolerance: Option<f64>,
+    max_vertices: Option<usize>,
+    invert: bool,
+) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, usize)> {
+    let view = pixels.as_array();
+    let (h, w) = view.dim();
+    let too_big = |n: usize| {
+        u32::try_from(n).map_err(|_| {
+            crate::error::to_py_err(
+                py,
+                fcgrasp::Error::InvalidImage(format!("the image is too large ({w} x {h} pixels)")),
+            )
+        })
+    };
+    let (w32, h32) = (too_big(w)?, too_big(h)?);
+    let raw: Vec<u8> = view.iter().copied().collect();
+    let options = OutlineOptions { threshold, tolerance, max_vertices, invert };
+    let found = py
+        .detach(|| outlining::gray_image(w32, h32, raw).and_then(|img| outlining::outline(&img, &options)))
+        .py(py)?;
+    let vertices = array_of(py, found.polygon.vertices().iter().map(|p| [p.x, p.y]))?;
+    Ok((vertices, found.threshold, found.tolerance, found.border_pixels))
+}

@@ -1,0 +1,361 @@
+"""Shapes in and results out: read polygons from files, images or the gallery; write results as JSON and read them back."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any, Iterable, Iterator, Optional, Union
+
+import numpy as np
+
+from . import shapes
+from .errors import FcgraspError, InvalidArgumentError
+
+__all__ = [
+    "IMAGE_SUFFIXES",
+    "ResultRecord",
+    "load_result",
+    "load_results",
+    "load_shape",
+    "read_shape_lines",
+    "save_result",
+    "save_results",
+]
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+#: File suffixes read as images by :func:`load_shape`.
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
+
+
+def _vertices_from_json(data: Any, where: str) -> np.ndarray:
+    if isinstance(data, dict) and data.get("type") == "Feature":
+        data = data.get("geometry") or {}
+    if isinstance(data, dict) and data.get("type") == "Polygon":
+        rings = data.get("coordinates")
+        if not isinstance(rings, list) or not rings:
+            raise FcgraspError(f"{where}: a GeoJSON Polygon needs coordinates [[[x, y], ...]]")
+        return np.asarray(rings[0], dtype=float)
+    if isinstance(data, dict) and "vertices" in data:
+        return np.asarray(data["vertices"], dtype=float)
+    raise FcgraspError(f'{where}: expected {{"vertices": [[x, y], ...]}} or a GeoJSON Polygon')
+
+
+def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
+    """Vertices from a gallery name, a JSON file (``{"vertices": ...}`` or a GeoJSON
+    Polygon or Feature), an image (``.png .jpg .jpeg .bmp``, outlined by
+    :func:`fcgrasp.polygon_from_image` with ``image_options``) or a text file of
+    ``x y`` (or ``x,y``) lines (``#`` starts a comment).
+
+    Parameters
+    ----------
+    spec : str or path-like
+        A file that exists, else a gallery name.
+    **image_options
+        ``threshold``, ``tolerance``, ``max_vertices``, ``invert`` for images.
+
+    Returns
+    -------
+    numpy.ndarray (n, 2)
+
+    Raises
+    ------
+    FcgraspError
+        A name that is neither a file nor a gallery shape, or a malformed file (the
+        message names the file and line).
+
+    Examples
+    --------
+    >>> from fcgrasp.io import load_shape
+    >>> load_shape("square").shape
+    (4, 2)
+    """
+    path = Path(spec)
+    if not path.exists():
+        name = os.fspath(spec)
+        if name in shapes.names():
+            return shapes.get(name)
+        raise FcgraspError(f"{name!r} is neither a file nor a gallery shape ({', '.join(shapes.names())})")
+    if path.is_dir():
+        raise FcgraspError(f"{path} is a directory, not a shape file")
+    suffix = path.suffix.lower()
+    if suffix in IMAGE_SUFFIXES:
+        from .imaging import polygon_from_image
+
+        return polygon_from_image(path, **image_options)
+    if image_options:
+        raise InvalidArgumentError(
+            f"invalid argument `{next(iter(image_options))}`: image options apply to image files only"
+        )
+    text = path.read_text()
+    if suffix in (".json", ".geojson"):
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise FcgraspError(f"{spec}: not valid JSON ({exc})") from None
+        return _vertices_from_json(data, os.fspath(spec))
+    rows = []
+    for number, line in enumerate(text.splitlines(), 1):
+        line = line.split("#")[0].strip()
+        if not line:
+            continue
+        parts = line.replace(",", " ").split()
+        try:
+            rows.append([float(x) for x in parts])
+        except ValueError:
+            raise FcgraspError(f"{spec}, line {number}: expected two numbers, got {line!r}") from None
+        if len(parts) != 2:
+            raise FcgraspError(f"{spec}, line {number}: expected two numbers (x y), got {len(parts)}")
+    return np.asarray(rows, dtype=float)
+
+
+# ---------------------------------------------------------------- results
+
+_POINT_ARRAYS = ("vertices", "contacts", "normals", "forces")
+_VECTORS = ("centroid", "t", "s", "margins")
+_INF_WHEN_NONE = ("required_friction",)
+
+
+def _float(x: Any) -> float:
+    return math.nan if x is None else float(x)
+
+
+class ResultRecord:
+    """A result read back from JSON: the fields of a :class:`fcgrasp.GraspResult`
+    (or :class:`fcgrasp.GraspAnalysis`) as attributes, with numpy arrays where the
+    live object has them.
+
+    ``None`` in the JSON (a non-finite number) becomes ``nan`` again, except
+    ``required_friction`` which becomes ``inf`` (no friction admits an equilibrium);
+    ``forces`` that were ``None`` become a ``(k, 2)`` array of ``nan``; ``focus``
+    stays ``None`` or is a ``(2,)`` array. Keys that are not result fields (such as
+    the ``name`` and ``line`` that ``fcgrasp batch`` adds) are attributes too.
+    :meth:`to_dict` returns the JSON object as it was read, so a record can be
+    written again unchanged, and the record can be drawn by :mod:`fcgrasp.plot`.
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> from fcgrasp.io import ResultRecord
+    >>> r = fcgrasp.solve(fcgrasp.shapes.get("square"), seed=1)
+    >>> rec = ResultRecord(r.to_dict())
+    >>> rec.contacts.shape, rec.force_closure, (rec.contacts == r.contacts).all()
+    ((3, 2), True, True)
+    """
+
+    __slots__ = ("_data", "_fields")
+
+    def __init__(self, data: dict[str, Any]) -> None:
+        if not isinstance(data, dict):
+            raise TypeError(f"a result record is built from a dict, got {type(data).__name__}")
+        missing = [k for k in ("vertices", "contacts", "mu") if k not in data]
+        if missing:
+            raise FcgraspError(f"not a fcgrasp result: missing {', '.join(missing)}")
+        fields: dict[str, Any] = {}
+        for key, value in data.items():
+            if key in _POINT_ARRAYS and value is not None:
+                fields[key] = np.array([[_float(x) for x in row] for row in value], dtype=float).reshape(-1, 2)
+            elif key in _VECTORS and value is not None:
+                fields[key] = np.array([_float(x) for x in value], dtype=float)
+            elif key == "history" and value is not None:
+                fields[key] = np.array([[_float(x) for x in row] for row in value], dtype=float).reshape(-1, 2)
+            elif key == "edges":
+                fields[key] = np.array(value, dtype=np.int64)
+            elif key == "focus":
+                fields[key] = None if value is None else np.array(value, dtype=float)
+            elif key in _INF_WHEN_NONE and value is None:
+                fields[key] = math.inf
+            elif value is None and key not in ("seed", "settings", "focus", "name"):
+                fields[key] = math.nan
+            else:
+                fields[key] = value
+        if fields.get("forces") is None:
+            fields["forces"] = np.full((len(fields["contacts"]), 2), math.nan)
+        fields.setdefault("n_fingers", len(fields["contacts"]))
+        fields.setdefault("focus", None)
+        object.__setattr__(self, "_data", json.loads(json.dumps(data)))
+        object.__setattr__(self, "_fields", fields)
+
+    def __getattr__(self, name: str) -> Any:
+        fields = object.__getattribute__(self, "_fields")
+        try:
+            return fields[name]
+        except KeyError:
+            raise AttributeError(f"this result has no field {name!r}") from None
+
+    def __setattr__(self, name: str, value: Any) -> None:
+        raise AttributeError("ResultRecord is immutable")
+
+    def __dir__(self) -> list[str]:
+        return sorted(set(object.__dir__(self)) | set(self._fields))
+
+    def keys(self) -> list[str]:
+        """The field names, in the JSON's order."""
+        return list(self._fields)
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON object as read (a fresh copy)."""
+        return json.loads(json.dumps(self._data))
+
+    def __repr__(self) -> str:
+        f = self._fields
+        parts = [f"fingers={f.get('n_fingers')}", f"mu={f.get('mu')}"]
+        for key in ("objective", "fitness", "force_closure", "epsilon", "seed", "name"):
+            if key in f:
+                parts.append(f"{key}={f[key]!r}")
+        return f"ResultRecord({', '.join(parts)})"
+
+
+def _as_dict(result: Any) -> dict[str, Any]:
+    if isinstance(result, dict):
+        return result
+    to_dict = getattr(result, "to_dict", None)
+    if to_dict is None:
+        raise TypeError(f"cannot save a {type(result).__name__}: expected a result with to_dict() or a dict")
+    return to_dict()
+
+
+def save_result(result: Any, path: PathLike) -> Path:
+    """Write one result (``GraspResult``, ``GraspAnalysis``, :class:`ResultRecord` or a
+    dict) as an indented, strict JSON object (non-finite numbers are ``null``).
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.io, tempfile, os
+    >>> r = fcgrasp.solve(fcgrasp.shapes.get("hexagon"), seed=2)
+    >>> path = fcgrasp.io.save_result(r, os.path.join(tempfile.mkdtemp(), "hexagon.json"))
+    >>> fcgrasp.io.load_result(path).contacts.tolist() == r.contacts.tolist()
+    True
+    """
+    path = Path(path)
+    path.write_text(json.dumps(_as_dict(result), indent=2, allow_nan=False) + "\n")
+    return path
+
+
+def load_result(path: PathLike) -> ResultRecord:
+    """Read a result written by :func:`save_result` or ``fcgrasp solve --json``.
+
+    Raises
+    ------
+    FcgraspError
+        When the file is not JSON or not a result (the message names the file).
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.io, tempfile, os
+    >>> a = fcgrasp.analyze(fcgrasp.shapes.get("square"), [[0.5, 0], [0.5, 1]], mu=0.3)
+    >>> rec = fcgrasp.io.load_result(fcgrasp.io.save_result(a, os.path.join(tempfile.mkdtemp(), "a.json")))
+    >>> rec.force_closure, rec.required_friction, rec.focus is None
+    (True, 0.0, True)
+    """
+    text = Path(path).read_text()
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise FcgraspError(f"{os.fspath(path)}: not valid JSON ({exc})") from None
+    try:
+        return ResultRecord(data)
+    except (FcgraspError, TypeError, ValueError) as err:
+        raise FcgraspError(f"{os.fspath(path)}: {err}") from None
+
+
+def save_results(results: Iterable[Any], path: PathLike) -> Path:
+    """Write results as JSON lines (one compact object per line), as ``fcgrasp batch`` does.
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.io, tempfile, os
+    >>> rs = fcgrasp.solve_many([fcgrasp.shapes.get("square"), fcgrasp.shapes.get("pentagon")], seed=5)
+    >>> path = fcgrasp.io.save_results(rs, os.path.join(tempfile.mkdtemp(), "rs.jsonl"))
+    >>> [rec.seed for rec in fcgrasp.io.load_results(path)] == [r.seed for r in rs]
+    True
+    """
+    path = Path(path)
+    with path.open("w") as out:
+        for result in results:
+            out.write(json.dumps(_as_dict(result), allow_nan=False) + "\n")
+    return path
+
+
+def _lines(path: PathLike) -> Iterator[tuple[int, str]]:
+    with Path(path).open() as f:
+        for number, line in enumerate(f, 1):
+            if line.strip():
+                yield number, line
+
+
+def load_results(path: PathLike) -> list[ResultRecord]:
+    """Read JSON lines written by :func:`save_results` or ``fcgrasp batch``.
+
+    Raises
+    ------
+    FcgraspError
+        Naming the file and line of the first line that is not a result.
+
+    Examples
+    --------
+    >>> import fcgrasp.io, tempfile, os
+    >>> empty = os.path.join(tempfile.mkdtemp(), "none.jsonl")
+    >>> open(empty, "w").close()
+    >>> fcgrasp.io.load_results(empty)
+    []
+    """
+    records = []
+    for number, line in _lines(path):
+        try:
+            records.append(ResultRecord(json.loads(line)))
+        except json.JSONDecodeError as exc:
+            raise FcgraspError(f"{os.fspath(path)}, line {number}: not valid JSON ({exc})") from None
+        except (FcgraspError, TypeError, ValueError) as err:
+            raise FcgraspError(f"{os.fspath(path)}, line {number}: {err}") from None
+    return records
+
+
+def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarray]]:
+    """``(line number, name or None, vertices)`` for each line of a shapes JSONL file:
+    objects with ``vertices`` (optionally a ``name``), a GeoJSON Polygon/Feature, or a
+    gallery ``name`` alone. Used by ``fcgrasp batch``.
+
+    Examples
+    --------
+    >>> import fcgrasp.io, tempfile, os
+    >>> p = os.path.join(tempfile.mkdtemp(), "shapes.jsonl")
+    >>> _ = open(p, "w").write('{"name": "square"}\\n{"vertices": [[0, 0], [2, 0], [0, 1]]}\\n')
+    >>> [(n, name, v.shape) for n, name, v in fcgrasp.io.read_shape_lines(p)]
+    [(1, 'square', (4, 2)), (2, None, (3, 2))]
+    """
+    out = []
+    for number, line in _lines(path):
+        where = f"{os.fspath(path)}, line {number}"
+        try:
+            data = json.loads(line)
+        except json.JSONDecodeError as exc:
+            raise FcgraspError(f"{where}: not valid JSON ({exc})") from None
+        if not isinstance(data, dict):
+            raise FcgraspError(f'{where}: expected a JSON object with "vertices" or a gallery "name"')
+        name = data.get("name")
+        if name is not None and not isinstance(name, str):
+            raise FcgraspError(f"{where}: name must be a string")
+        try:
+            if "vertices" in data or data.get("type") in ("Polygon", "Feature"):
+                vertices = _vertices_from_json(data, where)
+            elif name is not None:
+                if name not in shapes.names():
+                    raise FcgraspError(
+                        f"{where}: {name!r} is not a gallery shape ({', '.join(shapes.names())}); "
+                        'give "vertices" for your own shapes'
+                    )
+                vertices = shapes.get(name)
+            else:
+                raise FcgraspError(f'{where}: expected "vertices" or a gallery "name"')
+        except (ValueError, TypeError) as err:
+            raise FcgraspError(f"{where}: vertices must be [[x, y], ...] numbers ({err})") from None
+        out.append((number, name, vertices))
+    return out
