@@ -360,6 +360,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     args = parser.parse_args(argv)
     try:
         return int(args.run(args))
+    except BrokenPipeError:  # e.g. `fcgrasp solve square | head`
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 1
     except (FcgraspError, ValueError, TypeError, OSError) as err:
         message = str(err).replace("\n", " ")
         if isinstance(err, OSError) and err.filename is not None and err.strerror:

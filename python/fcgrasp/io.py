@@ -155,6 +155,8 @@ class ResultRecord:
             raise FcgraspError(f"not a fcgrasp result: missing {', '.join(missing)}")
         fields: dict[str, Any] = {}
         for key, value in data.items():
+            if key == "forces" and value is None:
+                continue  # filled with NaN below
             if key in _POINT_ARRAYS and value is not None:
                 fields[key] = np.array([[_float(x) for x in row] for row in value], dtype=float).reshape(-1, 2)
             elif key in _VECTORS and value is not None:
@@ -173,6 +175,10 @@ class ResultRecord:
                 fields[key] = value
         if fields.get("forces") is None:
             fields["forces"] = np.full((len(fields["contacts"]), 2), math.nan)
+        if "forces" in data:  # keep the JSON's key order
+            fields = {key: fields[key] for key in data if key in fields} | {
+                key: value for key, value in fields.items() if key not in data
+            }
         fields.setdefault("n_fingers", len(fields["contacts"]))
         fields.setdefault("focus", None)
         object.__setattr__(self, "_data", json.loads(json.dumps(data)))

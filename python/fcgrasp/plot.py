@@ -1,13 +1,13 @@
-"""Pictures of grasps: the polygon with contacts, friction cones, forces, centroid and focus; GA convergence curves."""
+"""Pictures of grasps: the polygon with contacts, friction cones, forces, centroid and focus; GA convergence curves; the paper's Figure 6."""
 
 from __future__ import annotations
 
 import math
-from typing import Any, Optional
+from typing import Any, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["grasp", "convergence"]
+__all__ = ["grasp", "convergence", "figure6"]
 
 
 def _pyplot() -> Any:
@@ -39,17 +39,65 @@ def _axes(ax: Any) -> Any:
     return ax
 
 
-def grasp(result: Any, ax: Any = None, *, cone_length: Optional[float] = None, title: bool = True) -> Any:
+_LEGEND_ORDER = ("object", "friction cone", "equilibrium forces", "contacts", "centroid", "focus")
+
+
+def _background(ax: Any, background: Any) -> bool:
+    """Draw an image under the grasp; True when one was drawn."""
+    if background is None:
+        return False
+    image = getattr(background, "image", background)
+    image = np.asarray(image)
+    if image.ndim not in (2, 3):
+        raise ValueError(f"background must be an (h, w) or (h, w, 3|4) image, got shape {image.shape}")
+    h, w = image.shape[:2]
+    extent = getattr(background, "extent", (0.0, float(w), 0.0, float(h)))
+    ax.imshow(image, cmap="gray", vmin=0, vmax=255, extent=extent, origin="upper", zorder=-1, interpolation="nearest")
+    return True
+
+
+def _finger_numbers(ax: Any, contacts: np.ndarray, normals: np.ndarray, rho: float, color: str) -> None:
+    """Number the fingers just outside the boundary; fingers at (almost) the same
+    point share one label, e.g. ``2,3``."""
+    done: list[int] = []
+    for k in range(len(contacts)):
+        if k in done:
+            continue
+        group = [j for j in range(len(contacts)) if j not in done and np.linalg.norm(contacts[j] - contacts[k]) < 0.02 * rho]
+        done.extend(group)
+        where = contacts[k] - 0.11 * rho * normals[k]
+        from matplotlib import patheffects
+
+        ax.text(*where, ",".join(str(j + 1) for j in group), ha="center", va="center", fontsize=8,
+                color=color, zorder=7, path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")])
+
+
+def grasp(
+    result: Any,
+    ax: Any = None,
+    *,
+    cone_length: Optional[float] = None,
+    title: Any = True,
+    legend: bool = True,
+    background: Any = None,
+) -> Any:
     """Draw a grasp: polygon, contacts, friction cones, equilibrium forces (arrows),
     centroid and focus, with a legend and the key numbers in the title.
 
     Parameters
     ----------
-    result : GraspResult or GraspAnalysis
+    result : GraspResult, GraspAnalysis or fcgrasp.io.ResultRecord
     ax : matplotlib Axes, optional
         Drawn into a new figure when omitted.
     cone_length : float, optional
         Length of the drawn friction-cone edges (default ``0.25 rho``).
+    title : bool or str
+        True: the key numbers; a string: that title; False: none.
+    legend : bool
+        Draw the legend (below the axes, clear of the object).
+    background : ImageOutline or image array, optional
+        An image drawn under the grasp, in the polygon's pixel coordinates (y up),
+        e.g. the :class:`fcgrasp.ImageOutline` the polygon came from.
 
     Returns
     -------
@@ -67,33 +115,60 @@ def grasp(result: Any, ax: Any = None, *, cone_length: Optional[float] = None, t
     closed = np.vstack([vertices, vertices[:1]])
     rho = float(result.rho)
     length = 0.25 * rho if cone_length is None else float(cone_length)
-    ax.fill(closed[:, 0], closed[:, 1], color="#dfe7f2", zorder=0)
-    ax.plot(closed[:, 0], closed[:, 1], color="#34495e", lw=1.5, zorder=1, label="object")
+    on_image = _background(ax, background)
+    if on_image:
+        ax.fill(closed[:, 0], closed[:, 1], color="#4fc3f7", alpha=0.25, zorder=0)
+        ax.plot(closed[:, 0], closed[:, 1], color="#03a9f4", lw=1.8, zorder=1, label="object")
+    else:
+        ax.fill(closed[:, 0], closed[:, 1], color="#dfe7f2", zorder=0)
+        ax.plot(closed[:, 0], closed[:, 1], color="#34495e", lw=1.5, zorder=1, label="object")
     contacts, normals = np.asarray(result.contacts), np.asarray(result.normals)
     half_angle = math.atan(result.mu)
+    cone = "#ffb74d" if on_image else "#e67e22"
     for k, (p, n) in enumerate(zip(contacts, normals)):
         for sign in (1, -1):
             c, s = math.cos(sign * half_angle), math.sin(sign * half_angle)
             edge = np.array([c * n[0] - s * n[1], s * n[0] + c * n[1]])
-            ax.plot(*np.stack([p, p + length * edge]).T, color="#e67e22", lw=1, zorder=2,
+            ax.plot(*np.stack([p, p + length * edge]).T, color=cone, lw=1.2, zorder=2,
                     label="friction cone" if k == 0 and sign == 1 else None)
     forces = np.asarray(result.forces)
     if np.all(np.isfinite(forces)):
         biggest = max(np.linalg.norm(forces, axis=1).max(), 1e-300)
-        scale = 0.6 * rho / biggest
+        scale = 0.4 * rho / biggest
         for k, (p, f) in enumerate(zip(contacts, forces)):
             if np.linalg.norm(f) > 1e-9 * biggest:
                 ax.annotate("", xy=p + scale * f, xytext=p,
                             arrowprops=dict(arrowstyle="-|>", color="#c0392b", lw=1.8), zorder=4)
         ax.plot([], [], color="#c0392b", lw=1.8, label="equilibrium forces")
-    ax.scatter(contacts[:, 0], contacts[:, 1], s=60, color="#2c3e50", zorder=5, label="contacts")
+    _finger_numbers(ax, contacts, normals, rho, "#2c3e50")
+    ax.scatter(contacts[:, 0], contacts[:, 1], s=60, color="#2c3e50", edgecolor="white", linewidth=0.8,
+               zorder=5, label="contacts")
     centroid = np.asarray(result.centroid)
-    ax.scatter(*centroid, marker="+", s=120, color="#27ae60", zorder=6, label="centroid")
+    ax.scatter(*centroid, marker="+", s=140, linewidth=2, color="#27ae60", zorder=6, label="centroid")
+    # Room around the object for the cones and arrows, whatever was drawn.
+    lo, hi = vertices.min(axis=0), vertices.max(axis=0)
+    pad = 0.12 * float(np.max(hi - lo))
     if result.focus is not None:
-        ax.scatter(*result.focus, marker="x", s=80, color="#8e44ad", zorder=6, label="focus")
+        focus = np.asarray(result.focus)
+        visible = bool(np.all(focus >= lo - pad) and np.all(focus <= hi + pad))
+        ax.scatter(*focus, marker="x", s=80, linewidth=2, color="#8e44ad", zorder=6,
+                   label="focus" if visible else "focus (off the plot)")
     ax.set_aspect("equal")
-    ax.legend(loc="best", fontsize=8, framealpha=0.85)
-    if title:
+    if on_image:
+        h, w = np.asarray(getattr(background, "image", background)).shape[:2]
+        ax.set_xlim(max(lo[0] - pad, 0), min(hi[0] + pad, w))
+        ax.set_ylim(max(lo[1] - pad, 0), min(hi[1] + pad, h))
+    else:
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
+    if legend:
+        handles, labels = ax.get_legend_handles_labels()
+        order = sorted(range(len(labels)), key=lambda i: _LEGEND_ORDER.index(labels[i]) if labels[i] in _LEGEND_ORDER else 99)
+        ax.legend([handles[i] for i in order], [labels[i] for i in order], loc="upper center",
+                  bbox_to_anchor=(0.5, -0.07), ncol=3, fontsize=8, frameon=False)
+    if isinstance(title, str):
+        ax.set_title(title, fontsize=9)
+    elif title:
         closure = "force closure" if result.force_closure else "NOT force closure"
         ax.set_title(
             f"{result.n_fingers} fingers, mu = {result.mu:g}: {closure}\n"
@@ -104,13 +179,20 @@ def grasp(result: Any, ax: Any = None, *, cone_length: Optional[float] = None, t
     return ax
 
 
-def convergence(result: Any, ax: Any = None, *, label: Optional[str] = None) -> Any:
+def convergence(result: Any, ax: Any = None, *, label: Optional[str] = None, title: Any = True) -> Any:
     """Draw the GA's best and mean fitness per generation (the paper's Figure 6 curves).
+
+    The y axis is logarithmic down to 1e-4 and linear below it (``symlog``), so that
+    the best fitness, which falls to near 0, stays visible under the population mean.
 
     Parameters
     ----------
-    result : GraspResult
+    result : GraspResult or fcgrasp.io.ResultRecord
     ax : matplotlib Axes, optional
+    label : str, optional
+        Prefix of the curves' legend labels.
+    title : bool or str
+        True: the final best fitness; a string: that title; False: none.
 
     Returns
     -------
@@ -125,13 +207,88 @@ def convergence(result: Any, ax: Any = None, *, label: Optional[str] = None) -> 
     ['best', 'mean']
     """
     ax = _axes(ax)
-    history = np.asarray(result.history)
+    history = np.asarray(result.history, dtype=float)
     generations = np.arange(len(history))
     prefix = f"{label}: " if label else ""
     ax.plot(generations, history[:, 0], color="#2980b9", lw=1.8, label=f"{prefix}best")
     ax.plot(generations, history[:, 1], color="#95a5a6", lw=1.2, ls="--", label=f"{prefix}mean")
+    finite = history[np.isfinite(history)]
+    if finite.size and finite.min() >= 0:
+        ax.set_yscale("symlog", linthresh=1e-4, linscale=0.5)
+        ax.set_ylim(0, max(2.0 * finite.max(), 1e-3))
+    ax.set_xlim(0, max(len(history) - 1, 1))
+    ax.grid(True, which="major", color="#e5e8ec", lw=0.6)
     ax.set_xlabel("generation")
-    ax.set_ylabel(f"fitness ({result.objective})")
-    ax.set_title(f"convergence: best {history[-1, 0]:.3g} after {len(history) - 1} generations", fontsize=9)
-    ax.legend(fontsize=8)
+    ax.set_ylabel(f"fitness ({result.objective}, lower is better)")
+    if isinstance(title, str):
+        ax.set_title(title, fontsize=9)
+    elif title:
+        ax.set_title(f"convergence: best {history[-1, 0]:.3g} after {len(history) - 1} generations", fontsize=9)
+    ax.legend(fontsize=8, loc="upper right")
     return ax
+
+
+def figure6(results: Sequence[Any], names: Optional[Sequence[str]] = None) -> Any:
+    """The paper's Figure 6 for several shapes: for shape ``i``, panel (a), (c), ...
+    shows the GA's convergence and panel (b), (d), ... the optimal grasp points.
+
+    Shapes are columns: convergence on top, the grasp below, one legend for all.
+
+    Parameters
+    ----------
+    results : sequence of GraspResult (or ResultRecord)
+    names : sequence of str, optional
+        Shape names for the panel titles.
+
+    Returns
+    -------
+    matplotlib Figure
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.plot
+    >>> g = fcgrasp.shapes.gallery()
+    >>> rs = fcgrasp.solve_many([g["square"], g["pentagon"]], seed=1, generations=20)
+    >>> fig = fcgrasp.plot.figure6(rs, ["square", "pentagon"])
+    >>> len(fig.axes)
+    4
+    """
+    plt = _pyplot()
+    n = len(results)
+    if n == 0:
+        raise ValueError("figure6 needs at least one result")
+    names = list(names) if names is not None else [f"shape {i + 1}" for i in range(n)]
+    if len(names) != n:
+        raise ValueError(f"{len(names)} names for {n} results")
+    fig, axes = plt.subplots(2, n, figsize=(3.7 * n, 8.2), squeeze=False,
+                             gridspec_kw=dict(height_ratios=[1, 1.25]))
+    letters = "abcdefghijklmnopqrstuvwxyz"
+    for i, (result, name) in enumerate(zip(results, names)):
+        top, bottom = axes[0, i], axes[1, i]
+        convergence(result, ax=top, title=f"({letters[(2 * i) % 26]}) {name}: convergence")
+        if i:
+            top.set_ylabel("")
+        top.legend(fontsize=7, loc="upper right")
+        closure = "force closure" if result.force_closure else "not force closure"
+        grasp(result, ax=bottom, legend=False,
+              title=f"({letters[(2 * i + 1) % 26]}) {name}: grasp\nF = {result.fitness:.2g}, "
+                    f"eps = {result.epsilon:.3f}, {closure}")
+        bottom.tick_params(labelsize=7)
+        top.tick_params(labelsize=7)
+    handles, labels = [], []
+    for ax in axes[1]:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            if lab not in labels:
+                handles.append(h)
+                labels.append(lab)
+    order = sorted(range(len(labels)), key=lambda i: _LEGEND_ORDER.index(labels[i]) if labels[i] in _LEGEND_ORDER else 99)
+    fig.legend([handles[i] for i in order], [labels[i] for i in order], loc="lower center",
+               ncol=len(labels), fontsize=9, frameon=False)
+    mu = results[0].mu
+    fig.suptitle(
+        f"Force-closure grasps found by the genetic algorithm: {results[0].n_fingers} fingers, mu = {mu:g}, "
+        f"{len(np.asarray(results[0].history)) - 1} generations",
+        fontsize=11,
+    )
+    fig.tight_layout(rect=(0, 0.04, 1, 0.97))
+    return fig
