@@ -43,7 +43,7 @@ def wrenches(vertices: Any, contacts: Any, mu: float = 0.3) -> np.ndarray:
     --------
     >>> import fcgrasp
     >>> square = [[0, 0], [2, 0], [2, 2], [0, 2]]
-    >>> fcgrasp.wrenches(square, [[1, 0], [1, 2]], mu=0).tolist()
+    >>> (fcgrasp.wrenches(square, [[1, 0], [1, 2]], mu=0) + 0.0).tolist()  # + 0.0: no -0.0
     [[0.0, 0.0], [1.0, -1.0], [0.0, 0.0]]
     """
     polygon = core_polygon(vertices)

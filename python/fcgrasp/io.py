@@ -141,7 +141,7 @@ class ResultRecord:
     >>> from fcgrasp.io import ResultRecord
     >>> r = fcgrasp.solve(fcgrasp.shapes.get("square"), seed=1)
     >>> rec = ResultRecord(r.to_dict())
-    >>> rec.contacts.shape, rec.force_closure, (rec.contacts == r.contacts).all()
+    >>> rec.contacts.shape, rec.force_closure, bool((rec.contacts == r.contacts).all())
     ((3, 2), True, True)
     """
 
@@ -307,9 +307,9 @@ def load_results(path: PathLike) -> list[ResultRecord]:
 
     Examples
     --------
-    >>> import fcgrasp.io, tempfile, os
-    >>> empty = os.path.join(tempfile.mkdtemp(), "none.jsonl")
-    >>> open(empty, "w").close()
+    >>> import fcgrasp.io, tempfile, pathlib
+    >>> empty = pathlib.Path(tempfile.mkdtemp()) / "none.jsonl"
+    >>> empty.touch()
     >>> fcgrasp.io.load_results(empty)
     []
     """
@@ -331,9 +331,9 @@ def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarra
 
     Examples
     --------
-    >>> import fcgrasp.io, tempfile, os
-    >>> p = os.path.join(tempfile.mkdtemp(), "shapes.jsonl")
-    >>> _ = open(p, "w").write('{"name": "square"}\\n{"vertices": [[0, 0], [2, 0], [0, 1]]}\\n')
+    >>> import fcgrasp.io, tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "shapes.jsonl"
+    >>> _ = p.write_text('{"name": "square"}\\n{"vertices": [[0, 0], [2, 0], [0, 1]]}\\n')
     >>> [(n, name, v.shape) for n, name, v in fcgrasp.io.read_shape_lines(p)]
     [(1, 'square', (4, 2)), (2, None, (3, 2))]
     """

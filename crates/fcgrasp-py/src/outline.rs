@@ -39,10 +39,22 @@ pub fn outline<'py>(
     };
     let (w32, h32) = (too_big(w)?, too_big(h)?);
     let raw: Vec<u8> = view.iter().copied().collect();
-    let options = OutlineOptions { threshold, tolerance, max_vertices, invert };
+    let options = OutlineOptions {
+        threshold,
+        tolerance,
+        max_vertices,
+        invert,
+    };
     let found = py
-        .detach(|| outlining::gray_image(w32, h32, raw).and_then(|img| outlining::outline(&img, &options)))
+        .detach(|| {
+            outlining::gray_image(w32, h32, raw).and_then(|img| outlining::outline(&img, &options))
+        })
         .py(py)?;
     let vertices = array_of(py, found.polygon.vertices().iter().map(|p| [p.x, p.y]))?;
-    Ok((vertices, found.threshold, found.tolerance, found.border_pixels))
+    Ok((
+        vertices,
+        found.threshold,
+        found.tolerance,
+        found.border_pixels,
+    ))
 }

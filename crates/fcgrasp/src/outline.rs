@@ -157,11 +157,8 @@ pub fn read(path: impl AsRef<std::path::Path>) -> Result<GrayImage> {
 /// ```
 pub fn gray_image(width: u32, height: u32, pixels: Vec<u8>) -> Result<GrayImage> {
     let n = pixels.len();
-    GrayImage::from_raw(width, height, pixels).ok_or_else(|| {
-        image_error(format!(
-            "{n} pixels do not fill a {width} x {height} image"
-        ))
-    })
+    GrayImage::from_raw(width, height, pixels)
+        .ok_or_else(|| image_error(format!("{n} pixels do not fill a {width} x {height} image")))
 }
 
 fn check(options: &OutlineOptions) -> Result<()> {
@@ -217,9 +214,9 @@ pub fn outline(image: &GrayImage, options: &OutlineOptions) -> Result<Outline> {
             "the image is empty ({width} x {height} pixels)"
         )));
     }
-    let (lo, hi) = image
-        .pixels()
-        .fold((u8::MAX, u8::MIN), |(lo, hi), p| (lo.min(p.0[0]), hi.max(p.0[0])));
+    let (lo, hi) = image.pixels().fold((u8::MAX, u8::MIN), |(lo, hi), p| {
+        (lo.min(p.0[0]), hi.max(p.0[0]))
+    });
     if lo == hi {
         return Err(image_error(format!(
             "the image is uniform (every pixel is {lo}): there is no object to find"
@@ -241,11 +238,19 @@ pub fn outline(image: &GrayImage, options: &OutlineOptions) -> Result<Outline> {
         }
     }
     if count == 0 {
-        let side = if options.invert { "at most as bright as" } else { "brighter than" };
+        let side = if options.invert {
+            "at most as bright as"
+        } else {
+            "brighter than"
+        };
         return Err(image_error(format!(
             "no object: no pixel is {side} the threshold {} (the pixels range over {lo}..{hi}{})",
             short(threshold),
-            if options.threshold.is_none() { ", after a 3 x 3 median filter" } else { "" }
+            if options.threshold.is_none() {
+                ", after a 3 x 3 median filter"
+            } else {
+                ""
+            }
         )));
     }
     let contours = find_contours::<i32>(&mask);
@@ -271,7 +276,11 @@ pub fn outline(image: &GrayImage, options: &OutlineOptions) -> Result<Outline> {
     }
     if x0 == 1 && y0 == 1 && x1 == width as i32 && y1 == height as i32 && width > 2 && height > 2 {
         let other = if options.invert { "brighter" } else { "darker" };
-        let flag = if options.invert { "invert=False" } else { "invert=True" };
+        let flag = if options.invert {
+            "invert=False"
+        } else {
+            "invert=True"
+        };
         return Err(image_error(format!(
             "the object touches all four image borders, so it is probably the background; \
              if the object is {other} than its background, pass {flag} (--invert on the command line)"
@@ -284,7 +293,9 @@ pub fn outline(image: &GrayImage, options: &OutlineOptions) -> Result<Outline> {
         .map(|p| [f64::from(p.x - 1) + 0.5, h - (f64::from(p.y - 1) + 0.5)])
         .collect();
     let diagonal = f64::from(x1 - x0).hypot(f64::from(y1 - y0));
-    let mut tolerance = options.tolerance.unwrap_or((DEFAULT_TOLERANCE * diagonal).max(MIN_TOLERANCE));
+    let mut tolerance = options
+        .tolerance
+        .unwrap_or((DEFAULT_TOLERANCE * diagonal).max(MIN_TOLERANCE));
     let mut breaks = breakpoints(border, &points, tolerance);
     if let Some(max) = options.max_vertices {
         if breaks.len() > max {
@@ -388,7 +399,11 @@ fn breakpoints(border: &[Point<i32>], points: &[[f64; 2]], tolerance: f64) -> Ve
     second_curve.push(border[0]);
     let second = approximate_polygon_dp(&second_curve, tolerance, false);
     let mut breaks = indices_of(&border[..=far], &first, 0);
-    let mut rest = indices_of(&border[far..], &second[..second.len().saturating_sub(1)], far);
+    let mut rest = indices_of(
+        &border[far..],
+        &second[..second.len().saturating_sub(1)],
+        far,
+    );
     if rest.first() == breaks.last() {
         rest.remove(0);
     }
@@ -477,7 +492,10 @@ fn fit_line(pts: &[[f64; 2]]) -> Option<Line> {
     // Direction of largest spread: angle of the principal axis.
     let angle = 0.5 * (2.0 * sxy).atan2(sxx - syy);
     let normal = [-angle.sin(), angle.cos()];
-    Some(Line { normal, offset: normal[0] * mx + normal[1] * my })
+    Some(Line {
+        normal,
+        offset: normal[0] * mx + normal[1] * my,
+    })
 }
 
 fn intersect(a: Line, b: Line) -> Option<[f64; 2]> {
@@ -576,6 +594,7 @@ fn fit_vertices(points: &[[f64; 2]], breaks: &[usize], tolerance: f64) -> Vec<[f
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -602,25 +621,48 @@ mod tests {
 
     #[test]
     fn axis_aligned_rectangle_is_exact() {
-        let img = draw(100, 80, |x, y| (20.0..70.0).contains(&x) && (10.0..50.0).contains(&y));
+        let img = draw(100, 80, |x, y| {
+            (20.0..70.0).contains(&x) && (10.0..50.0).contains(&y)
+        });
         let found = outline(&img, &OutlineOptions::default()).unwrap();
-        near(&found.polygon, &[[20.0, 10.0], [70.0, 10.0], [70.0, 50.0], [20.0, 50.0]], 1e-9);
+        near(
+            &found.polygon,
+            &[[20.0, 10.0], [70.0, 10.0], [70.0, 50.0], [20.0, 50.0]],
+            1e-9,
+        );
     }
 
     #[test]
     fn object_touching_the_border_is_closed() {
         let img = draw(60, 40, |x, y| x < 30.0 && y < 25.0);
         let found = outline(&img, &OutlineOptions::default()).unwrap();
-        near(&found.polygon, &[[0.0, 0.0], [30.0, 0.0], [30.0, 25.0], [0.0, 25.0]], 1e-9);
+        near(
+            &found.polygon,
+            &[[0.0, 0.0], [30.0, 0.0], [30.0, 25.0], [0.0, 25.0]],
+            1e-9,
+        );
     }
 
     #[test]
     fn dark_object_needs_invert_and_says_so() {
-        let img = draw(60, 40, |x, y| !((10.0..40.0).contains(&x) && (10.0..30.0).contains(&y)));
+        let img = draw(60, 40, |x, y| {
+            !((10.0..40.0).contains(&x) && (10.0..30.0).contains(&y))
+        });
         let err = outline(&img, &OutlineOptions::default()).unwrap_err();
         assert!(err.to_string().contains("invert=True"), "{err}");
-        let found = outline(&img, &OutlineOptions { invert: true, ..Default::default() }).unwrap();
-        near(&found.polygon, &[[10.0, 10.0], [40.0, 10.0], [40.0, 30.0], [10.0, 30.0]], 1e-9);
+        let found = outline(
+            &img,
+            &OutlineOptions {
+                invert: true,
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        near(
+            &found.polygon,
+            &[[10.0, 10.0], [40.0, 10.0], [40.0, 30.0], [10.0, 30.0]],
+            1e-9,
+        );
     }
 
     #[test]
@@ -628,7 +670,14 @@ mod tests {
         let img = draw(120, 120, |x, y| (x - 60.0).hypot(y - 60.0) < 45.0);
         let free = outline(&img, &OutlineOptions::default()).unwrap();
         assert!(free.polygon.n_edges() > 8);
-        let capped = outline(&img, &OutlineOptions { max_vertices: Some(6), ..Default::default() }).unwrap();
+        let capped = outline(
+            &img,
+            &OutlineOptions {
+                max_vertices: Some(6),
+                ..Default::default()
+            },
+        )
+        .unwrap();
         assert!(capped.polygon.n_edges() <= 6 && capped.polygon.n_edges() >= 3);
         assert!(capped.tolerance > free.tolerance);
     }
@@ -637,9 +686,27 @@ mod tests {
     fn bad_options_name_the_argument() {
         let img = draw(10, 10, |x, _| x < 5.0);
         for (opts, name) in [
-            (OutlineOptions { threshold: Some(300.0), ..Default::default() }, "threshold"),
-            (OutlineOptions { tolerance: Some(0.0), ..Default::default() }, "tolerance"),
-            (OutlineOptions { max_vertices: Some(2), ..Default::default() }, "max_vertices"),
+            (
+                OutlineOptions {
+                    threshold: Some(300.0),
+                    ..Default::default()
+                },
+                "threshold",
+            ),
+            (
+                OutlineOptions {
+                    tolerance: Some(0.0),
+                    ..Default::default()
+                },
+                "tolerance",
+            ),
+            (
+                OutlineOptions {
+                    max_vertices: Some(2),
+                    ..Default::default()
+                },
+                "max_vertices",
+            ),
         ] {
             let err = outline(&img, &opts).unwrap_err();
             assert!(err.to_string().contains(name), "{err}");
@@ -649,7 +716,14 @@ mod tests {
     #[test]
     fn threshold_above_every_pixel_finds_no_object() {
         let img = draw(20, 20, |x, _| x < 5.0);
-        let err = outline(&img, &OutlineOptions { threshold: Some(250.0), ..Default::default() }).unwrap_err();
+        let err = outline(
+            &img,
+            &OutlineOptions {
+                threshold: Some(250.0),
+                ..Default::default()
+            },
+        )
+        .unwrap_err();
         assert!(err.to_string().contains("no object"), "{err}");
     }
 
