@@ -83,7 +83,7 @@ def _write_plot(result: Any, path: str, outline: Any = None) -> None:
     plot.grasp(result, ax=left, background=outline)
     plot.convergence(result, ax=right)
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 
