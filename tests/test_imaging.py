@@ -138,6 +138,7 @@ def test_files_round_trip(tmp_path: Path):
         assert fcgrasp.read_image(path).shape == (H, W)
         assert_same_vertices(fcgrasp.polygon_from_image(path), rotated(TRIANGLE, 15, CENTRE))
         assert_same_vertices(fcgrasp.polygon_from_image(str(path)), rotated(TRIANGLE, 15, CENTRE))
+        assert_same_vertices(fcgrasp.polygon_from_image(path.read_bytes()), rotated(TRIANGLE, 15, CENTRE))
 
 
 @pytest.mark.parametrize(

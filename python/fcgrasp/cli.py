@@ -6,6 +6,7 @@ import argparse
 import json
 import os
 import sys
+import textwrap
 import time
 from pathlib import Path
 from typing import Any, NoReturn, Optional, Sequence, TextIO
@@ -25,6 +26,10 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message: str) -> NoReturn:
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
+def _wrap(text: str) -> str:
+    return textwrap.fill(text, width=88)
 
 
 def _table(result: Any) -> str:
@@ -281,7 +286,7 @@ def build_parser() -> argparse.ArgumentParser:
     solve = commands.add_parser(
         "solve",
         help="find a grasp of a gallery shape, a shape file or an image",
-        description="Find a grasp with the paper's genetic algorithm and print it.",
+        description=_wrap("Find a grasp with the paper's genetic algorithm and print it."),
         epilog="examples:\n  fcgrasp solve square\n  fcgrasp solve part.json --fingers 4 --plot part.png\n"
         "  fcgrasp solve part.png --invert --out part_result.json\n\n"
         "SHAPE: a gallery name, a JSON file ({\"vertices\": [[x, y], ...]} or a GeoJSON Polygon),\n"
@@ -298,8 +303,10 @@ def build_parser() -> argparse.ArgumentParser:
     image = commands.add_parser(
         "image",
         help="outline the object in a photo and grasp it",
-        description="Outline the largest object in a photo (PNG, JPEG or BMP) with few straight edges, "
-        "find a grasp of it, and draw the grasp over the photo. Coordinates are pixels, y up.",
+        description=_wrap(
+            "Outline the largest object in a photo (PNG, JPEG or BMP) with few straight edges, "
+            "find a grasp of it, and draw the grasp over the photo. Coordinates are pixels, y up."
+        ),
         epilog="examples:\n  fcgrasp image part.png --plot part_grasp.png\n"
         "  fcgrasp image dark_part_on_paper.jpg --invert --max-vertices 8 --plot grasp.png",
         formatter_class=raw,
@@ -313,9 +320,11 @@ def build_parser() -> argparse.ArgumentParser:
     demo = commands.add_parser(
         "demo",
         help="reproduce the paper's Figure 6 (five shapes, one PNG)",
-        description="Reproduce the paper's Figure 6: the GA's convergence over 100 generations and the "
-        f"optimal grasp points for five gallery shapes ({', '.join(DEMO_SHAPES)}), in one PNG "
-        "(DIR/figure6.png), with the results as JSON lines (DIR/figure6.jsonl).",
+        description=_wrap(
+            "Reproduce the paper's Figure 6: the GA's convergence over 100 generations and the "
+            f"optimal grasp points for five gallery shapes ({', '.join(DEMO_SHAPES)}), in one PNG "
+            "(DIR/figure6.png), with the results as JSON lines (DIR/figure6.jsonl)."
+        ),
         epilog="examples:\n  fcgrasp demo\n  fcgrasp demo --out docs --seed 1",
         formatter_class=raw,
     )
@@ -329,11 +338,13 @@ def build_parser() -> argparse.ArgumentParser:
     batch = commands.add_parser(
         "batch",
         help="solve many shapes in parallel (JSON lines in, JSON lines out)",
-        description="Solve every shape of a JSON-lines file in parallel and write one result per line. "
-        'Each input line is an object with "vertices": [[x, y], ...] (and optionally a "name"), '
-        'a GeoJSON Polygon, or just the "name" of a gallery shape. Each output line is the result '
-        '(as fcgrasp solve --json) with the input\'s "line" number and "name". Shape i gets the seed '
-        "derived from --seed and i, so a run is reproducible. A progress bar shows on a terminal.",
+        description=_wrap(
+            "Solve every shape of a JSON-lines file in parallel and write one result per line. "
+            'Each input line is an object with "vertices": [[x, y], ...] (and optionally a "name"), '
+            'a GeoJSON Polygon, or just the "name" of a gallery shape. Each output line is the result '
+            '(as fcgrasp solve --json) with the input\'s "line" number and "name". Shape i gets the seed '
+            "derived from --seed and i, so a run is reproducible. A progress bar shows on a terminal."
+        ),
         epilog='examples:\n  fcgrasp batch shapes.jsonl --out results.jsonl --seed 7\n\n'
         'shapes.jsonl:\n  {"name": "square"}\n  {"name": "part 7", "vertices": [[0, 0], [3, 0], [3, 1], [0, 1]]}',
         formatter_class=raw,
