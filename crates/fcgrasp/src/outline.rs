@@ -633,6 +633,45 @@ mod tests {
     }
 
     #[test]
+    fn rotated_noisy_triangle_within_a_pixel_and_a_half() {
+        // Triangle (60, 40), (230, 70), (110, 170) in y-up pixels, rotated by 0.4 rad
+        // about (150, 110), drawn with 4 x 4 supersampling and +-40 grey levels of
+        // deterministic pseudo-random noise.
+        let (c, s) = (0.4f64.cos(), 0.4f64.sin());
+        let rot = |p: [f64; 2]| {
+            let (x, y) = (p[0] - 150.0, p[1] - 110.0);
+            [150.0 + c * x - s * y, 110.0 + s * x + c * y]
+        };
+        let tri = [rot([60.0, 40.0]), rot([230.0, 70.0]), rot([110.0, 170.0])];
+        let inside = |x: f64, y: f64| {
+            (0..3).all(|i| {
+                let (a, b) = (tri[i], tri[(i + 1) % 3]);
+                (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]) > 0.0
+            })
+        };
+        let (w, h) = (300u32, 220u32);
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let img = GrayImage::from_fn(w, h, |col, row| {
+            let mut hits = 0;
+            for i in 0..4 {
+                for j in 0..4 {
+                    let x = f64::from(col) + (f64::from(i) + 0.5) / 4.0;
+                    let y = f64::from(h) - f64::from(row) - (f64::from(j) + 0.5) / 4.0;
+                    hits += u32::from(inside(x, y));
+                }
+            }
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let noise = (state % 81) as f64 - 40.0;
+            let level = 40.0 + 170.0 * f64::from(hits) / 16.0 + noise;
+            Luma([level.clamp(0.0, 255.0) as u8])
+        });
+        let found = outline(&img, &OutlineOptions::default()).unwrap();
+        near(&found.polygon, &tri, 1.5);
+    }
+
+    #[test]
     fn object_touching_the_border_is_closed() {
         let img = draw(60, 40, |x, y| x < 30.0 && y < 25.0);
         let found = outline(&img, &OutlineOptions::default()).unwrap();
