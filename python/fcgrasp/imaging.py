@@ -109,6 +109,15 @@ class ImageOutline:
         Number of pixels on the object's outer border.
     image : numpy.ndarray of uint8 (h, w)
         The grey image that was outlined (row 0 at the top).
+
+    Examples
+    --------
+    >>> import numpy as np, fcgrasp
+    >>> picture = np.zeros((40, 60), dtype=np.uint8)
+    >>> picture[5:25, 10:50] = 200
+    >>> found = fcgrasp.image_outline(picture)
+    >>> found.image.shape, found.threshold, fcgrasp.Polygon(found.vertices).area
+    ((40, 60), 0.0, 800.0)
     """
 
     vertices: np.ndarray
