@@ -11,6 +11,7 @@ pub fn to_py_err(py: Python<'_>, err: fcgrasp::Error) -> PyErr {
         fcgrasp::Error::InvalidContact(_) => "InvalidContactError",
         fcgrasp::Error::InvalidArgument { .. } => "InvalidArgumentError",
         fcgrasp::Error::Cancelled => "FcgraspError",
+        fcgrasp::Error::InvalidImage(_) => "InvalidImageError",
     };
     let message = err.to_string();
     match py

@@ -16,6 +16,9 @@ pub enum Error {
     /// The computation was cancelled through its cancellation flag.
     #[error("cancelled")]
     Cancelled,
+    /// An image cannot be read or decoded, or holds no object to outline.
+    #[error("invalid image: {0}")]
+    InvalidImage(String),
     /// A numeric or named argument is out of its admissible range.
     #[error("invalid argument `{name}`: {message}")]
     InvalidArgument {
