@@ -8,7 +8,10 @@
 //! * [`wrench`]: primitive wrenches of Coulomb friction cones;
 //! * [`closure`]: equilibrium, force closure and the Ferrari–Canny epsilon;
 //! * [`quality`]: required friction, equilibrium forces, focus, the paper's three
-//!   stability measures and the empirical measures Q1–Q3.
+//!   stability measures and the empirical measures Q1–Q3;
+//! * [`nguyen`]: Nguyen's frictionless 4-finger construction;
+//! * [`three_force`]: the equilibrium analysis of three applied forces (Mishra);
+//! * [`approach`]: whether a finger can reach a contact along its outward normal.
 //!
 //! # Example
 //! ```
@@ -23,14 +26,17 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod approach;
 pub mod batch;
 pub mod closure;
 pub mod contact;
 pub mod error;
 pub mod ga;
+pub mod nguyen;
 pub mod polygon;
 pub mod quality;
 pub mod solve;
+pub mod three_force;
 pub mod wrench;
 
 pub use contact::Contact;

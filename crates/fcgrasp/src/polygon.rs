@@ -405,6 +405,23 @@ impl Polygon {
             distance: (proj.point - p).norm(),
         }
     }
+
+    /// Distance along the unit direction `direction` from `origin` to the first point
+    /// of the boundary within `max_distance` (parry's polyline ray cast), or `None`.
+    ///
+    /// # Example
+    /// ```
+    /// use nalgebra::{Point2, Vector2};
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let hit = square.cast_ray(Point2::new(0.5, -1.0), Vector2::new(0.0, 1.0), 10.0);
+    /// assert_eq!(hit, Some(1.0));
+    /// assert_eq!(square.cast_ray(Point2::new(0.5, -1.0), Vector2::new(0.0, -1.0), 10.0), None);
+    /// ```
+    pub fn cast_ray(&self, origin: Point2<f64>, direction: Vector2<f64>, max_distance: f64) -> Option<f64> {
+        use parry2d_f64::query::{Ray, RayCast};
+        self.boundary
+            .cast_local_ray(&Ray::new(origin, direction), max_distance, false)
+    }
 }
 
 #[cfg(test)]

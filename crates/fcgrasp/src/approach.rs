@@ -1,0 +1,242 @@
+//! Approachability: whether a finger can reach a contact by moving in along the
+//! contact's outward normal without hitting the part.
+//!
+//! A finger is modelled as a straight rod of width `w` (a segment of length `w`
+//! centred on the contact, along the edge) that slides towards the contact along
+//! `-n` (the outward normal), from a distance `L` (the finger length; infinite by
+//! default). In the contact's frame, with `a` the distance outward from the edge and
+//! `b` the offset along the edge, the finger sweeps the region
+//! `0 < a <= L, |b| <= w / 2`. The contact is **approachable** when no part of the
+//! polygon's boundary lies in that region. Boundary points at `a <= delta`
+//! (`delta = 1e-9 rho`) do not count: they are the contact's own edge and the
+//! neighbours that meet it at a convex corner.
+//!
+//! * `w = 0`: the region is a ray (or a segment of length `L`), tested with parry's
+//!   ray cast on the boundary polyline, from `delta` outside the contact.
+//! * `w > 0`: every other edge is clipped exactly (Liang–Barsky) against the swept
+//!   rectangle; a finger wider than a slot is blocked by the slot's walls even when
+//!   the rays along its sides would pass.
+//!
+//! On a convex polygon every contact is approachable, for any length and width.
+
+use crate::contact::Contact;
+use crate::error::{Error, Result};
+use crate::polygon::Polygon;
+
+/// Boundary points closer than this fraction of `rho` outside the contact's edge do
+/// not block a finger.
+pub const START_OFFSET: f64 = 1e-9;
+
+/// The finger that approaches a contact.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Finger {
+    /// How far from the contact obstacles matter (`None`: any distance).
+    pub length: Option<f64>,
+    /// Width of the finger (0: a line).
+    pub width: f64,
+}
+
+impl Default for Finger {
+    fn default() -> Self {
+        Finger { length: None, width: 0.0 }
+    }
+}
+
+impl Finger {
+    /// Checks the finger's size.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `finger_length` unless it is `None` or a
+    /// finite number > 0, or `finger_width` unless it is a finite number >= 0.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::approach::Finger;
+    /// assert!(Finger { length: Some(1.0), width: 0.1 }.validate().is_ok());
+    /// assert!(Finger { length: Some(0.0), width: 0.1 }.validate().is_err());
+    /// ```
+    pub fn validate(&self) -> Result<()> {
+        if let Some(length) = self.length {
+            if !(length.is_finite() && length > 0.0) {
+                return Err(Error::argument(
+                    "finger_length",
+                    format!("must be a finite number > 0 (or None for unlimited), got {length}"),
+                ));
+            }
+        }
+        if !(self.width.is_finite() && self.width >= 0.0) {
+            return Err(Error::argument(
+                "finger_width",
+                format!("must be a finite number >= 0, got {}", self.width),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Clips the segment `p0 + u (p1 - p0)`, `u in [0, 1]`, in the contact frame against
+/// `a >= a_min`, `a <= a_max`, `|b| <= half`; whether anything is left.
+fn segment_meets_box(p0: (f64, f64), p1: (f64, f64), a_min: f64, a_max: f64, half: f64) -> bool {
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    let (da, db) = (p1.0 - p0.0, p1.1 - p0.1);
+    // Each constraint as g0 + u g1 >= 0.
+    let constraints = [
+        (p0.0 - a_min, da),
+        (a_max - p0.0, -da),
+        (half - p0.1, -db),
+        (p0.1 + half, db),
+    ];
+    for (g0, g1) in constraints {
+        if g1 == 0.0 {
+            if g0 < 0.0 {
+                return false;
+            }
+        } else {
+            let u = -g0 / g1;
+            if g1 > 0.0 {
+                lo = lo.max(u);
+            } else {
+                hi = hi.min(u);
+            }
+            if lo > hi {
+                return false;
+            }
+        }
+    }
+    lo <= hi
+}
+
+/// Whether `finger` can reach `contact` along its outward normal (see the module docs).
+///
+/// # Example
+/// ```
+/// use fcgrasp::{approach::{is_approachable, Finger}, Contact, Polygon};
+/// // A U: the slot x in [1, 2] is 2 deep; its inner walls face each other.
+/// let u = Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap();
+/// let wall = Contact::on_edge(&u, 3, 0.5).unwrap(); // x = 2, y = 2: faces the other wall
+/// let bottom = Contact::on_edge(&u, 4, 0.5).unwrap(); // slot bottom at (1.5, 1)
+/// let finger = Finger::default();
+/// assert!(!is_approachable(&u, &wall, &finger));
+/// assert!(is_approachable(&u, &bottom, &finger));
+/// // A finger wider than the slot cannot reach the bottom.
+/// assert!(!is_approachable(&u, &bottom, &Finger { length: None, width: 1.5 }));
+/// // One shorter than the gap between the walls reaches the wall.
+/// assert!(is_approachable(&u, &wall, &Finger { length: Some(0.9), width: 0.0 }));
+/// ```
+pub fn is_approachable(polygon: &Polygon, contact: &Contact, finger: &Finger) -> bool {
+    if polygon.is_convex() {
+        return true;
+    }
+    let delta = START_OFFSET * polygon.rho();
+    let outward = -contact.normal;
+    let reach = finger.length.unwrap_or(f64::INFINITY);
+    if finger.width == 0.0 {
+        let origin = contact.point + outward * delta;
+        let max = if reach.is_finite() { (reach - delta).max(0.0) } else { f64::MAX };
+        return polygon.cast_ray(origin, outward, max).is_none();
+    }
+    let half = 0.5 * finger.width;
+    let frame = |q: nalgebra::Point2<f64>| {
+        let r = q - contact.point;
+        (r.dot(&outward), r.dot(&contact.tangent))
+    };
+    (0..polygon.n_edges()).filter(|&j| j != contact.edge).all(|j| {
+        let (a, b) = polygon.edge(j);
+        !segment_meets_box(frame(a), frame(b), delta, reach, half)
+    })
+}
+
+/// [`is_approachable`] for each contact.
+pub fn approachable(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> Vec<bool> {
+    contacts.iter().map(|c| is_approachable(polygon, c, finger)).collect()
+}
+
+/// How many of `contacts` the finger cannot reach.
+pub fn blocked_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> usize {
+    contacts.iter().filter(|c| !is_approachable(polygon, c, finger)).count()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn u_shape() -> Polygon {
+        Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap()
+    }
+
+    fn l_shape() -> Polygon {
+        Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap()
+    }
+
+    #[test]
+    fn convex_parts_are_always_approachable() {
+        let sq = Polygon::new(&[[0., 0.], [1., 0.], [1., 1.], [0., 1.]]).unwrap();
+        let c = Contact::on_edge(&sq, 0, 1e-6).unwrap();
+        assert!(is_approachable(&sq, &c, &Finger { length: None, width: 10.0 }));
+    }
+
+    #[test]
+    fn u_inner_walls_are_blocked_over_their_whole_height() {
+        let u = u_shape();
+        for t in [1e-6, 0.1, 0.5, 0.9, 1.0 - 1e-6] {
+            for edge in [3, 5] {
+                let c = Contact::on_edge(&u, edge, t).unwrap();
+                assert!(!is_approachable(&u, &c, &Finger::default()), "edge {edge} t {t}");
+            }
+        }
+        // Outer walls and the tops of the arms are free.
+        for edge in [0, 1, 2, 6, 7] {
+            let c = Contact::on_edge(&u, edge, 0.5).unwrap();
+            assert!(is_approachable(&u, &c, &Finger::default()), "edge {edge}");
+        }
+    }
+
+    #[test]
+    fn slot_bottom_is_blocked_only_for_wide_fingers() {
+        let u = u_shape();
+        // Slot bottom: edge 4 from (2, 1) to (1, 1); x = 2 - t.
+        for t in [0.01, 0.3, 0.5, 0.99] {
+            let c = Contact::on_edge(&u, 4, t).unwrap();
+            assert!(is_approachable(&u, &c, &Finger::default()));
+            // Width 0.4: the finger spans x +- 0.2, so it fits iff 1.2 <= x <= 1.8.
+            let x = 2.0 - t;
+            let fits = (1.2..=1.8).contains(&x);
+            assert_eq!(is_approachable(&u, &c, &Finger { length: None, width: 0.4 }), fits, "t {t}");
+            // Short fingers are blocked by the walls too: the walls start at the bottom.
+            assert_eq!(is_approachable(&u, &c, &Finger { length: Some(0.1), width: 0.4 }), fits);
+        }
+    }
+
+    #[test]
+    fn l_inner_corner_needs_width_to_block() {
+        let l = l_shape();
+        // Edge 2 from (2, 1) to (1, 1): x = 2 - t; the arm's wall is x = 1.
+        for t in [0.5, 0.8, 0.95] {
+            let c = Contact::on_edge(&l, 2, t).unwrap();
+            assert!(is_approachable(&l, &c, &Finger::default()));
+            let x = 2.0 - t;
+            assert_eq!(is_approachable(&l, &c, &Finger { length: None, width: 0.3 }), x >= 1.15, "t {t}");
+        }
+    }
+
+    #[test]
+    fn ray_and_swept_box_agree_for_thin_fingers() {
+        let u = u_shape();
+        for edge in 0..u.n_edges() {
+            for t in [0.05, 0.5, 0.95] {
+                let c = Contact::on_edge(&u, edge, t).unwrap();
+                let ray = is_approachable(&u, &c, &Finger::default());
+                let thin = is_approachable(&u, &c, &Finger { length: None, width: 1e-9 });
+                assert_eq!(ray, thin, "edge {edge} t {t}");
+            }
+        }
+    }
+
+    #[test]
+    fn finger_size_is_validated() {
+        assert!(Finger { length: None, width: -1.0 }.validate().is_err());
+        assert!(Finger { length: Some(f64::NAN), width: 0.0 }.validate().is_err());
+        let msg = Finger { length: Some(-2.0), width: 0.0 }.validate().unwrap_err().to_string();
+        assert!(msg.contains("finger_length"), "{msg}");
+    }
+}
