@@ -43,5 +43,5 @@ pub use contact::Contact;
 pub use error::{Error, Result};
 pub use polygon::Polygon;
 pub use quality::{analyze, Analysis, QualityOptions};
-pub use solve::{solve, solve_many, Objective, Solution, SolveOptions};
+pub use solve::{solve, solve_many, Approach, Objective, Solution, SolveOptions};
 pub use wrench::{primitive_wrenches, WrenchFrame};

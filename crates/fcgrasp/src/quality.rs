@@ -1,5 +1,6 @@
 //! Required friction, equilibrium forces, the focus, the paper's stability measures and Q1–Q3.
 
+use crate::approach::{self, Finger};
 use crate::closure::{self, is_equilibrium, is_force_closure};
 use crate::contact::Contact;
 use crate::error::{check_mu, Error, Result};
@@ -23,6 +24,9 @@ pub struct QualityOptions {
     pub margin_threshold: f64,
     /// Q3's finger extension `eta`; `None` means `rho`.
     pub finger_extension: Option<f64>,
+    /// The finger that must reach each contact along its outward normal (for
+    /// [`Analysis::approachable`] and the GA's approach check).
+    pub finger: Finger,
 }
 
 impl Default for QualityOptions {
@@ -32,6 +36,7 @@ impl Default for QualityOptions {
             dynamic_penalty: 0.5,
             margin_threshold: 0.1,
             finger_extension: None,
+            finger: Finger::default(),
         }
     }
 }
@@ -60,7 +65,7 @@ impl QualityOptions {
                 ));
             }
         }
-        Ok(())
+        self.finger.validate()
     }
 }
 
@@ -89,6 +94,9 @@ pub struct Analysis {
     pub focus_offset: f64,
     /// Per finger grasping margin `|2 t - 1|`.
     pub margins: Vec<f64>,
+    /// Per finger: whether the finger of [`QualityOptions::finger`] can reach the
+    /// contact along its outward normal (always true on a convex polygon).
+    pub approachable: Vec<bool>,
     /// Paper measure 1: every force can stay inside its friction cone (equilibrium at `mu`).
     pub force_arrangement_fit: bool,
     /// Paper measure 2: mean grasping margin.
@@ -356,6 +364,7 @@ pub fn analyze(
     let focus = forces.as_ref().and_then(|f| focus(&points, f));
     let focus_offset = focus.map_or(f64::NAN, |f| (f - frame.centroid).norm() / frame.rho);
     let margins: Vec<f64> = contacts.iter().map(|c| (2.0 * c.t - 1.0).abs()).collect();
+    let approachable = approach::approachable(polygon, contacts, &options.finger);
     let grasping_margin = margins.iter().sum::<f64>() / margins.len() as f64;
     let paper_fitness = fitness_from_tests(equilibrium, force_closure, grasping_margin, options);
     let t: Vec<f64> = contacts.iter().map(|c| c.t).collect();
@@ -384,6 +393,7 @@ pub fn analyze(
         focus,
         focus_offset,
         margins,
+        approachable,
         force_arrangement_fit: equilibrium,
         grasping_margin,
         real_focus_fit: force_closure,

@@ -1,5 +1,6 @@
 //! Grasp synthesis: the GA with the paper's or the epsilon objective, for one polygon or many.
 
+use crate::approach::blocked_count;
 use crate::closure::{is_equilibrium, is_force_closure, signed_epsilon};
 use crate::contact::{Contact, VERTEX_TOLERANCE};
 use crate::error::{check_mu, Error, Result};
@@ -68,6 +69,63 @@ impl Objective {
     }
 }
 
+/// Whether the GA requires every finger to reach its contact along the outward normal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Approach {
+    /// `Normal` on non-convex polygons, `Off` on convex ones (where every contact is
+    /// approachable anyway).
+    Auto,
+    /// Penalise each contact that the finger of [`QualityOptions::finger`] cannot
+    /// reach (see [`crate::approach`]), so that returned grasps are approachable
+    /// whenever the GA finds such a grasp.
+    Normal,
+    /// No approach check.
+    Off,
+}
+
+impl Approach {
+    /// Parses `"auto"`, `"normal"` or `"none"`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `approach` for any other name.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::solve::Approach;
+    /// assert_eq!(Approach::parse("none").unwrap(), Approach::Off);
+    /// assert!(Approach::parse("side").is_err());
+    /// ```
+    pub fn parse(name: &str) -> Result<Approach> {
+        match name {
+            "auto" => Ok(Approach::Auto),
+            "normal" => Ok(Approach::Normal),
+            "none" => Ok(Approach::Off),
+            other => Err(Error::argument(
+                "approach",
+                format!("unknown approach {other:?}; expected \"normal\", \"none\" or None (normal on non-convex polygons)"),
+            )),
+        }
+    }
+
+    /// `Auto` made concrete for `polygon`.
+    pub fn resolve(self, polygon: &Polygon) -> Approach {
+        match self {
+            Approach::Auto if polygon.is_convex() => Approach::Off,
+            Approach::Auto => Approach::Normal,
+            other => other,
+        }
+    }
+
+    /// The approach's name (`"auto"`, `"normal"`, `"none"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Approach::Auto => "auto",
+            Approach::Normal => "normal",
+            Approach::Off => "none",
+        }
+    }
+}
+
 /// Settings of a synthesis run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SolveOptions {
@@ -81,6 +139,8 @@ pub struct SolveOptions {
     pub quality: QualityOptions,
     /// GA settings, including the seed.
     pub ga: GaConfig,
+    /// The approach check (default [`Approach::Auto`]).
+    pub approach: Approach,
 }
 
 impl Default for SolveOptions {
@@ -91,7 +151,27 @@ impl Default for SolveOptions {
             objective: Objective::Paper,
             quality: QualityOptions::default(),
             ga: GaConfig::default(),
+            approach: Approach::Auto,
         }
+    }
+}
+
+impl SolveOptions {
+    /// The penalty the GA adds per contact the finger cannot reach: more than the
+    /// objective's whole range (`2 U_s + U_d` for the paper's fitness, `2 √2 √(1 +
+    /// mu²)` bounds minus the signed epsilon), plus 1, so that a grasp with fewer
+    /// blocked fingers always ranks better.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(fcgrasp::SolveOptions::default().blocked_finger_penalty(), 3.5);
+    /// ```
+    pub fn blocked_finger_penalty(&self) -> f64 {
+        let range = match self.objective {
+            Objective::Paper => 2.0 * self.quality.static_penalty + self.quality.dynamic_penalty,
+            Objective::Epsilon => 2.0 * (2.0 * (1.0 + self.mu * self.mu)).sqrt(),
+        };
+        range + 1.0
     }
 }
 
@@ -143,6 +223,8 @@ pub struct Solution {
     pub elapsed_s: f64,
     /// The settings used.
     pub options: SolveOptions,
+    /// The approach check used on this polygon ([`Approach::Auto`] resolved).
+    pub approach: Approach,
 }
 
 /// The contact for a gene: the boundary point at perimeter coordinate `s`, nudged off
@@ -177,6 +259,8 @@ struct Evaluator<'a> {
     options: SolveOptions,
     contacts: Vec<Contact>,
     wrenches: Vec<nalgebra::Vector3<f64>>,
+    /// Penalty per blocked finger, 0 without the approach check.
+    blocked_penalty: f64,
 }
 
 impl<'a> Evaluator<'a> {
@@ -187,6 +271,10 @@ impl<'a> Evaluator<'a> {
             options,
             contacts: Vec::with_capacity(options.fingers),
             wrenches: Vec::with_capacity(2 * options.fingers),
+            blocked_penalty: match options.approach.resolve(polygon) {
+                Approach::Normal => options.blocked_finger_penalty(),
+                _ => 0.0,
+            },
         }
     }
 
@@ -195,7 +283,7 @@ impl<'a> Evaluator<'a> {
         self.contacts.extend(genes.iter().map(|&s| contact_for_gene(self.polygon, s)));
         self.wrenches.clear();
         push_primitive_wrenches(&self.frame, &self.contacts, self.options.mu, &mut self.wrenches);
-        match self.options.objective {
+        let value = match self.options.objective {
             Objective::Paper => {
                 let force_closure = is_force_closure(&self.wrenches);
                 let equilibrium = force_closure || is_equilibrium(&self.wrenches);
@@ -204,6 +292,12 @@ impl<'a> Evaluator<'a> {
                 fitness_from_tests(equilibrium, force_closure, margin, &self.options.quality)
             }
             Objective::Epsilon => -signed_epsilon(&self.wrenches),
+        };
+        if self.blocked_penalty > 0.0 {
+            let blocked = blocked_count(self.polygon, &self.contacts, &self.options.quality.finger);
+            value + self.blocked_penalty * blocked as f64
+        } else {
+            value
         }
     }
 }
@@ -244,6 +338,7 @@ pub fn solve(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
         seed: options.ga.seed,
         elapsed_s: started.elapsed().as_secs_f64(),
         options: *options,
+        approach: options.approach.resolve(polygon),
     })
 }
 
@@ -341,6 +436,28 @@ mod tests {
         let options = SolveOptions { mu: 0.0, ..SolveOptions::default() };
         let err = solve(&regular(4), &options).unwrap_err();
         assert!(err.to_string().contains("needs at least 4 fingers"), "{err}");
+    }
+
+    #[test]
+    fn frictionless_four_fingers_find_force_closure_on_a_square() {
+        let options = SolveOptions { mu: 0.0, fingers: 4, ..SolveOptions::default() };
+        for seed in 0..5 {
+            let found = solve(&regular(4), &SolveOptions { ga: GaConfig { seed, ..GaConfig::default() }, ..options }).unwrap();
+            assert!(found.analysis.force_closure, "seed {seed}");
+        }
+    }
+
+    #[test]
+    fn approach_check_keeps_fingers_out_of_the_u_slot_walls() {
+        // The inner walls of the slot (edges 3 and 5) face each other: blocked.
+        let u = Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap();
+        for seed in 0..5 {
+            let options = SolveOptions { ga: GaConfig { seed, ..GaConfig::default() }, ..SolveOptions::default() };
+            let found = solve(&u, &options).unwrap();
+            assert_eq!(found.approach, Approach::Normal);
+            assert!(found.analysis.approachable.iter().all(|&a| a), "seed {seed}");
+            assert!(found.analysis.contacts.iter().all(|c| c.edge != 3 && c.edge != 5));
+        }
     }
 
     #[test]
