@@ -20,6 +20,9 @@ from .analysis import (
     required_friction,
     wrenches,
 )
+from .approach import approachable
+from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
+from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .errors import FcgraspError, InvalidArgumentError, InvalidContactError, InvalidPolygonError
 from . import shapes
 from .geometry import Polygon, contacts_at
@@ -36,6 +39,12 @@ __all__ = [
     "required_friction",
     "analyze",
     "GraspAnalysis",
+    "approachable",
+    "nguyen_grasp",
+    "nguyen_grasps",
+    "NguyenGrasp",
+    "three_force_equilibrium",
+    "ThreeForceEquilibrium",
     "solve",
     "solve_many",
     "GraspResult",

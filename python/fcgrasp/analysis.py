@@ -8,6 +8,7 @@ import numpy as np
 
 from . import _core
 from ._coerce import contact_array, core_polygon, friction, real
+from .approach import finger
 
 __all__ = [
     "wrenches",
@@ -142,6 +143,8 @@ def analyze(
     dynamic_penalty: float = 0.5,
     margin_threshold: float = 0.1,
     finger_extension: Optional[float] = None,
+    finger_length: Optional[float] = None,
+    finger_width: float = 0.0,
 ) -> GraspAnalysis:
     """Analyse one grasp: every measure of SPEC sections 3 and 4.
 
@@ -157,14 +160,19 @@ def analyze(
         Q1's ``lambda`` as a fraction of the edge length.
     finger_extension : float, optional
         Q3's ``eta`` (default ``rho``).
+    finger_length, finger_width : float
+        The finger of the ``approachable`` check (see :func:`fcgrasp.approachable`;
+        default: unlimited length, zero width).
 
     Returns
     -------
     GraspAnalysis
         Immutable; fields ``contacts edges t s normals forces force_closure
         equilibrium epsilon signed_epsilon required_friction force_arrangement_fit
-        grasping_margin margins real_focus_fit fitness q1 q2 q3 focus focus_offset``,
-        and ``to_dict()``.
+        grasping_margin margins approachable real_focus_fit fitness q1 q2 q3 focus
+        focus_offset``, and ``to_dict()``. ``approachable`` (k,) says per contact
+        whether the finger can come in along the outward normal (always True on a
+        convex polygon).
 
     Examples
     --------
@@ -179,6 +187,7 @@ def analyze(
     if arr.ndim != 2:
         raise TypeError("analyze takes one grasp: contacts of shape (k, 2)")
     extension = None if finger_extension is None else real(finger_extension, "finger_extension")
+    length, width = finger(finger_length, finger_width)
     return _core.analyze(
         polygon,
         arr,
@@ -187,4 +196,6 @@ def analyze(
         real(dynamic_penalty, "dynamic_penalty"),
         real(margin_threshold, "margin_threshold"),
         extension,
+        length,
+        width,
     )

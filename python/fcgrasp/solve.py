@@ -18,7 +18,7 @@ __all__ = ["solve", "solve_many", "GraspResult"]
 _ANALYSIS_FIELDS = (
     "vertices", "centroid", "rho", "contacts", "edges", "t", "s", "normals", "forces", "n_fingers", "mu", "force_closure",
     "equilibrium", "epsilon", "signed_epsilon", "required_friction", "force_arrangement_fit",
-    "grasping_margin", "margins", "real_focus_fit", "q1", "q2", "q3", "focus", "focus_offset",
+    "grasping_margin", "margins", "approachable", "real_focus_fit", "q1", "q2", "q3", "focus", "focus_offset",
 )
 
 
@@ -49,7 +49,7 @@ class GraspResult:
     def __init__(self, solution: Any, settings: dict[str, Any]) -> None:
         object.__setattr__(self, "_solution", solution)
         object.__setattr__(self, "_analysis", solution.analysis)
-        object.__setattr__(self, "_settings", dict(settings))
+        object.__setattr__(self, "_settings", {**settings, "approach": solution.approach})
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("GraspResult is immutable")
@@ -98,6 +98,11 @@ class GraspResult:
     def objective(self) -> str:
         """``"paper"`` or ``"epsilon"``."""
         return self._solution.objective
+
+    @property
+    def approach(self) -> str:
+        """The approach check used on this polygon: ``"normal"`` or ``"none"``."""
+        return self._solution.approach
 
     @property
     def settings(self) -> dict[str, Any]:
@@ -161,13 +166,25 @@ def _seed(seed: Any) -> int:
     return seed
 
 
+def _approach(value: Any) -> Optional[str]:
+    if value is None:
+        return None
+    if not isinstance(value, str):
+        raise TypeError(f"approach must be a string or None, got {type(value).__name__}")
+    if value not in ("normal", "none"):
+        raise InvalidArgumentError(
+            f"invalid argument `approach`: expected \"normal\", \"none\" or None (normal on non-convex polygons), got {value!r}"
+        )
+    return value
+
+
 def _settings(
     fingers: Any, mu: Any, objective: Any, population: Any, generations: Any, options: dict[str, Any]
 ) -> tuple[Any, dict[str, Any]]:
     defaults = dict(
         crossover_rate=0.9, mutation_rate=0.3, mutation_scale=0.1, elite=2, tournament=3, immigrant_rate=None,
         stall_generations=None, static_penalty=1.0, dynamic_penalty=0.5, margin_threshold=0.1,
-        finger_extension=None,
+        finger_extension=None, approach=None, finger_length=None, finger_width=0.0,
     )
     unknown = sorted(set(options) - set(defaults))
     if unknown:
@@ -198,6 +215,9 @@ def _settings(
         finger_extension=None
         if merged["finger_extension"] is None
         else real(merged["finger_extension"], "finger_extension"),
+        approach=_approach(merged["approach"]),
+        finger_length=None if merged["finger_length"] is None else real(merged["finger_length"], "finger_length"),
+        finger_width=real(merged["finger_width"], "finger_width"),
     )
     core_settings = _core.SolveSettings(**settings)
     settings["immigrant_rate"] = core_settings.immigrant_rate
@@ -240,7 +260,19 @@ def solve(
         for ``"epsilon"``),
         ``stall_generations`` (None: stop after this many generations without
         improvement), ``static_penalty`` (1.0), ``dynamic_penalty`` (0.5),
-        ``margin_threshold`` (0.1), ``finger_extension`` (None = rho).
+        ``margin_threshold`` (0.1), ``finger_extension`` (None = rho),
+        ``approach`` (None: ``"normal"`` on non-convex polygons, ``"none"`` on
+        convex ones; ``"normal"`` penalises every contact that a finger cannot
+        reach along its outward normal, see :func:`fcgrasp.approachable`, by more
+        than the objective's whole range, so returned grasps are approachable
+        whenever the GA finds such a grasp; ``"none"`` turns the check off; the
+        value used is ``result.approach``), ``finger_length`` (None: unlimited)
+        and ``finger_width`` (0.0) of that finger.
+
+    With ``mu = 0`` (frictionless) at least 4 fingers are needed; the GA then has
+    the same defaults (on every convex gallery shape where Nguyen's construction
+    finds a grasp, 4 fingers find a frictionless force-closure grasp for each of
+    20 seeds tried).
 
     Returns
     -------

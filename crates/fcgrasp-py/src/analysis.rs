@@ -120,7 +120,7 @@ pub fn required_friction<'py>(
 
 /// Full analysis of one grasp.
 #[pyfunction]
-#[pyo3(signature = (polygon, contacts, mu, static_penalty, dynamic_penalty, margin_threshold, finger_extension=None))]
+#[pyo3(signature = (polygon, contacts, mu, static_penalty, dynamic_penalty, margin_threshold, finger_extension=None, finger_length=None, finger_width=0.0))]
 #[allow(clippy::too_many_arguments)]
 pub fn analyze(
     py: Python<'_>,
@@ -131,6 +131,8 @@ pub fn analyze(
     dynamic_penalty: f64,
     margin_threshold: f64,
     finger_extension: Option<f64>,
+    finger_length: Option<f64>,
+    finger_width: f64,
 ) -> PyResult<PyGraspAnalysis> {
     let points = points_of(&contacts);
     let options = QualityOptions {
@@ -138,6 +140,7 @@ pub fn analyze(
         dynamic_penalty,
         margin_threshold,
         finger_extension,
+        finger: fcgrasp::approach::Finger { length: finger_length, width: finger_width },
     };
     let inner = &polygon.inner;
     let analysis = py
@@ -262,6 +265,10 @@ impl PyGraspAnalysis {
         PyArray1::from_vec(py, self.inner.margins.clone())
     }
     #[getter]
+    fn approachable<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        PyArray1::from_vec(py, self.inner.approachable.clone())
+    }
+    #[getter]
     fn real_focus_fit(&self) -> bool {
         self.inner.real_focus_fit
     }
@@ -317,6 +324,7 @@ impl PyGraspAnalysis {
         d.set_item("force_arrangement_fit", a.force_arrangement_fit)?;
         d.set_item("grasping_margin", a.grasping_margin)?;
         d.set_item("margins", a.margins.clone())?;
+        d.set_item("approachable", a.approachable.clone())?;
         d.set_item("real_focus_fit", a.real_focus_fit)?;
         d.set_item("fitness", a.paper_fitness)?;
         d.set_item("q1", finite(a.q1))?;

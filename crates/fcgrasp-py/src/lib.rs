@@ -4,6 +4,7 @@
 //! data, run the core with the GIL released (`Python::detach`), convert back.
 
 mod analysis;
+mod classic;
 mod error;
 mod polygon;
 mod solve;
@@ -27,6 +28,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::solve_many, m)?)?;
     m.add_function(wrap_pyfunction!(solve::derive_seed, m)?)?;
+    m.add_class::<classic::PyNguyenGrasp>()?;
+    m.add_class::<classic::PyThreeForceEquilibrium>()?;
+    m.add_function(wrap_pyfunction!(classic::nguyen_grasp, m)?)?;
+    m.add_function(wrap_pyfunction!(classic::nguyen_grasps, m)?)?;
+    m.add_function(wrap_pyfunction!(classic::three_force_equilibrium, m)?)?;
+    m.add_function(wrap_pyfunction!(classic::approachable, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -4,7 +4,7 @@ use crate::analysis::PyGraspAnalysis;
 use crate::error::IntoPyResult;
 use crate::polygon::PyPolygon;
 use fcgrasp::ga::GaConfig;
-use fcgrasp::{Objective, Polygon, QualityOptions, Solution, SolveOptions};
+use fcgrasp::{Approach, Objective, Polygon, QualityOptions, Solution, SolveOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
@@ -50,6 +50,11 @@ impl PySolution {
     fn objective(&self) -> &'static str {
         self.inner.options.objective.name()
     }
+    /// The approach check used on this polygon: `"normal"` or `"none"`.
+    #[getter]
+    fn approach(&self) -> &'static str {
+        self.inner.approach.name()
+    }
     fn __repr__(&self) -> String {
         format!(
             "Solution(objective={:?}, fitness={}, generations={}, seed={})",
@@ -73,7 +78,7 @@ impl PySolveSettings {
     #[new]
     #[pyo3(signature = (fingers, mu, objective, population, generations, crossover_rate, mutation_rate,
         mutation_scale, elite, tournament, immigrant_rate, stall_generations, static_penalty, dynamic_penalty,
-        margin_threshold, finger_extension))]
+        margin_threshold, finger_extension, approach=None, finger_length=None, finger_width=0.0))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
@@ -93,8 +98,15 @@ impl PySolveSettings {
         dynamic_penalty: f64,
         margin_threshold: f64,
         finger_extension: Option<f64>,
+        approach: Option<&str>,
+        finger_length: Option<f64>,
+        finger_width: f64,
     ) -> PyResult<Self> {
         let objective = Objective::parse(objective).py(py)?;
+        let approach = match approach {
+            Some(name) => Approach::parse(name).py(py)?,
+            None => Approach::Auto,
+        };
         let immigrant_rate = immigrant_rate.unwrap_or(objective.default_immigrant_rate());
         let options = SolveOptions {
             fingers,
@@ -105,7 +117,9 @@ impl PySolveSettings {
                 dynamic_penalty,
                 margin_threshold,
                 finger_extension,
+                finger: fcgrasp::approach::Finger { length: finger_length, width: finger_width },
             },
+            approach,
             ga: GaConfig {
                 population,
                 generations,

@@ -34,7 +34,8 @@ impl WrenchFrame {
     /// ```
     pub fn wrench(&self, point: Point2<f64>, force: Vector2<f64>) -> Vector3<f64> {
         let r = point - self.centroid;
-        Vector3::new(force.x, force.y, r.perp(&force) / self.rho)
+        // `+ 0.0` turns a negative zero torque into a positive one.
+        Vector3::new(force.x, force.y, r.perp(&force) / self.rho + 0.0)
     }
 }
 

@@ -1,0 +1,56 @@
+"""Whether a finger can reach a contact by moving in along its outward normal."""
+
+from __future__ import annotations
+
+from typing import Any, Optional
+
+import numpy as np
+
+from . import _core
+from ._coerce import contact_array, core_polygon, real
+
+__all__ = ["approachable"]
+
+
+def finger(finger_length: Any, finger_width: Any) -> tuple[Optional[float], float]:
+    """Checked finger length (None: unlimited) and width, as floats."""
+    length = None if finger_length is None else real(finger_length, "finger_length")
+    return length, real(finger_width, "finger_width")
+
+
+def approachable(
+    vertices: Any, contacts: Any, finger_length: Optional[float] = None, finger_width: float = 0.0
+) -> np.ndarray:
+    """Per contact, whether a finger can come in along the outward normal.
+
+    The finger is a rod of width ``finger_width`` (centred on the contact, along
+    the edge) sliding in along ``-n`` from ``finger_length`` away (None: from
+    infinity). The contact is approachable when no other part of the boundary lies
+    in the region the finger sweeps: outward distance in ``(0, finger_length]``,
+    offset along the edge at most ``finger_width / 2``. Width 0 is a parry ray cast
+    from just outside the contact; a positive width clips every edge against the
+    swept rectangle exactly (so a finger wider than a slot cannot reach its bottom).
+    Boundary within ``1e-9 rho`` of the contact's edge line does not count (the
+    edge itself, and neighbours meeting it at a convex corner). On a convex polygon
+    every contact is approachable.
+
+    Returns
+    -------
+    numpy.ndarray of bool, shape (k,)
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> u = [[0, 0], [3, 0], [3, 3], [2, 3], [2, 1], [1, 1], [1, 3], [0, 3]]
+    >>> # A point on a slot wall, the slot bottom, the outer bottom.
+    >>> fcgrasp.approachable(u, [[2, 2], [1.5, 1], [1.5, 0]]).tolist()
+    [False, True, True]
+    >>> fcgrasp.approachable(u, [[2, 2], [1.5, 1]], finger_length=0.5, finger_width=1.5).tolist()
+    [True, False]
+    """
+    polygon = core_polygon(vertices)
+    arr = contact_array(contacts)
+    if arr.ndim != 2:
+        raise TypeError("approachable takes one grasp: contacts of shape (k, 2)")
+    length, width = finger(finger_length, finger_width)
+    return _core.approachable(polygon, arr, length, width)
