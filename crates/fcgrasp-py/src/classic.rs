@@ -99,32 +99,57 @@ impl PyNguyenGrasp {
         sector_angles(&self.inner.sector).map(|a| PyArray1::from_vec(py, a.to_vec()))
     }
     #[getter]
-    fn sector12_directions<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
-        sector_rays(&self.inner.sector12).map(|r| array_of(py, r.into_iter())).transpose()
+    fn sector12_directions<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
+        sector_rays(&self.inner.sector12)
+            .map(|r| array_of(py, r.into_iter()))
+            .transpose()
     }
     #[getter]
-    fn sector34_directions<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
-        sector_rays(&self.inner.sector34).map(|r| array_of(py, r.into_iter())).transpose()
+    fn sector34_directions<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
+        sector_rays(&self.inner.sector34)
+            .map(|r| array_of(py, r.into_iter()))
+            .transpose()
     }
     #[getter]
-    fn sector_directions<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
-        sector_rays(&self.inner.sector).map(|r| array_of(py, r.into_iter())).transpose()
+    fn sector_directions<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
+        sector_rays(&self.inner.sector)
+            .map(|r| array_of(py, r.into_iter()))
+            .transpose()
     }
     #[getter]
     fn parallelogram12<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
-        self.inner.parallelogram12.map(|p| array_of(py, rows_of(&p).into_iter())).transpose()
+        self.inner
+            .parallelogram12
+            .map(|p| array_of(py, rows_of(&p).into_iter()))
+            .transpose()
     }
     #[getter]
     fn parallelogram34<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
-        self.inner.parallelogram34.map(|p| array_of(py, rows_of(&p).into_iter())).transpose()
+        self.inner
+            .parallelogram34
+            .map(|p| array_of(py, rows_of(&p).into_iter()))
+            .transpose()
     }
     #[getter]
     fn p12<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.inner.p12.map(|p| PyArray1::from_vec(py, vec![p.x, p.y]))
+        self.inner
+            .p12
+            .map(|p| PyArray1::from_vec(py, vec![p.x, p.y]))
     }
     #[getter]
     fn p34<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.inner.p34.map(|p| PyArray1::from_vec(py, vec![p.x, p.y]))
+        self.inner
+            .p34
+            .map(|p| PyArray1::from_vec(py, vec![p.x, p.y]))
     }
     #[getter]
     fn depth(&self) -> f64 {
@@ -147,7 +172,9 @@ impl PyNguyenGrasp {
     }
     #[getter]
     fn magnitudes<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.inner.magnitudes.map(|m| PyArray1::from_vec(py, m.to_vec()))
+        self.inner
+            .magnitudes
+            .map(|m| PyArray1::from_vec(py, m.to_vec()))
     }
     #[getter]
     fn force_closure(&self) -> bool {
@@ -168,8 +195,15 @@ impl PyNguyenGrasp {
         d.set_item("reason", g.failure.as_ref().map(|f| f.1.clone()))?;
         d.set_item("edges", e.to_vec())?;
         d.set_item("pairing", vec![vec![e[0], e[1]], vec![e[2], e[3]]])?;
-        d.set_item("normals", self.normals.iter().map(|n| n.to_vec()).collect::<Vec<_>>())?;
-        for (name, s) in [("sector12", &g.sector12), ("sector34", &g.sector34), ("sector", &g.sector)] {
+        d.set_item(
+            "normals",
+            self.normals.iter().map(|n| n.to_vec()).collect::<Vec<_>>(),
+        )?;
+        for (name, s) in [
+            ("sector12", &g.sector12),
+            ("sector34", &g.sector34),
+            ("sector", &g.sector),
+        ] {
             d.set_item(name, sector_angles(s).map(|a| a.to_vec()))?;
             d.set_item(
                 format!("{name}_directions"),
@@ -186,9 +220,18 @@ impl PyNguyenGrasp {
         d.set_item("depth", finite(g.depth))?;
         d.set_item(
             "contacts",
-            g.contacts.as_ref().map(|cs| cs.iter().map(|c| vec![c.point.x, c.point.y]).collect::<Vec<_>>()),
+            g.contacts.as_ref().map(|cs| {
+                cs.iter()
+                    .map(|c| vec![c.point.x, c.point.y])
+                    .collect::<Vec<_>>()
+            }),
         )?;
-        d.set_item("t", g.contacts.as_ref().map(|cs| cs.iter().map(|c| c.t).collect::<Vec<_>>()))?;
+        d.set_item(
+            "t",
+            g.contacts
+                .as_ref()
+                .map(|cs| cs.iter().map(|c| c.t).collect::<Vec<_>>()),
+        )?;
         d.set_item("magnitudes", g.magnitudes.map(|m| m.to_vec()))?;
         d.set_item("force_closure", g.force_closure)?;
         d.set_item("epsilon", g.epsilon)?;
@@ -230,7 +273,9 @@ fn edge_indices(py: Python<'_>, edges: &[i64]) -> PyResult<Vec<usize>> {
                     py,
                     fcgrasp::Error::argument(
                         "edges",
-                        format!("edge index {e} (entry {i}) is negative; edges are numbered from 0"),
+                        format!(
+                            "edge index {e} (entry {i}) is negative; edges are numbered from 0"
+                        ),
                     ),
                 )
             })
@@ -241,7 +286,12 @@ fn edge_indices(py: Python<'_>, edges: &[i64]) -> PyResult<Vec<usize>> {
 /// Nguyen's construction on four edges: the best of the three pairings (`best`), or
 /// `edges[0], edges[1]` against `edges[2], edges[3]`.
 #[pyfunction]
-pub fn nguyen_grasp(py: Python<'_>, polygon: &PyPolygon, edges: Vec<i64>, best: bool) -> PyResult<PyNguyenGrasp> {
+pub fn nguyen_grasp(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    edges: Vec<i64>,
+    best: bool,
+) -> PyResult<PyNguyenGrasp> {
     let edges = edge_indices(py, &edges)?;
     let inner = &polygon.inner;
     let grasp = py
@@ -259,10 +309,17 @@ pub fn nguyen_grasp(py: Python<'_>, polygon: &PyPolygon, edges: Vec<i64>, best: 
 /// Every edge quadruple and pairing that admits Nguyen's construction.
 #[pyfunction]
 #[pyo3(signature = (polygon, limit=None))]
-pub fn nguyen_grasps(py: Python<'_>, polygon: &PyPolygon, limit: Option<usize>) -> Vec<PyNguyenGrasp> {
+pub fn nguyen_grasps(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    limit: Option<usize>,
+) -> Vec<PyNguyenGrasp> {
     let inner = &polygon.inner;
     let grasps = py.detach(|| nguyen::nguyen_grasps(inner, limit));
-    grasps.into_iter().map(|g| PyNguyenGrasp::new(g, inner)).collect()
+    grasps
+        .into_iter()
+        .map(|g| PyNguyenGrasp::new(g, inner))
+        .collect()
 }
 
 /// The equilibrium analysis of three forces (immutable).
@@ -291,11 +348,16 @@ impl PyThreeForceEquilibrium {
     }
     #[getter]
     fn magnitudes<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.inner.magnitudes.map(|m| PyArray1::from_vec(py, m.to_vec()))
+        self.inner
+            .magnitudes
+            .map(|m| PyArray1::from_vec(py, m.to_vec()))
     }
     #[getter]
     fn contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array_of(py, self.inner.contacts.iter().map(|c| [c.point.x, c.point.y]))
+        array_of(
+            py,
+            self.inner.contacts.iter().map(|c| [c.point.x, c.point.y]),
+        )
     }
     #[getter]
     fn directions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -304,7 +366,9 @@ impl PyThreeForceEquilibrium {
     #[getter]
     fn wrenches<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let w = &self.inner.wrenches;
-        let flat: Vec<f64> = (0..3).flat_map(|row| w.iter().map(move |x| x[row])).collect();
+        let flat: Vec<f64> = (0..3)
+            .flat_map(|row| w.iter().map(move |x| x[row]))
+            .collect();
         PyArray1::from_vec(py, flat).reshape([3, 3])
     }
 
@@ -317,11 +381,25 @@ impl PyThreeForceEquilibrium {
         d.set_item("origin_in_interior", r.origin_in_interior)?;
         d.set_item("equilibrium", r.magnitudes.is_some())?;
         d.set_item("magnitudes", r.magnitudes.map(|m| m.to_vec()))?;
-        d.set_item("contacts", r.contacts.iter().map(|c| vec![c.point.x, c.point.y]).collect::<Vec<_>>())?;
-        d.set_item("directions", r.directions.iter().map(|v| vec![v.x, v.y]).collect::<Vec<_>>())?;
+        d.set_item(
+            "contacts",
+            r.contacts
+                .iter()
+                .map(|c| vec![c.point.x, c.point.y])
+                .collect::<Vec<_>>(),
+        )?;
+        d.set_item(
+            "directions",
+            r.directions
+                .iter()
+                .map(|v| vec![v.x, v.y])
+                .collect::<Vec<_>>(),
+        )?;
         d.set_item(
             "wrenches",
-            (0..3).map(|row| r.wrenches.iter().map(|w| w[row]).collect::<Vec<_>>()).collect::<Vec<_>>(),
+            (0..3)
+                .map(|row| r.wrenches.iter().map(|w| w[row]).collect::<Vec<_>>())
+                .collect::<Vec<_>>(),
         )?;
         Ok(d)
     }
@@ -362,7 +440,10 @@ pub fn three_force_equilibrium(
             if points.len() != 3 {
                 return Err(fcgrasp::Error::argument(
                     "contacts",
-                    format!("the three-force analysis needs exactly 3 contacts, got {}", points.len()),
+                    format!(
+                        "the three-force analysis needs exactly 3 contacts, got {}",
+                        points.len()
+                    ),
                 ));
             }
             let cs = contacts_at_points(inner, &points)?;
@@ -384,7 +465,10 @@ pub fn approachable<'py>(
 ) -> PyResult<Bound<'py, PyArray1<bool>>> {
     let points = points_of(&contacts);
     let inner = &polygon.inner;
-    let finger = Finger { length: finger_length, width: finger_width };
+    let finger = Finger {
+        length: finger_length,
+        width: finger_width,
+    };
     let flags = py
         .detach(|| {
             finger.validate()?;

@@ -38,7 +38,10 @@ pub struct Finger {
 
 impl Default for Finger {
     fn default() -> Self {
-        Finger { length: None, width: 0.0 }
+        Finger {
+            length: None,
+            width: 0.0,
+        }
     }
 }
 
@@ -132,7 +135,11 @@ pub fn is_approachable(polygon: &Polygon, contact: &Contact, finger: &Finger) ->
     let reach = finger.length.unwrap_or(f64::INFINITY);
     if finger.width == 0.0 {
         let origin = contact.point + outward * delta;
-        let max = if reach.is_finite() { (reach - delta).max(0.0) } else { f64::MAX };
+        let max = if reach.is_finite() {
+            (reach - delta).max(0.0)
+        } else {
+            f64::MAX
+        };
         return polygon.cast_ray(origin, outward, max).is_none();
     }
     let half = 0.5 * finger.width;
@@ -140,20 +147,28 @@ pub fn is_approachable(polygon: &Polygon, contact: &Contact, finger: &Finger) ->
         let r = q - contact.point;
         (r.dot(&outward), r.dot(&contact.tangent))
     };
-    (0..polygon.n_edges()).filter(|&j| j != contact.edge).all(|j| {
-        let (a, b) = polygon.edge(j);
-        !segment_meets_box(frame(a), frame(b), delta, reach, half)
-    })
+    (0..polygon.n_edges())
+        .filter(|&j| j != contact.edge)
+        .all(|j| {
+            let (a, b) = polygon.edge(j);
+            !segment_meets_box(frame(a), frame(b), delta, reach, half)
+        })
 }
 
 /// [`is_approachable`] for each contact.
 pub fn approachable(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> Vec<bool> {
-    contacts.iter().map(|c| is_approachable(polygon, c, finger)).collect()
+    contacts
+        .iter()
+        .map(|c| is_approachable(polygon, c, finger))
+        .collect()
 }
 
 /// How many of `contacts` the finger cannot reach.
 pub fn blocked_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> usize {
-    contacts.iter().filter(|c| !is_approachable(polygon, c, finger)).count()
+    contacts
+        .iter()
+        .filter(|c| !is_approachable(polygon, c, finger))
+        .count()
 }
 
 #[cfg(test)]
@@ -161,7 +176,17 @@ mod tests {
     use super::*;
 
     fn u_shape() -> Polygon {
-        Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap()
+        Polygon::new(&[
+            [0., 0.],
+            [3., 0.],
+            [3., 3.],
+            [2., 3.],
+            [2., 1.],
+            [1., 1.],
+            [1., 3.],
+            [0., 3.],
+        ])
+        .unwrap()
     }
 
     fn l_shape() -> Polygon {
@@ -172,7 +197,14 @@ mod tests {
     fn convex_parts_are_always_approachable() {
         let sq = Polygon::new(&[[0., 0.], [1., 0.], [1., 1.], [0., 1.]]).unwrap();
         let c = Contact::on_edge(&sq, 0, 1e-6).unwrap();
-        assert!(is_approachable(&sq, &c, &Finger { length: None, width: 10.0 }));
+        assert!(is_approachable(
+            &sq,
+            &c,
+            &Finger {
+                length: None,
+                width: 10.0
+            }
+        ));
     }
 
     #[test]
@@ -181,7 +213,10 @@ mod tests {
         for t in [1e-6, 0.1, 0.5, 0.9, 1.0 - 1e-6] {
             for edge in [3, 5] {
                 let c = Contact::on_edge(&u, edge, t).unwrap();
-                assert!(!is_approachable(&u, &c, &Finger::default()), "edge {edge} t {t}");
+                assert!(
+                    !is_approachable(&u, &c, &Finger::default()),
+                    "edge {edge} t {t}"
+                );
             }
         }
         // Outer walls and the tops of the arms are free.
@@ -201,9 +236,30 @@ mod tests {
             // Width 0.4: the finger spans x +- 0.2, so it fits iff 1.2 <= x <= 1.8.
             let x = 2.0 - t;
             let fits = (1.2..=1.8).contains(&x);
-            assert_eq!(is_approachable(&u, &c, &Finger { length: None, width: 0.4 }), fits, "t {t}");
+            assert_eq!(
+                is_approachable(
+                    &u,
+                    &c,
+                    &Finger {
+                        length: None,
+                        width: 0.4
+                    }
+                ),
+                fits,
+                "t {t}"
+            );
             // Short fingers are blocked by the walls too: the walls start at the bottom.
-            assert_eq!(is_approachable(&u, &c, &Finger { length: Some(0.1), width: 0.4 }), fits);
+            assert_eq!(
+                is_approachable(
+                    &u,
+                    &c,
+                    &Finger {
+                        length: Some(0.1),
+                        width: 0.4
+                    }
+                ),
+                fits
+            );
         }
     }
 
@@ -215,7 +271,18 @@ mod tests {
             let c = Contact::on_edge(&l, 2, t).unwrap();
             assert!(is_approachable(&l, &c, &Finger::default()));
             let x = 2.0 - t;
-            assert_eq!(is_approachable(&l, &c, &Finger { length: None, width: 0.3 }), x >= 1.15, "t {t}");
+            assert_eq!(
+                is_approachable(
+                    &l,
+                    &c,
+                    &Finger {
+                        length: None,
+                        width: 0.3
+                    }
+                ),
+                x >= 1.15,
+                "t {t}"
+            );
         }
     }
 
@@ -226,7 +293,14 @@ mod tests {
             for t in [0.05, 0.5, 0.95] {
                 let c = Contact::on_edge(&u, edge, t).unwrap();
                 let ray = is_approachable(&u, &c, &Finger::default());
-                let thin = is_approachable(&u, &c, &Finger { length: None, width: 1e-9 });
+                let thin = is_approachable(
+                    &u,
+                    &c,
+                    &Finger {
+                        length: None,
+                        width: 1e-9,
+                    },
+                );
                 assert_eq!(ray, thin, "edge {edge} t {t}");
             }
         }
@@ -234,9 +308,25 @@ mod tests {
 
     #[test]
     fn finger_size_is_validated() {
-        assert!(Finger { length: None, width: -1.0 }.validate().is_err());
-        assert!(Finger { length: Some(f64::NAN), width: 0.0 }.validate().is_err());
-        let msg = Finger { length: Some(-2.0), width: 0.0 }.validate().unwrap_err().to_string();
+        assert!(Finger {
+            length: None,
+            width: -1.0
+        }
+        .validate()
+        .is_err());
+        assert!(Finger {
+            length: Some(f64::NAN),
+            width: 0.0
+        }
+        .validate()
+        .is_err());
+        let msg = Finger {
+            length: Some(-2.0),
+            width: 0.0,
+        }
+        .validate()
+        .unwrap_err()
+        .to_string();
         assert!(msg.contains("finger_length"), "{msg}");
     }
 }

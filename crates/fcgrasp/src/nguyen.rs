@@ -105,7 +105,10 @@ impl Sector {
         }
         let width = cross.abs().atan2(a.dot(&b));
         let first = if cross > 0.0 { a } else { b };
-        Some(Sector { start: first.y.atan2(first.x), width })
+        Some(Sector {
+            start: first.y.atan2(first.x),
+            width,
+        })
     }
 
     /// Angle of the second bounding ray (`start + width`, not wrapped).
@@ -120,7 +123,10 @@ impl Sector {
 
     /// The opposite sector `-S`.
     pub fn negated(&self) -> Sector {
-        Sector { start: wrap(self.start + PI), width: self.width }
+        Sector {
+            start: wrap(self.start + PI),
+            width: self.width,
+        }
     }
 
     /// The common part of two sectors, `None` when it has no interior.
@@ -134,12 +140,18 @@ impl Sector {
         } else {
             return None;
         };
-        (hi - lo > SECTOR_TOLERANCE).then(|| Sector { start: wrap(self.start + lo), width: hi - lo })
+        (hi - lo > SECTOR_TOLERANCE).then(|| Sector {
+            start: wrap(self.start + lo),
+            width: hi - lo,
+        })
     }
 
     /// The sector shrunk symmetrically to `(1 - alpha)` of its width.
     fn shrunk(&self, alpha: f64) -> Sector {
-        Sector { start: self.start + 0.5 * alpha * self.width, width: (1.0 - alpha) * self.width }
+        Sector {
+            start: self.start + 0.5 * alpha * self.width,
+            width: (1.0 - alpha) * self.width,
+        }
     }
 }
 
@@ -178,7 +190,12 @@ impl Pair {
     /// The parallelogram where every band coordinate lies in `[a/2, 1 - a/2]`, counter-clockwise.
     fn parallelogram(&self, depth: f64) -> [Point2<f64>; 4] {
         let (lo, hi) = (0.5 * depth, 1.0 - 0.5 * depth);
-        let mut p = [self.point(lo, lo), self.point(hi, lo), self.point(hi, hi), self.point(lo, hi)];
+        let mut p = [
+            self.point(lo, lo),
+            self.point(hi, lo),
+            self.point(hi, hi),
+            self.point(lo, hi),
+        ];
         if area(&p) < 0.0 {
             p.reverse();
         }
@@ -207,7 +224,9 @@ fn area(p: &[Point2<f64>]) -> f64 {
         return 0.0;
     }
     let o = p[0];
-    0.5 * (1..n - 1).map(|i| (p[i] - o).perp(&(p[i + 1] - o))).sum::<f64>()
+    0.5 * (1..n - 1)
+        .map(|i| (p[i] - o).perp(&(p[i + 1] - o)))
+        .sum::<f64>()
 }
 
 /// Area centroid of a convex polygon (vertex mean when degenerate).
@@ -255,14 +274,20 @@ fn hull(mut pts: Vec<Point2<f64>>) -> Vec<Point2<f64>> {
     }
     let mut lower: Vec<Point2<f64>> = Vec::with_capacity(pts.len());
     for p in &pts {
-        while lower.len() >= 2 && (lower[lower.len() - 1] - lower[lower.len() - 2]).perp(&(p - lower[lower.len() - 2])) <= 0.0 {
+        while lower.len() >= 2
+            && (lower[lower.len() - 1] - lower[lower.len() - 2]).perp(&(p - lower[lower.len() - 2]))
+                <= 0.0
+        {
             lower.pop();
         }
         lower.push(*p);
     }
     let mut upper: Vec<Point2<f64>> = Vec::with_capacity(pts.len());
     for p in pts.iter().rev() {
-        while upper.len() >= 2 && (upper[upper.len() - 1] - upper[upper.len() - 2]).perp(&(p - upper[upper.len() - 2])) <= 0.0 {
+        while upper.len() >= 2
+            && (upper[upper.len() - 1] - upper[upper.len() - 2]).perp(&(p - upper[upper.len() - 2]))
+                <= 0.0
+        {
             upper.pop();
         }
         upper.push(*p);
@@ -361,14 +386,20 @@ pub fn check_edges(polygon: &Polygon, edges: &[usize]) -> Result<[usize; 4]> {
     if edges.len() != 4 {
         return Err(Error::argument(
             "edges",
-            format!("must be 4 distinct edge indices, got {} indices", edges.len()),
+            format!(
+                "must be 4 distinct edge indices, got {} indices",
+                edges.len()
+            ),
         ));
     }
     for (i, &e) in edges.iter().enumerate() {
         if e >= n {
             return Err(Error::argument(
                 "edges",
-                format!("edge index {e} (entry {i}) does not exist; the polygon has {n} edges (0..{})", n - 1),
+                format!(
+                    "edge index {e} (entry {i}) does not exist; the polygon has {n} edges (0..{})",
+                    n - 1
+                ),
             ));
         }
         if let Some(j) = edges[..i].iter().position(|&f| f == e) {
@@ -404,7 +435,11 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     g.sector12 = Sector::between(n[0], n[1]);
     g.sector34 = Sector::between(n[2], n[3]);
     let (Some(c12), Some(c34)) = (g.sector12, g.sector34) else {
-        let (a, b) = if g.sector12.is_none() { (edges[0], edges[1]) } else { (edges[2], edges[3]) };
+        let (a, b) = if g.sector12.is_none() {
+            (edges[0], edges[1])
+        } else {
+            (edges[2], edges[3])
+        };
         let which = if g.sector12.is_none() { "C12" } else { "C34" };
         return g.fail(
             1,
@@ -414,7 +449,10 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     // Step 2.
     g.sector = c12.intersect(&c34.negated());
     let Some(c) = g.sector else {
-        return g.fail(2, "sectors C12 and C34 do not counter-overlap (C12 ∩ -C34 is empty)".to_string());
+        return g.fail(
+            2,
+            "sectors C12 and C34 do not counter-overlap (C12 ∩ -C34 is empty)".to_string(),
+        );
     };
     // Step 3.
     let pair12 = Pair::new(polygon, [edges[0], edges[1]]);
@@ -428,7 +466,11 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     let candidates = |depth: f64| -> Option<(f64, Vec<Point2<f64>>)> {
         let a = pair12.parallelogram(depth);
         let b = pair34.parallelogram(depth);
-        let diff = hull(b.iter().flat_map(|q| a.iter().map(move |p| Point2::from(q - p))).collect());
+        let diff = hull(
+            b.iter()
+                .flat_map(|q| a.iter().map(move |p| Point2::from(q - p)))
+                .collect(),
+        );
         let cone = c.shrunk(depth);
         // `C` first; `-C` only when it reaches clearly farther (ties go to `C`).
         let mut best: Option<(f64, Vec<Point2<f64>>)> = None;
@@ -438,14 +480,18 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
                 continue;
             }
             let far = k.iter().map(|v| v.coords.norm()).fold(0.0, f64::max);
-            if best.as_ref().is_none_or(|(b, _)| far > b * (1.0 + 1e-9)) {
+            if best.as_ref().map_or(true, |(b, _)| far > b * (1.0 + 1e-9)) {
                 best = Some((far, k));
             }
         }
         best
     };
     let Some((reach, _)) = candidates(0.0) else {
-        return g.fail(4, "no line with its direction in C = C12 ∩ -C34 joins a point of Π12 to a point of Π34".to_string());
+        return g.fail(
+            4,
+            "no line with its direction in C = C12 ∩ -C34 joins a point of Π12 to a point of Π34"
+                .to_string(),
+        );
     };
     let feasible = |depth: f64| candidates(depth).filter(|(far, _)| *far > depth * reach);
     let (mut lo, mut hi) = (0.0, 1.0);
@@ -475,7 +521,10 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
         s = clip(&s, cv, d);
     }
     if s.is_empty() || delta == Vector2::zeros() {
-        return g.fail(4, "the choice of P12 and P34 is numerically marginal (no point pair found)".to_string());
+        return g.fail(
+            4,
+            "the choice of P12 and P34 is numerically marginal (no point pair found)".to_string(),
+        );
     }
     let p12 = centroid(&s);
     let p34 = p12 + delta;
@@ -483,20 +532,35 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     g.p34 = Some(p34);
     g.depth = slack;
     // Step 5.
-    let t = [pair12.t(&p12, 0), pair12.t(&p12, 1), pair34.t(&p34, 0), pair34.t(&p34, 1)];
+    let t = [
+        pair12.t(&p12, 0),
+        pair12.t(&p12, 1),
+        pair34.t(&p34, 0),
+        pair34.t(&p34, 1),
+    ];
     let mut contacts = Vec::with_capacity(4);
     for (e, ti) in edges.iter().zip(t) {
         match Contact::on_edge(polygon, *e, ti) {
             Ok(contact) => contacts.push(contact),
             Err(err) => {
-                return g.fail(5, format!("the back-projected contact on edge {e} (t = {}) is unusable: {err}", short(ti)));
+                return g.fail(
+                    5,
+                    format!(
+                        "the back-projected contact on edge {e} (t = {}) is unusable: {err}",
+                        short(ti)
+                    ),
+                );
             }
         }
     }
     // Step 6.
     let w = primitive_wrenches(polygon, &contacts, 0.0);
     g.force_closure = closure::is_force_closure(&w);
-    g.epsilon = if g.force_closure { closure::epsilon(&w) } else { 0.0 };
+    g.epsilon = if g.force_closure {
+        closure::epsilon(&w)
+    } else {
+        0.0
+    };
     // Null vector of the 3 x 4 wrench matrix from its signed 3 x 3 minors.
     let minor = |skip: usize| {
         let cols: Vec<_> = (0..4).filter(|&j| j != skip).map(|j| w[j]).collect();
@@ -537,10 +601,13 @@ pub fn pairings(edges: [usize; 4]) -> [[usize; 4]; 3] {
 /// ```
 pub fn nguyen_grasp(polygon: &Polygon, edges: &[usize]) -> Result<NguyenGrasp> {
     let edges = check_edges(polygon, edges)?;
-    let attempts: Vec<NguyenGrasp> = pairings(edges).iter().map(|&e| construct(polygon, e)).collect();
+    let attempts: Vec<NguyenGrasp> = pairings(edges)
+        .iter()
+        .map(|&e| construct(polygon, e))
+        .collect();
     let mut best: Option<&NguyenGrasp> = None;
     for g in attempts.iter().filter(|g| g.ok()) {
-        if best.is_none_or(|b| g.depth > b.depth) {
+        if best.map_or(true, |b| g.depth > b.depth) {
             best = Some(g);
         }
     }
@@ -603,7 +670,11 @@ pub fn nguyen_grasps(polygon: &Polygon, limit: Option<usize>) -> Vec<NguyenGrasp
         }
     }
     let successes = |q: &[usize; 4]| -> Vec<NguyenGrasp> {
-        pairings(*q).iter().map(|&e| construct(polygon, e)).filter(|g| g.ok()).collect()
+        pairings(*q)
+            .iter()
+            .map(|&e| construct(polygon, e))
+            .filter(|g| g.ok())
+            .collect()
     };
     match limit {
         Some(limit) => {
@@ -617,7 +688,7 @@ pub fn nguyen_grasps(polygon: &Polygon, limit: Option<usize>) -> Vec<NguyenGrasp
             out.truncate(limit);
             out
         }
-        None => quads.par_iter().flat_map_iter(|q| successes(q)).collect(),
+        None => quads.par_iter().flat_map_iter(successes).collect(),
     }
 }
 
@@ -705,7 +776,10 @@ mod tests {
     fn invalid_edges_are_named() {
         let sq = rect(1.0, 1.0);
         let msg = nguyen_grasp(&sq, &[0, 1, 1, 2]).unwrap_err().to_string();
-        assert!(msg.contains("`edges`") && msg.contains("entries 1 and 2 are both edge 1"), "{msg}");
+        assert!(
+            msg.contains("`edges`") && msg.contains("entries 1 and 2 are both edge 1"),
+            "{msg}"
+        );
         let msg = nguyen_grasp(&sq, &[0, 1, 2, 4]).unwrap_err().to_string();
         assert!(msg.contains("edge index 4"), "{msg}");
         assert!(nguyen_grasp(&sq, &[0, 1, 2]).is_err());

@@ -94,13 +94,19 @@ pub fn three_force_equilibrium(
     if contacts.len() != 3 {
         return Err(Error::argument(
             "contacts",
-            format!("the three-force analysis needs exactly 3 contacts, got {}", contacts.len()),
+            format!(
+                "the three-force analysis needs exactly 3 contacts, got {}",
+                contacts.len()
+            ),
         ));
     }
     if directions.len() != 3 {
         return Err(Error::argument(
             "directions",
-            format!("needs one direction per contact (3), got {}", directions.len()),
+            format!(
+                "needs one direction per contact (3), got {}",
+                directions.len()
+            ),
         ));
     }
     let mut units = [Vector2::zeros(); 3];
@@ -125,11 +131,17 @@ pub fn three_force_equilibrium(
     let svd = a.svd(false, true);
     let sigma = svd.singular_values;
     let largest = sigma.max();
-    let rank = sigma.iter().filter(|&&s| s > RANK_TOLERANCE * largest).count().max(1);
+    let rank = sigma
+        .iter()
+        .filter(|&&s| s > RANK_TOLERANCE * largest)
+        .count()
+        .max(1);
     let (conv_meets_lin, origin_in_interior, magnitudes) = match rank {
         3 => (false, false, None),
         2 => {
-            let smallest = (0..3).min_by(|&i, &j| sigma[i].total_cmp(&sigma[j])).unwrap_or(2);
+            let smallest = (0..3)
+                .min_by(|&i, &j| sigma[i].total_cmp(&sigma[j]))
+                .unwrap_or(2);
             let x: Vector3<f64> = match &svd.v_t {
                 Some(v_t) => v_t.row(smallest).transpose(),
                 None => Vector3::zeros(),
@@ -156,7 +168,10 @@ pub fn three_force_equilibrium(
             let reference = (0..3)
                 .max_by(|&i, &j| wrenches[i].norm().total_cmp(&wrenches[j].norm()))
                 .unwrap_or(0);
-            let sign: Vec<bool> = wrenches.iter().map(|w| w.dot(&wrenches[reference]) > 0.0).collect();
+            let sign: Vec<bool> = wrenches
+                .iter()
+                .map(|w| w.dot(&wrenches[reference]) > 0.0)
+                .collect();
             let ups = sign.iter().filter(|&&s| s).count();
             let downs = 3 - ups;
             if downs == 0 {
@@ -205,7 +220,10 @@ mod tests {
         // pointing at the centre (1, 1): left (0, 1.5) along (1, -0.5), right (2, 1.5)
         // along (-1, -0.5). Sum: (0, 1) a + (1, -0.5) b / |.| + (-1, -0.5) c / |.| = 0
         // gives b = c and a = (b + c) 0.5 / sqrt(1.25) = b / sqrt(1.25); a + 2 b = 1.
-        let r = run(&[[1.0, 0.0], [0.0, 1.5], [2.0, 1.5]], &[[0.0, 1.0], [1.0, -0.5], [-1.0, -0.5]]);
+        let r = run(
+            &[[1.0, 0.0], [0.0, 1.5], [2.0, 1.5]],
+            &[[0.0, 1.0], [1.0, -0.5], [-1.0, -0.5]],
+        );
         assert_eq!(r.rank, 2);
         assert!(r.conv_meets_lin && r.origin_in_interior);
         let f = r.magnitudes.unwrap();
@@ -217,7 +235,10 @@ mod tests {
     #[test]
     fn reversing_one_force_breaks_equilibrium_but_keeps_the_line() {
         // As above with the bottom force pulling down: w1 lies on lin(-w1).
-        let r = run(&[[1.0, 0.0], [0.0, 1.5], [2.0, 1.5]], &[[0.0, -1.0], [1.0, -0.5], [-1.0, -0.5]]);
+        let r = run(
+            &[[1.0, 0.0], [0.0, 1.5], [2.0, 1.5]],
+            &[[0.0, -1.0], [1.0, -0.5], [-1.0, -0.5]],
+        );
         assert_eq!(r.rank, 2);
         // x ~ (-a, b, b): w2, w3 weights share a sign, so conv(w1, w2) meets lin(w3) fails.
         assert!(!r.conv_meets_lin);
@@ -226,7 +247,10 @@ mod tests {
 
     #[test]
     fn non_concurrent_forces_have_full_rank() {
-        let r = run(&[[0.5, 0.0], [2.0, 1.5], [1.0, 2.0]], &[[0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]]);
+        let r = run(
+            &[[0.5, 0.0], [2.0, 1.5], [1.0, 2.0]],
+            &[[0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]],
+        );
         assert_eq!(r.rank, 3);
         assert!(!r.conv_meets_lin && !r.origin_in_interior && r.magnitudes.is_none());
     }
@@ -235,7 +259,10 @@ mod tests {
     fn two_opposite_forces_and_an_idle_third() {
         // (1, 0) up and (1, 2) down on one line; the third at (0, 1) pushing right
         // meets them at (1, 1) but cannot be balanced: its magnitude must be 0.
-        let r = run(&[[1.0, 0.0], [1.0, 2.0], [0.0, 1.0]], &[[0.0, 1.0], [0.0, -1.0], [1.0, 0.0]]);
+        let r = run(
+            &[[1.0, 0.0], [1.0, 2.0], [0.0, 1.0]],
+            &[[0.0, 1.0], [0.0, -1.0], [1.0, 0.0]],
+        );
         assert_eq!(r.rank, 2);
         assert!(r.conv_meets_lin);
         assert!(!r.origin_in_interior);
@@ -245,12 +272,18 @@ mod tests {
 
     #[test]
     fn collinear_forces_have_rank_one() {
-        let r = run(&[[1.0, 0.0], [1.0, 2.0], [1.0, 0.0]], &[[0.0, 1.0], [0.0, -1.0], [0.0, 2.0]]);
+        let r = run(
+            &[[1.0, 0.0], [1.0, 2.0], [1.0, 0.0]],
+            &[[0.0, 1.0], [0.0, -1.0], [0.0, 2.0]],
+        );
         assert_eq!(r.rank, 1);
         assert!(r.conv_meets_lin && r.origin_in_interior);
         let f = r.magnitudes.unwrap();
         assert!((f[1] - 0.5).abs() < 1e-12 && (f[0] - 0.25).abs() < 1e-12);
-        let same = run(&[[1.0, 0.0], [1.0, 2.0], [1.0, 0.0]], &[[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]]);
+        let same = run(
+            &[[1.0, 0.0], [1.0, 2.0], [1.0, 0.0]],
+            &[[0.0, 1.0], [0.0, 1.0], [0.0, 1.0]],
+        );
         assert!(same.conv_meets_lin && !same.origin_in_interior && same.magnitudes.is_none());
     }
 
@@ -258,9 +291,13 @@ mod tests {
     fn bad_directions_are_named() {
         let p = square();
         let cs = contacts_at_points(&p, &[[1.0, 0.0], [1.0, 2.0], [0.0, 1.0]]).unwrap();
-        let err = three_force_equilibrium(&p, &cs, &[[0.0, 1.0], [0.0, 0.0], [1.0, 0.0]]).unwrap_err();
+        let err =
+            three_force_equilibrium(&p, &cs, &[[0.0, 1.0], [0.0, 0.0], [1.0, 0.0]]).unwrap_err();
         assert!(err.to_string().contains("direction 1 is (0, 0)"), "{err}");
         let err = three_force_equilibrium(&p, &cs[..2], &[[0.0, 1.0], [1.0, 0.0]]).unwrap_err();
-        assert!(err.to_string().contains("exactly 3 contacts, got 2"), "{err}");
+        assert!(
+            err.to_string().contains("exactly 3 contacts, got 2"),
+            "{err}"
+        );
     }
 }
