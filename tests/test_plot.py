@@ -41,3 +41,16 @@ def test_convergence_plot(tmp_path: Path):
     assert len(best) == 31
     ax.figure.savefig(tmp_path / "convergence.png")
     _png(tmp_path / "convergence.png")
+
+
+def test_nguyen_construction_plot(tmp_path: Path):
+    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    ax = fcgrasp.plot.nguyen(square, fcgrasp.nguyen_grasp(square, [0, 1, 2, 3]))
+    labels = {t.get_text() for t in ax.get_legend().get_texts()}
+    assert {"object", "Π12", "Π34", "P12 P34", "sector C", "contacts", "back-projection"} <= labels
+    assert "depth" in ax.get_title()
+    ax.figure.savefig(tmp_path / "nguyen.png")
+    _png(tmp_path / "nguyen.png")
+    failed = fcgrasp.nguyen_grasp(square, [0, 2, 1, 3], pairing="given")
+    ax = fcgrasp.plot.nguyen(square, failed)
+    assert "step 1" in ax.get_title()

@@ -7,7 +7,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-__all__ = ["grasp", "convergence"]
+__all__ = ["grasp", "convergence", "nguyen"]
 
 
 def _pyplot() -> Any:
@@ -134,4 +134,68 @@ def convergence(result: Any, ax: Any = None, *, label: Optional[str] = None) -> 
     ax.set_ylabel(f"fitness ({result.objective})")
     ax.set_title(f"convergence: best {history[-1, 0]:.3g} after {len(history) - 1} generations", fontsize=9)
     ax.legend(fontsize=8)
+    return ax
+
+
+def nguyen(vertices: Any, construction: Any, ax: Any = None, *, title: bool = True) -> Any:
+    """Draw Nguyen's construction: the polygon, the parallelograms ``Π12`` and
+    ``Π34``, the points ``P12``, ``P34`` and the line between them, the sector ``C``
+    (rays from ``P12``), and the back-projections onto the four contacts.
+
+    Parameters
+    ----------
+    vertices : array-like (n, 2) or Polygon
+        The polygon the construction was made on.
+    construction : NguyenGrasp
+        A result of :func:`fcgrasp.nguyen_grasp`; parts it did not reach are skipped.
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    matplotlib Axes
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.plot
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> ax = fcgrasp.plot.nguyen(square, fcgrasp.nguyen_grasp(square, [0, 1, 2, 3]))
+    >>> ax.figure.savefig("/tmp/nguyen_square.png")
+    """
+    from ._coerce import core_polygon
+
+    ax = _axes(ax)
+    vertices = np.asarray(core_polygon(vertices).vertices)
+    closed = np.vstack([vertices, vertices[:1]])
+    ax.fill(closed[:, 0], closed[:, 1], color="#dfe7f2", zorder=0)
+    ax.plot(closed[:, 0], closed[:, 1], color="#34495e", lw=1.5, zorder=1, label="object")
+    g = construction
+    for name, color in (("parallelogram12", "#2980b9"), ("parallelogram34", "#8e44ad")):
+        para = getattr(g, name)
+        if para is not None:
+            ring = np.vstack([para, para[:1]])
+            ax.fill(ring[:, 0], ring[:, 1], color=color, alpha=0.12, zorder=1)
+            ax.plot(ring[:, 0], ring[:, 1], color=color, lw=1, ls="--", zorder=1,
+                    label="Π12" if name.endswith("12") else "Π34")
+    if g.p12 is not None and g.p34 is not None:
+        ax.plot(*np.stack([g.p12, g.p34]).T, color="#c0392b", lw=1.5, zorder=3, label="P12 P34")
+        ax.scatter(*np.stack([g.p12, g.p34]).T, color="#c0392b", zorder=4, s=25)
+        if g.sector_directions is not None:
+            length = 0.5 * float(np.linalg.norm(g.p34 - g.p12))
+            for k, d in enumerate(g.sector_directions):
+                ax.plot(*np.stack([g.p12, g.p12 + length * d]).T, color="#e67e22", lw=1, zorder=2,
+                        label="sector C" if k == 0 else None)
+    if g.contacts is not None:
+        for k, c in enumerate(g.contacts):
+            origin = g.p12 if k < 2 else g.p34
+            ax.plot(*np.stack([origin, c]).T, color="#7f8c8d", lw=0.8, ls=":", zorder=2,
+                    label="back-projection" if k == 0 else None)
+        ax.scatter(g.contacts[:, 0], g.contacts[:, 1], color="#27ae60", zorder=5, s=40, label="contacts")
+    ax.set_aspect("equal")
+    ax.legend(loc="best", fontsize="small")
+    if title:
+        e = g.edges.tolist()
+        if g.ok:
+            ax.set_title(f"Nguyen ({e[0]}, {e[1]} | {e[2]}, {e[3]}): depth {g.depth:.3g}, epsilon {g.epsilon:.3g}")
+        else:
+            ax.set_title(f"Nguyen ({e[0]}, {e[1]} | {e[2]}, {e[3]}): fails at step {g.failed_step}")
     return ax
