@@ -350,3 +350,17 @@ def test_result_is_immutable_and_json_serialisable():
             g.depth = 1.0
     d = fcgrasp.nguyen_grasp(square, [0, 1, 2, 3]).to_dict()
     assert len(d["parallelogram12"]) == 4 and len(d["contacts"]) == 4 and d["pairing"] == [[0, 1], [2, 3]]
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_construction_is_invariant_under_similarity(seed):
+    rng = np.random.default_rng(50 + seed)
+    v = random_convex(rng, 6)
+    angle, scale, shift = rng.uniform(0, 2 * np.pi), 10 ** rng.uniform(-3, 3), rng.uniform(-100, 100, 2)
+    rot = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+    moved = scale * v @ rot.T + shift
+    a, b = fcgrasp.nguyen_grasps(v), fcgrasp.nguyen_grasps(moved)
+    assert [g.pairing for g in a] == [g.pairing for g in b]
+    for ga, gb in zip(a, b):
+        assert ga.depth == pytest.approx(gb.depth, abs=1e-6)
+        np.testing.assert_allclose(scale * ga.contacts @ rot.T + shift, gb.contacts, atol=1e-5 * scale)
