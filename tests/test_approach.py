@@ -147,3 +147,13 @@ def test_bad_approach_settings_name_the_argument():
         fcgrasp.approachable(U, [[1.5, 0.5]])
     with pytest.raises(TypeError, match="finger_width"):
         fcgrasp.approachable(U, [[1.5, 0]], finger_width="wide")
+
+
+def test_solve_many_resolves_the_approach_per_polygon():
+    results = fcgrasp.solve_many([U, fcgrasp.shapes.get("square"), COMB], seed=5, generations=40)
+    assert [r.approach for r in results] == ["normal", "none", "normal"]
+    assert [r.settings["approach"] for r in results] == ["normal", "none", "normal"]
+    for r, v, blocked in ((results[0], U, blocked_u), (results[2], COMB, blocked_comb)):
+        assert not any(blocked(p, 0.0, None) for p in r.contacts)
+        alone = fcgrasp.solve(v, seed=r.seed, generations=40)
+        np.testing.assert_array_equal(alone.contacts, r.contacts)
