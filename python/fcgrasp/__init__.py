@@ -29,6 +29,9 @@ from .errors import (
 )
 from . import io, shapes
 from .imaging import ImageOutline, image_outline, polygon_from_image, read_image
+from .approach import approachable
+from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
+from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
 from .solve import GraspResult, solve, solve_many
 
@@ -43,6 +46,12 @@ __all__ = [
     "required_friction",
     "analyze",
     "GraspAnalysis",
+    "approachable",
+    "nguyen_grasp",
+    "nguyen_grasps",
+    "NguyenGrasp",
+    "three_force_equilibrium",
+    "ThreeForceEquilibrium",
     "solve",
     "solve_many",
     "GraspResult",

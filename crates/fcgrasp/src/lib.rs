@@ -10,6 +10,9 @@
 //! * [`quality`]: required friction, equilibrium forces, focus, the paper's three
 //!   stability measures and the empirical measures Q1–Q3;
 //! * `outline` (cargo feature `image`): polygons from images.
+//! * [`nguyen`]: Nguyen's frictionless 4-finger construction;
+//! * [`three_force`]: the equilibrium analysis of three applied forces (Mishra);
+//! * [`approach`]: whether a finger can reach a contact along its outward normal.
 //!
 //! # Example
 //! ```
@@ -24,6 +27,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod approach;
 pub mod batch;
 pub mod closure;
 pub mod contact;
@@ -31,14 +35,16 @@ pub mod error;
 pub mod ga;
 #[cfg(feature = "image")]
 pub mod outline;
+pub mod nguyen;
 pub mod polygon;
 pub mod quality;
 pub mod solve;
+pub mod three_force;
 pub mod wrench;
 
 pub use contact::Contact;
 pub use error::{Error, Result};
 pub use polygon::Polygon;
 pub use quality::{analyze, Analysis, QualityOptions};
-pub use solve::{solve, solve_many, Objective, Solution, SolveOptions};
+pub use solve::{solve, solve_many, Approach, Objective, Solution, SolveOptions};
 pub use wrench::{primitive_wrenches, WrenchFrame};

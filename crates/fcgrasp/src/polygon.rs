@@ -465,6 +465,26 @@ impl Polygon {
             distance: gap.x.hypot(gap.y),
         }
     }
+
+    /// Distance along the unit direction `direction` from `origin` to the first point
+    /// of the boundary within `max_distance` (parry's polyline ray cast), or `None`.
+    ///
+    /// # Example
+    /// ```
+    /// use nalgebra::{Point2, Vector2};
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let hit = square.cast_ray(Point2::new(0.5, -1.0), Vector2::new(0.0, 1.0), 10.0);
+    /// assert_eq!(hit, Some(1.0));
+    /// assert_eq!(square.cast_ray(Point2::new(0.5, -1.0), Vector2::new(0.0, -1.0), 10.0), None);
+    /// ```
+    pub fn cast_ray(&self, origin: Point2<f64>, direction: Vector2<f64>, max_distance: f64) -> Option<f64> {
+        use parry2d_f64::query::{Ray, RayCast};
+        // The index lives in centred coordinates in units of rho (see `new`).
+        let local = Point2::from((origin - self.centroid) / self.rho);
+        self.boundary
+            .cast_local_ray(&Ray::new(local, direction), max_distance / self.rho, false)
+            .map(|toi| toi * self.rho)
+    }
 }
 
 #[cfg(test)]
