@@ -27,7 +27,7 @@ test-python: develop  ## pytest, the package doctests and the stub check
 	$(VPY) -m pytest -q --doctest-modules python/fcgrasp
 	$(VPY) -m mypy.stubtest fcgrasp._core
 
-test: test-rust test-python  ## every test (what CI runs)
+test: lint test-rust test-python  ## every test, with clippy and rustfmt (what CI runs)
 
 fuzz: develop  ## longer fuzzing: 100k proptest cases, 5000 Hypothesis examples per test
 	PROPTEST_CASES=100000 cargo test --release -p fcgrasp --test fuzz

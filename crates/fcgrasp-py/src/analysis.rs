@@ -20,7 +20,13 @@ fn batch_of(contacts: &PyReadonlyArray3<'_, f64>) -> PyResult<(Vec<[f64; 2]>, us
     let fingers = shape[1];
     let points = view
         .outer_iter()
-        .flat_map(|grasp| grasp.rows().into_iter().map(|r| [r[0], r[1]]).collect::<Vec<_>>())
+        .flat_map(|grasp| {
+            grasp
+                .rows()
+                .into_iter()
+                .map(|r| [r[0], r[1]])
+                .collect::<Vec<_>>()
+        })
         .collect();
     Ok((points, fingers))
 }
@@ -119,7 +125,9 @@ pub fn required_friction<'py>(
     let inner = &polygon.inner;
     let values = py
         .detach(|| {
-            batch::evaluate_contacts(inner, &points, fingers, |c| quality::required_friction(inner, c).0)
+            batch::evaluate_contacts(inner, &points, fingers, |c| {
+                quality::required_friction(inner, c).0
+            })
         })
         .py(py)?;
     Ok(PyArray1::from_vec(py, values))
@@ -147,7 +155,10 @@ pub fn analyze(
         dynamic_penalty,
         margin_threshold,
         finger_extension,
-        finger: fcgrasp::approach::Finger { length: finger_length, width: finger_width },
+        finger: fcgrasp::approach::Finger {
+            length: finger_length,
+            width: finger_width,
+        },
     };
     let inner = &polygon.inner;
     let analysis = py
@@ -209,11 +220,17 @@ impl PyGraspAnalysis {
     }
     #[getter]
     fn contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array_of(py, self.inner.contacts.iter().map(|c| [c.point.x, c.point.y]))
+        array_of(
+            py,
+            self.inner.contacts.iter().map(|c| [c.point.x, c.point.y]),
+        )
     }
     #[getter]
     fn edges<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<i64>> {
-        PyArray1::from_vec(py, self.inner.contacts.iter().map(|c| c.edge as i64).collect())
+        PyArray1::from_vec(
+            py,
+            self.inner.contacts.iter().map(|c| c.edge as i64).collect(),
+        )
     }
     #[getter]
     fn t<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
@@ -225,7 +242,10 @@ impl PyGraspAnalysis {
     }
     #[getter]
     fn normals<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array_of(py, self.inner.contacts.iter().map(|c| [c.normal.x, c.normal.y]))
+        array_of(
+            py,
+            self.inner.contacts.iter().map(|c| [c.normal.x, c.normal.y]),
+        )
     }
     #[getter]
     fn forces<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
@@ -297,7 +317,9 @@ impl PyGraspAnalysis {
     }
     #[getter]
     fn focus<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.inner.focus.map(|f| PyArray1::from_vec(py, vec![f.x, f.y]))
+        self.inner
+            .focus
+            .map(|f| PyArray1::from_vec(py, vec![f.x, f.y]))
     }
     #[getter]
     fn focus_offset(&self) -> f64 {
@@ -310,19 +332,41 @@ impl PyGraspAnalysis {
         let a = &self.inner;
         let d = PyDict::new(py);
         let rows = |v: Vec<[f64; 2]>| -> Vec<Vec<Option<f64>>> {
-            v.into_iter().map(|r| vec![finite(r[0]), finite(r[1])]).collect()
+            v.into_iter()
+                .map(|r| vec![finite(r[0]), finite(r[1])])
+                .collect()
         };
         d.set_item("n_fingers", a.contacts.len())?;
-        d.set_item("vertices", self.vertices.iter().map(|v| v.to_vec()).collect::<Vec<_>>())?;
+        d.set_item(
+            "vertices",
+            self.vertices.iter().map(|v| v.to_vec()).collect::<Vec<_>>(),
+        )?;
         d.set_item("centroid", self.centroid.to_vec())?;
         d.set_item("rho", self.rho)?;
         d.set_item("mu", a.mu)?;
-        d.set_item("contacts", rows(a.contacts.iter().map(|c| [c.point.x, c.point.y]).collect()))?;
-        d.set_item("edges", a.contacts.iter().map(|c| c.edge).collect::<Vec<_>>())?;
+        d.set_item(
+            "contacts",
+            rows(a.contacts.iter().map(|c| [c.point.x, c.point.y]).collect()),
+        )?;
+        d.set_item(
+            "edges",
+            a.contacts.iter().map(|c| c.edge).collect::<Vec<_>>(),
+        )?;
         d.set_item("t", a.contacts.iter().map(|c| c.t).collect::<Vec<_>>())?;
         d.set_item("s", a.contacts.iter().map(|c| c.s).collect::<Vec<_>>())?;
-        d.set_item("normals", rows(a.contacts.iter().map(|c| [c.normal.x, c.normal.y]).collect()))?;
-        d.set_item("forces", a.forces.as_ref().map(|_| rows(self.forces_rows())))?;
+        d.set_item(
+            "normals",
+            rows(
+                a.contacts
+                    .iter()
+                    .map(|c| [c.normal.x, c.normal.y])
+                    .collect(),
+            ),
+        )?;
+        d.set_item(
+            "forces",
+            a.forces.as_ref().map(|_| rows(self.forces_rows())),
+        )?;
         d.set_item("force_closure", a.force_closure)?;
         d.set_item("equilibrium", a.equilibrium)?;
         d.set_item("epsilon", a.epsilon)?;

@@ -55,7 +55,9 @@ where
         scope.spawn(move || {
             // A panic in the core must not cross into Python: catch it here, and the
             // dropped sender reports it below as a disconnection.
-            if let Ok(outcome) = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(cancel))) {
+            if let Ok(outcome) =
+                std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| work(cancel)))
+            {
                 // The receiver outlives this thread; a failed send cannot happen.
                 let _ = sender.send(outcome);
             }

@@ -83,7 +83,11 @@ impl PyPolygon {
             "Polygon(n_edges={}, area={}, convex={})",
             self.inner.n_edges(),
             fcgrasp::error::short(self.inner.area()),
-            if self.inner.is_convex() { "True" } else { "False" }
+            if self.inner.is_convex() {
+                "True"
+            } else {
+                "False"
+            }
         )
     }
 }
@@ -99,7 +103,10 @@ pub fn contacts_at<'py>(
     if let Some(i) = s.iter().position(|x| !x.is_finite()) {
         return Err(crate::error::to_py_err(
             py,
-            fcgrasp::Error::argument("s", format!("perimeter coordinate {i} is {}; it must be finite", s[i])),
+            fcgrasp::Error::argument(
+                "s",
+                format!("perimeter coordinate {i} is {}; it must be finite", s[i]),
+            ),
         ));
     }
     let points: Vec<[f64; 2]> = s

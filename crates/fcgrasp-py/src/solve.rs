@@ -27,7 +27,12 @@ impl PySolution {
     }
     #[getter]
     fn history<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let flat: Vec<f64> = self.inner.history.iter().flat_map(|r| r.iter().copied()).collect();
+        let flat: Vec<f64> = self
+            .inner
+            .history
+            .iter()
+            .flat_map(|r| r.iter().copied())
+            .collect();
         PyArray1::from_vec(py, flat).reshape([self.inner.history.len(), 2])
     }
     #[getter]
@@ -117,7 +122,10 @@ impl PySolveSettings {
                 dynamic_penalty,
                 margin_threshold,
                 finger_extension,
-                finger: fcgrasp::approach::Finger { length: finger_length, width: finger_width },
+                finger: fcgrasp::approach::Finger {
+                    length: finger_length,
+                    width: finger_width,
+                },
             },
             approach,
             ga: GaConfig {
@@ -141,19 +149,32 @@ impl PySolveSettings {
     /// none was given).
     #[getter]
     fn immigrant_rate(&self) -> f64 {
-        self.options.ga.immigrant_rate.unwrap_or(self.options.objective.default_immigrant_rate())
+        self.options
+            .ga
+            .immigrant_rate
+            .unwrap_or(self.options.objective.default_immigrant_rate())
     }
 }
 
 /// Runs the GA on one polygon.
 #[pyfunction]
-pub fn solve(py: Python<'_>, polygon: &PyPolygon, settings: &PySolveSettings, seed: u64) -> PyResult<PySolution> {
+pub fn solve(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    settings: &PySolveSettings,
+    seed: u64,
+) -> PyResult<PySolution> {
     let mut options = settings.options;
     options.ga.seed = seed;
     let inner = &polygon.inner;
-    let work = options.ga.population.saturating_mul(options.ga.generations + 1);
+    let work = options
+        .ga
+        .population
+        .saturating_mul(options.ga.generations + 1);
     let solution = if work > 200_000 {
-        run_interruptible(py, |cancel| fcgrasp::solve::solve_cancellable(inner, &options, cancel))?
+        run_interruptible(py, |cancel| {
+            fcgrasp::solve::solve_cancellable(inner, &options, cancel)
+        })?
     } else {
         py.detach(|| fcgrasp::solve(inner, &options)).py(py)?
     };

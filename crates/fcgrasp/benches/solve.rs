@@ -21,7 +21,12 @@ fn regular(n: usize) -> Polygon {
 fn options(fingers: usize, population: usize, generations: usize) -> SolveOptions {
     SolveOptions {
         fingers,
-        ga: GaConfig { population, generations, seed: 1, ..GaConfig::default() },
+        ga: GaConfig {
+            population,
+            generations,
+            seed: 1,
+            ..GaConfig::default()
+        },
         ..SolveOptions::default()
     }
 }
@@ -55,9 +60,11 @@ fn bench_scaling(c: &mut Criterion) {
     }
     for generations in [50, 200] {
         let opts = options(3, 100, generations);
-        group.bench_with_input(BenchmarkId::new("generations", generations), &opts, |b, o| {
-            b.iter(|| solve(black_box(&polygon), o).expect("valid options"))
-        });
+        group.bench_with_input(
+            BenchmarkId::new("generations", generations),
+            &opts,
+            |b, o| b.iter(|| solve(black_box(&polygon), o).expect("valid options")),
+        );
     }
     group.finish();
 }

@@ -172,6 +172,7 @@ pub fn blocked_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

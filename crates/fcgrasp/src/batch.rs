@@ -9,7 +9,7 @@ use rayon::prelude::*;
 
 fn check_split(points: usize, fingers: usize) -> Result<()> {
     crate::quality::check_finger_count(fingers)?;
-    if points % fingers != 0 {
+    if !points.is_multiple_of(fingers) {
         return Err(Error::argument(
             "contacts",
             format!("{points} points do not split into grasps of {fingers} contacts"),
@@ -19,7 +19,11 @@ fn check_split(points: usize, fingers: usize) -> Result<()> {
 }
 
 /// The contacts of grasp `index`, with the grasp named in any error.
-fn grasp_contacts(polygon: &Polygon, index: usize, grasp: &[[f64; 2]]) -> Result<Vec<crate::Contact>> {
+fn grasp_contacts(
+    polygon: &Polygon,
+    index: usize,
+    grasp: &[[f64; 2]],
+) -> Result<Vec<crate::Contact>> {
     contacts_at_points(polygon, grasp).map_err(|err| match err {
         Error::InvalidContact(msg) => Error::InvalidContact(format!("grasp {index}: {msg}")),
         other => other,

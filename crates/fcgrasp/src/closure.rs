@@ -116,7 +116,9 @@ struct Simplex {
 
 impl Simplex {
     fn point(&self, w: &[Vector3<f64>]) -> Vector3<f64> {
-        (0..self.len).fold(Vector3::zeros(), |acc, i| acc + w[self.index[i]] * self.weight[i])
+        (0..self.len).fold(Vector3::zeros(), |acc, i| {
+            acc + w[self.index[i]] * self.weight[i]
+        })
     }
 }
 
@@ -164,7 +166,8 @@ fn affine_minimizer(points: &[Vector3<f64>]) -> Option<[f64; 4]> {
             let g = Matrix3::from_fn(|a, b| d[a].dot(&d[b]));
             let ok = g.determinant() > 1e-8 * trace * trace * trace;
             if ok {
-                let b = g.try_inverse()? * Vector3::new(-d[0].dot(&p0), -d[1].dot(&p0), -d[2].dot(&p0));
+                let b =
+                    g.try_inverse()? * Vector3::new(-d[0].dot(&p0), -d[1].dot(&p0), -d[2].dot(&p0));
                 beta.copy_from_slice(b.as_slice());
             }
             ok
@@ -199,7 +202,11 @@ fn nearest_face(w: &[Vector3<f64>], support: &Simplex) -> Option<Simplex> {
     let k = support.len;
     let mut best: Option<(f64, Simplex)> = None;
     for mask in 1u32..(1 << k) {
-        let mut face = Simplex { index: [0; 4], weight: [0.0; 4], len: 0 };
+        let mut face = Simplex {
+            index: [0; 4],
+            weight: [0.0; 4],
+            len: 0,
+        };
         let mut pts = [Vector3::zeros(); 4];
         for bit in 0..k {
             if mask & (1 << bit) != 0 {
@@ -230,7 +237,11 @@ fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
     let start = (0..m)
         .min_by(|&a, &b| w[a].norm_squared().total_cmp(&w[b].norm_squared()))
         .unwrap_or(0);
-    let mut simplex = Simplex { index: [start, 0, 0, 0], weight: [1.0, 0.0, 0.0, 0.0], len: 1 };
+    let mut simplex = Simplex {
+        index: [start, 0, 0, 0],
+        weight: [1.0, 0.0, 0.0, 0.0],
+        len: 1,
+    };
     let mut x = w[start];
     'major: for _ in 0..(10 * m + 50) {
         let xx = x.norm_squared();
@@ -279,7 +290,11 @@ fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
                 // Four affinely independent points span R^3: their affine minimiser is
                 // the origin itself, inside the tetrahedron (the combination would only
                 // add rounding).
-                x = if k == 4 { Vector3::zeros() } else { simplex.point(w) };
+                x = if k == 4 {
+                    Vector3::zeros()
+                } else {
+                    simplex.point(w)
+                };
                 continue 'major;
             }
             let mut theta = 1.0f64;
@@ -298,7 +313,11 @@ fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
             let smallest = (0..k)
                 .min_by(|&a, &b| simplex.weight[a].total_cmp(&simplex.weight[b]))
                 .unwrap_or(0);
-            let mut kept = Simplex { index: [0; 4], weight: [0.0; 4], len: 0 };
+            let mut kept = Simplex {
+                index: [0; 4],
+                weight: [0.0; 4],
+                len: 0,
+            };
             for i in 0..k {
                 if i != smallest && simplex.weight[i] > 1e-15 {
                     kept.index[kept.len] = simplex.index[i];
@@ -489,6 +508,7 @@ pub fn signed_epsilon(w: &[Vector3<f64>]) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -518,7 +538,12 @@ mod tests {
 
     #[test]
     fn tetrahedron_around_origin_is_force_closure() {
-        let tet = [v(1., 1., 1.), v(1., -1., -1.), v(-1., 1., -1.), v(-1., -1., 1.)];
+        let tet = [
+            v(1., 1., 1.),
+            v(1., -1., -1.),
+            v(-1., 1., -1.),
+            v(-1., -1., 1.),
+        ];
         assert!(is_force_closure(&tet));
         // Regular tetrahedron with circumradius sqrt 3 has inradius sqrt(3)/3.
         assert!((epsilon(&tet) - 3f64.sqrt() / 3.0).abs() < 1e-12);
@@ -527,10 +552,15 @@ mod tests {
     #[test]
     fn shifted_tetrahedron_has_negative_signed_epsilon() {
         let shift = v(0., 0., 2.0);
-        let tet: Vec<_> = [v(1., 1., 1.), v(1., -1., -1.), v(-1., 1., -1.), v(-1., -1., 1.)]
-            .iter()
-            .map(|p| p + shift)
-            .collect();
+        let tet: Vec<_> = [
+            v(1., 1., 1.),
+            v(1., -1., -1.),
+            v(-1., 1., -1.),
+            v(-1., -1., 1.),
+        ]
+        .iter()
+        .map(|p| p + shift)
+        .collect();
         assert!(!is_force_closure(&tet));
         assert!(!is_equilibrium(&tet));
         // Nearest points: the bottom edge z = 1 from (1,-1) to (-1,1)... at (0,0,1).
@@ -539,7 +569,12 @@ mod tests {
 
     #[test]
     fn origin_on_a_facet_is_equilibrium_only() {
-        let pts = [v(1., 0., 0.), v(-1., 1., 0.), v(-1., -1., 0.), v(0., 0., 1.)];
+        let pts = [
+            v(1., 0., 0.),
+            v(-1., 1., 0.),
+            v(-1., -1., 0.),
+            v(0., 0., 1.),
+        ];
         assert!(!is_force_closure(&pts));
         assert!(is_equilibrium(&pts));
         let nearest = min_norm_point(&pts);
@@ -554,7 +589,9 @@ mod tests {
         let mut pts = octahedron();
         let mut state = 12345u64;
         let mut next = || {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
         };
         for _ in 0..14 {
@@ -593,7 +630,13 @@ mod tests {
                 for k in (j + 1)..w.len() {
                     for l in (k + 1)..w.len() {
                         let (a, b, c, d) = (w[i], w[j], w[k], w[l]);
-                        let signs = [det(b - a, c - a, d - a), det(b, c, d), det(a, d, c), det(a, b, d), det(a, c, b)];
+                        let signs = [
+                            det(b - a, c - a, d - a),
+                            det(b, c, d),
+                            det(a, d, c),
+                            det(a, b, d),
+                            det(a, c, b),
+                        ];
                         let total = signs[0];
                         if total.abs() > 1e-12 && signs[1..].iter().all(|x| x * total >= 0.0) {
                             return 0.0;
@@ -630,7 +673,9 @@ mod tests {
     fn wolfe_matches_brute_force_on_clouds_off_the_origin() {
         let mut state = 99u64;
         let mut next = || {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
         };
         for case in 0..2000 {
@@ -638,11 +683,16 @@ mod tests {
             let shift = v(next(), next(), next()) * 1.5;
             // Some clouds are squashed flat to provoke nearly degenerate supports.
             let flat = if case % 3 == 0 { 1e-7 } else { 1.0 };
-            let pts: Vec<_> = (0..m).map(|_| v(next(), next(), next() * flat) + shift).collect();
+            let pts: Vec<_> = (0..m)
+                .map(|_| v(next(), next(), next() * flat) + shift)
+                .collect();
             let expected = brute_force_distance(&pts);
             let got = min_norm_point(&pts).distance;
             if expected > 1e-9 {
-                assert!((got - expected).abs() <= 1e-9 * expected.max(1.0), "case {case}: {got} vs {expected}");
+                assert!(
+                    (got - expected).abs() <= 1e-9 * expected.max(1.0),
+                    "case {case}: {got} vs {expected}"
+                );
             } else {
                 assert!(got < 1e-9, "case {case}: {got} vs {expected}");
             }
@@ -655,7 +705,8 @@ mod tests {
         // parts point the same way, so no closure (found by the SciPy cross-check).
         let (c, s) = (0.5f64.cos(), 0.5f64.sin());
         let rot = |x: f64, y: f64| [c * x - s * y, s * x + c * y];
-        let sq = crate::Polygon::new(&[rot(0., 0.), rot(1., 0.), rot(1., 1.), rot(0., 1.)]).unwrap();
+        let sq =
+            crate::Polygon::new(&[rot(0., 0.), rot(1., 0.), rot(1., 1.), rot(0., 1.)]).unwrap();
         let cs = crate::contact::contacts_at_points(&sq, &[rot(0.3, 0.), rot(0.6, 0.)]).unwrap();
         for mu in [0.3, 1e3, 524288.0] {
             let w = crate::primitive_wrenches(&sq, &cs, mu);

@@ -53,7 +53,7 @@ impl Contact {
                 "parameter t = {t} on edge {edge} is outside [0, 1]"
             )));
         }
-        if t < VERTEX_TOLERANCE || t > 1.0 - VERTEX_TOLERANCE {
+        if !(VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&t) {
             let vertex = if t < 0.5 { edge } else { (edge + 1) % n };
             return Err(Error::InvalidContact(format!(
                 "the contact on edge {edge} at t = {t} is at vertex {vertex}, where the normal is undefined"
@@ -152,6 +152,7 @@ pub fn contacts_at_points(polygon: &Polygon, points: &[[f64; 2]]) -> Result<Vec<
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

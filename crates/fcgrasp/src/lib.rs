@@ -26,6 +26,8 @@
 //! assert!(grasp.epsilon > 0.0);
 //! ```
 #![warn(missing_docs)]
+// `!(x > y)` is deliberate throughout: it is true for NaN, which must be rejected.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod approach;
 pub mod batch;
@@ -33,9 +35,9 @@ pub mod closure;
 pub mod contact;
 pub mod error;
 pub mod ga;
+pub mod nguyen;
 #[cfg(feature = "image")]
 pub mod outline;
-pub mod nguyen;
 pub mod polygon;
 pub mod quality;
 pub mod solve;

@@ -480,7 +480,7 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
                 continue;
             }
             let far = k.iter().map(|v| v.coords.norm()).fold(0.0, f64::max);
-            if best.as_ref().map_or(true, |(b, _)| far > b * (1.0 + 1e-9)) {
+            if best.as_ref().is_none_or(|(b, _)| far > b * (1.0 + 1e-9)) {
                 best = Some((far, k));
             }
         }
@@ -607,7 +607,7 @@ pub fn nguyen_grasp(polygon: &Polygon, edges: &[usize]) -> Result<NguyenGrasp> {
         .collect();
     let mut best: Option<&NguyenGrasp> = None;
     for g in attempts.iter().filter(|g| g.ok()) {
-        if best.map_or(true, |b| g.depth > b.depth) {
+        if best.is_none_or(|b| g.depth > b.depth) {
             best = Some(g);
         }
     }
@@ -693,6 +693,7 @@ pub fn nguyen_grasps(polygon: &Polygon, limit: Option<usize>) -> Vec<NguyenGrasp
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -126,7 +126,9 @@ impl Polygon {
         }
         let n = pts.len();
         if n < 3 {
-            return bad(format!("a polygon needs at least 3 distinct vertices, got {n}"));
+            return bad(format!(
+                "a polygon needs at least 3 distinct vertices, got {n}"
+            ));
         }
         for i in 0..n {
             let j = (i + 1) % n;
@@ -192,7 +194,10 @@ impl Polygon {
         // A power of two near the size: scaling by it is exact.
         let unit = 2f64.powi(diagonal.log2().round() as i32);
         let centroid = Self::area_centroid(&pts, lo, unit);
-        let rho = pts.iter().map(|p| (p - centroid).norm()).fold(0.0, f64::max);
+        let rho = pts
+            .iter()
+            .map(|p| (p - centroid).norm())
+            .fold(0.0, f64::max);
         if !(rho.is_finite() && rho > 0.0 && centroid.x.is_finite() && centroid.y.is_finite()) {
             return bad(format!(
                 "the polygon's centroid or size is not representable (centroid ({}, {}), rho {}); rescale the coordinates",
@@ -219,7 +224,10 @@ impl Polygon {
         // The projection index is built on centred coordinates in units of rho, where
         // every coordinate is at most 1 in magnitude whatever the caller's scale.
         let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
-        let unit: Vec<Point2<f64>> = pts.iter().map(|p| Point2::from((p - centroid) / rho)).collect();
+        let unit: Vec<Point2<f64>> = pts
+            .iter()
+            .map(|p| Point2::from((p - centroid) / rho))
+            .collect();
         let boundary = std::panic::catch_unwind(move || Polyline::new(unit, Some(indices))).map_err(|_| {
             Error::InvalidPolygon(
                 "the boundary could not be indexed for projection; the coordinates are too extreme".into(),
@@ -236,7 +244,12 @@ impl Polygon {
                 } else {
                     Vector2::new(direction.y + 0.0, -direction.x + 0.0)
                 };
-                EdgeFrame { start: pts[i], delta, direction, normal }
+                EdgeFrame {
+                    start: pts[i],
+                    delta,
+                    direction,
+                    normal,
+                }
             })
             .collect();
         let inverse_perimeter = 1.0 / cumulative[n];
@@ -294,7 +307,11 @@ impl Polygon {
         let mut order: Vec<usize> = (0..n).collect();
         let min_x = |i: usize| pts[i].x.min(pts[(i + 1) % n].x);
         let max_x = |i: usize| pts[i].x.max(pts[(i + 1) % n].x);
-        order.sort_by(|&a, &b| min_x(a).partial_cmp(&min_x(b)).unwrap_or(std::cmp::Ordering::Equal));
+        order.sort_by(|&a, &b| {
+            min_x(a)
+                .partial_cmp(&min_x(b))
+                .unwrap_or(std::cmp::Ordering::Equal)
+        });
         let mut active: Vec<usize> = Vec::new();
         for &i in &order {
             let x = min_x(i);
@@ -409,7 +426,11 @@ impl Polygon {
     /// ```
     pub fn locate(&self, s: f64) -> (usize, f64) {
         let n = self.n_edges();
-        let s = if (0.0..1.0).contains(&s) { s } else { s.rem_euclid(1.0) };
+        let s = if (0.0..1.0).contains(&s) {
+            s
+        } else {
+            s.rem_euclid(1.0)
+        };
         let arc = s * self.perimeter();
         // First vertex whose arc length exceeds `arc`, minus one.
         let upper = self.cumulative[1..=n].partition_point(|&c| c <= arc);
@@ -446,7 +467,9 @@ impl Polygon {
             };
         }
         let local = Point2::from(offset / self.rho);
-        let (_, (segment, location)) = self.boundary.project_local_point_and_get_location(&local, false);
+        let (_, (segment, location)) = self
+            .boundary
+            .project_local_point_and_get_location(&local, false);
         // parry picks the edge; the parameter and point are recomputed in the caller's
         // coordinates, so that e.g. an exact midpoint gives t = 0.5 exactly.
         let edge = segment as usize;
@@ -454,7 +477,9 @@ impl Polygon {
         let t = match location {
             SegmentPointLocation::OnVertex(0) => 0.0,
             SegmentPointLocation::OnVertex(_) => 1.0,
-            SegmentPointLocation::OnEdge(_) => ((p - f.start).dot(&f.delta) / f.delta.norm_squared()).clamp(0.0, 1.0),
+            SegmentPointLocation::OnEdge(_) => {
+                ((p - f.start).dot(&f.delta) / f.delta.norm_squared()).clamp(0.0, 1.0)
+            }
         };
         let point = f.start + f.delta * t;
         let gap = p - point;
@@ -477,7 +502,12 @@ impl Polygon {
     /// assert_eq!(hit, Some(1.0));
     /// assert_eq!(square.cast_ray(Point2::new(0.5, -1.0), Vector2::new(0.0, -1.0), 10.0), None);
     /// ```
-    pub fn cast_ray(&self, origin: Point2<f64>, direction: Vector2<f64>, max_distance: f64) -> Option<f64> {
+    pub fn cast_ray(
+        &self,
+        origin: Point2<f64>,
+        direction: Vector2<f64>,
+        max_distance: f64,
+    ) -> Option<f64> {
         use parry2d_f64::query::{Ray, RayCast};
         // The index lives in centred coordinates in units of rho (see `new`).
         let local = Point2::from((origin - self.centroid) / self.rho);
@@ -488,6 +518,7 @@ impl Polygon {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -519,7 +550,8 @@ mod tests {
     #[test]
     fn centroid_of_l_shape_is_area_weighted() {
         // Two unit squares side by side plus one on top of the left: area 3.
-        let l = Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [1., 1.], [1., 2.], [0., 2.]]).unwrap();
+        let l =
+            Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [1., 1.], [1., 2.], [0., 2.]]).unwrap();
         assert_eq!(l.area(), 3.0);
         let c = l.centroid();
         // Squares centred at (0.5,0.5), (1.5,0.5), (0.5,1.5).
@@ -544,14 +576,30 @@ mod tests {
     fn invalid_polygons_name_the_fault() {
         assert!(message(Polygon::new(&[[0., 0.], [1., 0.]])).contains("at least 3"));
         assert!(message(Polygon::new(&[[0., 0.], [f64::NAN, 0.], [0., 1.]])).contains("vertex 1"));
-        assert!(message(Polygon::new(&[[0., 0.], [1., 0.], [1., 0.], [0., 1.]]))
-            .contains("edge 1 has zero length"));
-        let repeated = message(Polygon::new(&[[0., 0.], [2., 0.], [1., 1.], [2., 2.], [0., 2.], [1., 1.]]));
+        assert!(
+            message(Polygon::new(&[[0., 0.], [1., 0.], [1., 0.], [0., 1.]]))
+                .contains("edge 1 has zero length")
+        );
+        let repeated = message(Polygon::new(&[
+            [0., 0.],
+            [2., 0.],
+            [1., 1.],
+            [2., 2.],
+            [0., 2.],
+            [1., 1.],
+        ]));
         assert!(repeated.contains("vertex 2 and vertex 5"), "{repeated}");
         assert!(message(Polygon::new(&[[0., 0.], [1., 1.], [3., 3.]])).contains("zero area"));
         let bowtie = message(Polygon::new(&[[0., 0.], [1., 1.], [1., 0.], [0., 1.]]));
         assert!(bowtie.contains("edges 0 and 2 intersect"), "{bowtie}");
-        let spike = message(Polygon::new(&[[0., 0.], [4., 0.], [4., 4.], [2., 4.], [2., -1.], [0., 4.]]));
+        let spike = message(Polygon::new(&[
+            [0., 0.],
+            [4., 0.],
+            [4., 4.],
+            [2., 4.],
+            [2., -1.],
+            [0., 4.],
+        ]));
         assert!(spike.contains("intersect"), "{spike}");
         let fold = message(Polygon::new(&[[0., 0.], [2., 0.], [1., 0.], [1., 1.]]));
         assert!(fold.contains("fold"), "{fold}");
@@ -560,7 +608,13 @@ mod tests {
     #[test]
     fn touching_vertex_is_rejected() {
         // Vertex 3 touches edge 0 at its midpoint.
-        let msg = message(Polygon::new(&[[0., 0.], [2., 0.], [2., 2.], [1., 0.], [0., 2.]]));
+        let msg = message(Polygon::new(&[
+            [0., 0.],
+            [2., 0.],
+            [2., 2.],
+            [1., 0.],
+            [0., 2.],
+        ]));
         assert!(msg.contains("intersect"), "{msg}");
     }
 
@@ -597,7 +651,10 @@ mod tests {
         for scale in [1e-140, 1e-110, 1e90] {
             let v = [[0., 0.], [2. * scale, 0.], [2. * scale, scale], [0., scale]];
             let c = Polygon::new(&v).unwrap().centroid();
-            assert!((c.x / scale - 1.0).abs() < 1e-12 && (c.y / scale - 0.5).abs() < 1e-12, "{scale}: {c}");
+            assert!(
+                (c.x / scale - 1.0).abs() < 1e-12 && (c.y / scale - 0.5).abs() < 1e-12,
+                "{scale}: {c}"
+            );
         }
     }
 

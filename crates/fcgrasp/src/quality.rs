@@ -51,7 +51,10 @@ impl QualityOptions {
             if value.is_finite() && value >= 0.0 {
                 Ok(())
             } else {
-                Err(Error::argument(name, format!("must be a finite number >= 0, got {value}")))
+                Err(Error::argument(
+                    name,
+                    format!("must be a finite number >= 0, got {value}"),
+                ))
             }
         };
         finite_nonneg("static_penalty", self.static_penalty)?;
@@ -163,7 +166,10 @@ fn cone_wrenches(pairs: &[(Vector3<f64>, Vector3<f64>)], mu: f64, out: &mut Vec<
 /// assert!((mu_star - 0.5).abs() < 1e-9);
 /// assert!(forces.is_some());
 /// ```
-pub fn required_friction(polygon: &Polygon, contacts: &[Contact]) -> (f64, Option<Vec<Vector2<f64>>>) {
+pub fn required_friction(
+    polygon: &Polygon,
+    contacts: &[Contact],
+) -> (f64, Option<Vec<Vector2<f64>>>) {
     let frame = WrenchFrame::of(polygon);
     let pairs = normal_and_tangent_wrenches(&frame, contacts);
     let mut buf = Vec::with_capacity(2 * contacts.len());
@@ -358,8 +364,16 @@ pub fn analyze(
     push_primitive_wrenches(&frame, contacts, mu, &mut w);
     let force_closure = is_force_closure(&w);
     let equilibrium = force_closure || is_equilibrium(&w);
-    let epsilon = if force_closure { closure::epsilon(&w) } else { 0.0 };
-    let signed_epsilon = if force_closure { epsilon } else { closure::signed_epsilon(&w) };
+    let epsilon = if force_closure {
+        closure::epsilon(&w)
+    } else {
+        0.0
+    };
+    let signed_epsilon = if force_closure {
+        epsilon
+    } else {
+        closure::signed_epsilon(&w)
+    };
     let (required_friction, forces) = required_friction(polygon, contacts);
     let points: Vec<Point2<f64>> = contacts.iter().map(|c| c.point).collect();
     let focus = forces.as_ref().and_then(|f| focus(&points, f));
@@ -435,6 +449,7 @@ pub fn fitness_from_tests(
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::contact::contacts_at_points;
@@ -486,9 +501,9 @@ mod tests {
         let mu = 0.3;
         for (a, b) in [(0.5, 0.5), (0.3, 0.5), (0.2, 0.49), (0.2, 0.51), (0.1, 0.9)] {
             let r = analyse(&sq, &[[a, 0.0], [b, 1.0]], mu);
-            let inside = (b - a as f64).abs() < mu;
+            let inside = (b - a).abs() < mu;
             assert_eq!(r.force_closure, inside, "a = {a}, b = {b}");
-            assert!((r.required_friction - (b - a as f64).abs()).abs() < 1e-9);
+            assert!((r.required_friction - (b - a).abs()).abs() < 1e-9);
         }
     }
 
@@ -525,7 +540,7 @@ mod tests {
             for mu in [0.1, 0.3, 1.0] {
                 let rect = [[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]];
                 let r = analyse(&rect, &[[w / 2.0, 0.0], [w / 2.0, h]], mu);
-                let rho = (w * w + h * h as f64).sqrt() / 2.0;
+                let rho = (w * w + h * h).sqrt() / 2.0;
                 let k = mu * (h / 2.0) / rho;
                 let expected = mu * k / (k * k * (1.0 + mu * mu) + mu * mu).sqrt();
                 assert!(r.force_closure);
@@ -559,7 +574,10 @@ mod tests {
             .map(|i| Contact::on_edge(&p, 0, (i as f64 + 0.5) / 17.0).unwrap())
             .collect();
         let err = analyze(&p, &cs, 0.3, &QualityOptions::default()).unwrap_err();
-        assert!(err.to_string().contains("1 to 16 contacts, got 17"), "{err}");
+        assert!(
+            err.to_string().contains("1 to 16 contacts, got 17"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -572,6 +590,6 @@ mod tests {
         // test is only resolved to a few per cent of mu, but it can never pass below
         // the true value by more than its tolerance, and it must not give up at 2^19.
         let (mu, _) = required_friction(&p, &cs);
-        assert!(mu.is_finite() && mu >= 5.3e5 * (1.0 - 1e-6) && mu < 1e6, "{mu}");
+        assert!((5.3e5 * (1.0 - 1e-6)..1e6).contains(&mu), "{mu}");
     }
 }

@@ -295,8 +295,10 @@ impl<'a> Evaluator<'a> {
             let normal = polygon.inward_normal(edge);
             if mu > 0.0 {
                 let tangent = polygon.edge_direction(edge);
-                self.wrenches.push(self.frame.wrench(point, normal + tangent * mu));
-                self.wrenches.push(self.frame.wrench(point, normal - tangent * mu));
+                self.wrenches
+                    .push(self.frame.wrench(point, normal + tangent * mu));
+                self.wrenches
+                    .push(self.frame.wrench(point, normal - tangent * mu));
             } else {
                 self.wrenches.push(self.frame.wrench(point, normal));
             }
@@ -306,13 +308,19 @@ impl<'a> Evaluator<'a> {
                 let force_closure = is_force_closure(&self.wrenches);
                 let equilibrium = force_closure || is_equilibrium(&self.wrenches);
                 let mean_margin = margin / genes.len() as f64;
-                fitness_from_tests(equilibrium, force_closure, mean_margin, &self.options.quality)
+                fitness_from_tests(
+                    equilibrium,
+                    force_closure,
+                    mean_margin,
+                    &self.options.quality,
+                )
             }
             Objective::Epsilon => -signed_epsilon(&self.wrenches),
         };
         if self.blocked_penalty > 0.0 {
             self.contacts.clear();
-            self.contacts.extend(genes.iter().map(|&s| contact_for_gene(polygon, s)));
+            self.contacts
+                .extend(genes.iter().map(|&s| contact_for_gene(polygon, s)));
             let blocked = blocked_count(polygon, &self.contacts, &self.options.quality.finger);
             value + self.blocked_penalty * blocked as f64
         } else {
@@ -356,21 +364,38 @@ pub fn solve(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
 /// let err = solve_cancellable(&square, &SolveOptions::default(), &stop).unwrap_err();
 /// assert_eq!(err, Error::Cancelled);
 /// ```
-pub fn solve_cancellable(polygon: &Polygon, options: &SolveOptions, cancel: &AtomicBool) -> Result<Solution> {
+pub fn solve_cancellable(
+    polygon: &Polygon,
+    options: &SolveOptions,
+    cancel: &AtomicBool,
+) -> Result<Solution> {
     options.validate()?;
     let started = Instant::now();
     let mut options = *options;
-    options.ga.immigrant_rate = Some(options.ga.immigrant_rate.unwrap_or(options.objective.default_immigrant_rate()));
+    options.ga.immigrant_rate = Some(
+        options
+            .ga
+            .immigrant_rate
+            .unwrap_or(options.objective.default_immigrant_rate()),
+    );
     let options = &options;
     let mut evaluator = Evaluator::new(polygon, *options);
     let knots: Vec<f64> = (0..polygon.n_edges())
         .map(|i| polygon.perimeter_coordinate(i, 0.0))
         .chain(std::iter::once(1.0))
         .collect();
-    let outcome = ga::run_on_boundary(options.fingers, &options.ga, &knots, Some(cancel), |genes| {
-        evaluator.fitness(genes)
-    })?;
-    let contacts: Vec<Contact> = outcome.best.iter().map(|&s| contact_for_gene(polygon, s)).collect();
+    let outcome = ga::run_on_boundary(
+        options.fingers,
+        &options.ga,
+        &knots,
+        Some(cancel),
+        |genes| evaluator.fitness(genes),
+    )?;
+    let contacts: Vec<Contact> = outcome
+        .best
+        .iter()
+        .map(|&s| contact_for_gene(polygon, s))
+        .collect();
     let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
     Ok(Solution {
         analysis,
@@ -420,7 +445,11 @@ pub fn derive_seed(base: u64, index: u64) -> u64 {
 /// let alone = solve(&square, &one).unwrap();
 /// assert_eq!((&many[1].analysis.contacts, many[1].fitness), (&alone.analysis.contacts, alone.fitness));
 /// ```
-pub fn solve_many(polygons: &[Polygon], options: &SolveOptions, seeds: &[u64]) -> Result<Vec<Solution>> {
+pub fn solve_many(
+    polygons: &[Polygon],
+    options: &SolveOptions,
+    seeds: &[u64],
+) -> Result<Vec<Solution>> {
     solve_many_cancellable(polygons, options, seeds, &AtomicBool::new(false))
 }
 
@@ -453,6 +482,7 @@ pub fn solve_many_cancellable(
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
@@ -468,7 +498,13 @@ mod tests {
 
     #[test]
     fn paper_objective_reaches_midpoints_on_a_square() {
-        let options = SolveOptions { ga: GaConfig { seed: 9, ..GaConfig::default() }, ..SolveOptions::default() };
+        let options = SolveOptions {
+            ga: GaConfig {
+                seed: 9,
+                ..GaConfig::default()
+            },
+            ..SolveOptions::default()
+        };
         let found = solve(&regular(4), &options).unwrap();
         assert!(found.analysis.force_closure);
         assert!(found.fitness <= 0.005, "{}", found.fitness);
@@ -479,7 +515,10 @@ mod tests {
     fn epsilon_objective_finds_force_closure() {
         let options = SolveOptions {
             objective: Objective::Epsilon,
-            ga: GaConfig { seed: 2, ..GaConfig::default() },
+            ga: GaConfig {
+                seed: 2,
+                ..GaConfig::default()
+            },
             ..SolveOptions::default()
         };
         let found = solve(&regular(6), &options).unwrap();
@@ -489,16 +528,36 @@ mod tests {
 
     #[test]
     fn frictionless_with_three_fingers_is_rejected() {
-        let options = SolveOptions { mu: 0.0, ..SolveOptions::default() };
+        let options = SolveOptions {
+            mu: 0.0,
+            ..SolveOptions::default()
+        };
         let err = solve(&regular(4), &options).unwrap_err();
-        assert!(err.to_string().contains("needs at least 4 fingers"), "{err}");
+        assert!(
+            err.to_string().contains("needs at least 4 fingers"),
+            "{err}"
+        );
     }
 
     #[test]
     fn frictionless_four_fingers_find_force_closure_on_a_square() {
-        let options = SolveOptions { mu: 0.0, fingers: 4, ..SolveOptions::default() };
+        let options = SolveOptions {
+            mu: 0.0,
+            fingers: 4,
+            ..SolveOptions::default()
+        };
         for seed in 0..5 {
-            let found = solve(&regular(4), &SolveOptions { ga: GaConfig { seed, ..GaConfig::default() }, ..options }).unwrap();
+            let found = solve(
+                &regular(4),
+                &SolveOptions {
+                    ga: GaConfig {
+                        seed,
+                        ..GaConfig::default()
+                    },
+                    ..options
+                },
+            )
+            .unwrap();
             assert!(found.analysis.force_closure, "seed {seed}");
         }
     }
@@ -506,13 +565,36 @@ mod tests {
     #[test]
     fn approach_check_keeps_fingers_out_of_the_u_slot_walls() {
         // The inner walls of the slot (edges 3 and 5) face each other: blocked.
-        let u = Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap();
+        let u = Polygon::new(&[
+            [0., 0.],
+            [3., 0.],
+            [3., 3.],
+            [2., 3.],
+            [2., 1.],
+            [1., 1.],
+            [1., 3.],
+            [0., 3.],
+        ])
+        .unwrap();
         for seed in 0..5 {
-            let options = SolveOptions { ga: GaConfig { seed, ..GaConfig::default() }, ..SolveOptions::default() };
+            let options = SolveOptions {
+                ga: GaConfig {
+                    seed,
+                    ..GaConfig::default()
+                },
+                ..SolveOptions::default()
+            };
             let found = solve(&u, &options).unwrap();
             assert_eq!(found.approach, Approach::Normal);
-            assert!(found.analysis.approachable.iter().all(|&a| a), "seed {seed}");
-            assert!(found.analysis.contacts.iter().all(|c| c.edge != 3 && c.edge != 5));
+            assert!(
+                found.analysis.approachable.iter().all(|&a| a),
+                "seed {seed}"
+            );
+            assert!(found
+                .analysis
+                .contacts
+                .iter()
+                .all(|c| c.edge != 3 && c.edge != 5));
         }
     }
 

@@ -200,6 +200,7 @@ pub fn three_force_equilibrium(
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::contact::contacts_at_points;

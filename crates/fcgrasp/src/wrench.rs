@@ -81,11 +81,17 @@ pub fn normal_and_tangent_wrenches(
 ) -> Vec<(Vector3<f64>, Vector3<f64>)> {
     contacts
         .iter()
-        .map(|c| (frame.wrench(c.point, c.normal), frame.wrench(c.point, c.tangent)))
+        .map(|c| {
+            (
+                frame.wrench(c.point, c.normal),
+                frame.wrench(c.point, c.tangent),
+            )
+        })
         .collect()
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::contact::contacts_at_points;

@@ -93,7 +93,10 @@ impl GaConfig {
             ("immigrant_rate", self.immigrant_rate.unwrap_or(0.1)),
         ] {
             if !(0.0..=1.0).contains(&rate) {
-                return Err(Error::argument(name, format!("must lie in [0, 1], got {rate}")));
+                return Err(Error::argument(
+                    name,
+                    format!("must lie in [0, 1], got {rate}"),
+                ));
             }
         }
         if !(self.mutation_scale > 0.0 && self.mutation_scale <= 1.0) {
@@ -105,7 +108,10 @@ impl GaConfig {
         if self.elite >= self.population {
             return Err(Error::argument(
                 "elite",
-                format!("must be smaller than the population ({}), got {}", self.population, self.elite),
+                format!(
+                    "must be smaller than the population ({}), got {}",
+                    self.population, self.elite
+                ),
             ));
         }
         // Tournaments draw with replacement, so they may be larger than the population.
@@ -116,7 +122,10 @@ impl GaConfig {
             ));
         }
         if self.stall_generations == Some(0) {
-            return Err(Error::argument("stall_generations", "must be at least 1 (or None)"));
+            return Err(Error::argument(
+                "stall_generations",
+                "must be at least 1 (or None)",
+            ));
         }
         Ok(())
     }
@@ -152,7 +161,11 @@ fn summary(fitness: &[f64]) -> [f64; 2] {
         .iter()
         .filter(|f| f.is_finite())
         .fold((0.0, 0usize), |(s, c), f| (s + f, c + 1));
-    let mean = if count == 0 { f64::INFINITY } else { sum / count as f64 };
+    let mean = if count == 0 {
+        f64::INFINITY
+    } else {
+        sum / count as f64
+    };
     [best, mean]
 }
 
@@ -173,7 +186,11 @@ fn summary(fitness: &[f64]) -> [f64; 2] {
 /// assert!(out.best_fitness < 1e-3);
 /// assert_eq!(out.history.len(), 101);
 /// ```
-pub fn run<F: FnMut(&[f64]) -> f64>(genes: usize, config: &GaConfig, fitness: F) -> Result<GaOutcome> {
+pub fn run<F: FnMut(&[f64]) -> f64>(
+    genes: usize,
+    config: &GaConfig,
+    fitness: F,
+) -> Result<GaOutcome> {
     run_on_boundary(genes, config, &[], None, fitness)
 }
 
@@ -200,11 +217,16 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
     for individual in population.chunks_mut(genes) {
         individual.sort_by(f64::total_cmp);
     }
-    let mut scores: Vec<f64> = population.chunks(genes).map(|g| score(fitness(g))).collect();
+    let mut scores: Vec<f64> = population
+        .chunks(genes)
+        .map(|g| score(fitness(g)))
+        .collect();
     let mut evaluations = size;
     let mut history = vec![summary(&scores)];
     let mut best_so_far = history[0][0];
-    let first = (0..size).min_by(|&a, &b| scores[a].total_cmp(&scores[b])).unwrap_or(0);
+    let first = (0..size)
+        .min_by(|&a, &b| scores[a].total_cmp(&scores[b]))
+        .unwrap_or(0);
     let mut best_genes = population[first * genes..(first + 1) * genes].to_vec();
     let mut last_improvement = 0;
     let mut generations = 0;
@@ -224,11 +246,13 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
             order[..config.elite].sort_by(|&a, &b| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)));
         }
         for (slot, &i) in order.iter().take(config.elite).enumerate() {
-            next[slot * genes..(slot + 1) * genes].copy_from_slice(&population[i * genes..(i + 1) * genes]);
+            next[slot * genes..(slot + 1) * genes]
+                .copy_from_slice(&population[i * genes..(i + 1) * genes]);
             next_scores[slot] = scores[i];
         }
         let mut filled = config.elite;
-        let immigrants = ((size - config.elite) as f64 * config.immigrant_rate.unwrap_or(0.1)).round() as usize;
+        let immigrants =
+            ((size - config.elite) as f64 * config.immigrant_rate.unwrap_or(0.1)).round() as usize;
         for _ in 0..immigrants {
             let child = &mut child_a;
             child.iter_mut().for_each(|g| *g = rng.random::<f64>());
@@ -241,7 +265,10 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
         while filled < size {
             let a = operators::tournament(&mut rng, &scores, config.tournament);
             let b = operators::tournament(&mut rng, &scores, config.tournament);
-            let (pa, pb) = (&population[a * genes..(a + 1) * genes], &population[b * genes..(b + 1) * genes]);
+            let (pa, pb) = (
+                &population[a * genes..(a + 1) * genes],
+                &population[b * genes..(b + 1) * genes],
+            );
             if rng.random::<f64>() < config.crossover_rate {
                 operators::blend(&mut rng, pa, pb, &mut child_a, &mut child_b);
             } else {
@@ -252,7 +279,13 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
                 if filled == size {
                     break;
                 }
-                operators::mutate(&mut rng, child, config.mutation_rate, config.mutation_scale, knots);
+                operators::mutate(
+                    &mut rng,
+                    child,
+                    config.mutation_rate,
+                    config.mutation_scale,
+                    knots,
+                );
                 child.sort_by(f64::total_cmp);
                 next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
                 next_scores[filled] = score(fitness(child));
@@ -268,7 +301,9 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
         if row[0] < best_so_far {
             best_so_far = row[0];
             last_improvement = generation;
-            let i = (0..size).min_by(|&a, &b| scores[a].total_cmp(&scores[b])).unwrap_or(0);
+            let i = (0..size)
+                .min_by(|&a, &b| scores[a].total_cmp(&scores[b]))
+                .unwrap_or(0);
             best_genes.copy_from_slice(&population[i * genes..(i + 1) * genes]);
         }
         if let Some(stall) = config.stall_generations {
@@ -288,16 +323,24 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
     fn target(g: &[f64]) -> f64 {
-        g.iter().zip([0.1, 0.4, 0.8]).map(|(a, b)| (a - b).abs()).sum()
+        g.iter()
+            .zip([0.1, 0.4, 0.8])
+            .map(|(a, b)| (a - b).abs())
+            .sum()
     }
 
     #[test]
     fn same_seed_same_run_and_different_seeds_differ() {
-        let cfg = GaConfig { seed: 11, generations: 20, ..GaConfig::default() };
+        let cfg = GaConfig {
+            seed: 11,
+            generations: 20,
+            ..GaConfig::default()
+        };
         let a = run(3, &cfg, target).unwrap();
         let b = run(3, &cfg, target).unwrap();
         assert_eq!(a, b);
@@ -307,7 +350,10 @@ mod tests {
 
     #[test]
     fn elitism_makes_best_fitness_monotone() {
-        let cfg = GaConfig { seed: 5, ..GaConfig::default() };
+        let cfg = GaConfig {
+            seed: 5,
+            ..GaConfig::default()
+        };
         let out = run(3, &cfg, target).unwrap();
         for w in out.history.windows(2) {
             assert!(w[1][0] <= w[0][0]);
@@ -318,7 +364,12 @@ mod tests {
 
     #[test]
     fn stall_stops_early() {
-        let cfg = GaConfig { seed: 5, stall_generations: Some(3), generations: 1000, ..GaConfig::default() };
+        let cfg = GaConfig {
+            seed: 5,
+            stall_generations: Some(3),
+            generations: 1000,
+            ..GaConfig::default()
+        };
         let out = run(1, &cfg, |_| 1.0).unwrap();
         assert_eq!(out.generations, 3);
         assert_eq!(out.history.len(), 4);
@@ -326,14 +377,25 @@ mod tests {
 
     #[test]
     fn zero_generations_is_the_initial_population() {
-        let cfg = GaConfig { seed: 5, generations: 0, ..GaConfig::default() };
+        let cfg = GaConfig {
+            seed: 5,
+            generations: 0,
+            ..GaConfig::default()
+        };
         let out = run(2, &cfg, target).unwrap();
-        assert_eq!((out.generations, out.history.len(), out.evaluations), (0, 1, 100));
+        assert_eq!(
+            (out.generations, out.history.len(), out.evaluations),
+            (0, 1, 100)
+        );
     }
 
     #[test]
     fn nan_fitness_ranks_last() {
-        let cfg = GaConfig { seed: 1, generations: 5, ..GaConfig::default() };
+        let cfg = GaConfig {
+            seed: 1,
+            generations: 5,
+            ..GaConfig::default()
+        };
         let out = run(1, &cfg, |g| if g[0] < 0.5 { f64::NAN } else { g[0] }).unwrap();
         assert!(out.best_fitness.is_finite() && out.best[0] >= 0.5);
     }

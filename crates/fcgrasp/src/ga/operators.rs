@@ -108,7 +108,11 @@ pub fn edge_jump(rng: &mut Pcg64Mcg, s: f64, knots: &[f64]) -> f64 {
     let edges = knots.len() - 1;
     let edge = knots[1..].partition_point(|&k| k <= s).min(edges - 1);
     let width = knots[edge + 1] - knots[edge];
-    let t = if width > 0.0 { (s - knots[edge]) / width } else { 0.5 };
+    let t = if width > 0.0 {
+        (s - knots[edge]) / width
+    } else {
+        0.5
+    };
     let target = rng.random_range(0..edges);
     wrap(knots[target] + t * (knots[target + 1] - knots[target]))
 }
@@ -120,6 +124,7 @@ pub fn unit_triangular(rng: &mut Pcg64Mcg) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use rand::SeedableRng;
@@ -143,7 +148,9 @@ mod tests {
     fn tournament_of_whole_population_prefers_the_best() {
         let mut rng = Pcg64Mcg::seed_from_u64(2);
         let fitness = [3.0, 1.0, 2.0];
-        let wins = (0..3000).filter(|_| tournament(&mut rng, &fitness, 3) == 1).count();
+        let wins = (0..3000)
+            .filter(|_| tournament(&mut rng, &fitness, 3) == 1)
+            .count();
         // P(best among 3 draws with replacement) = 1 - (2/3)^3 = 19/27 ~ 0.70.
         assert!((1900..2300).contains(&wins), "{wins}");
     }
