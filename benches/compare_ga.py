@@ -20,8 +20,8 @@ and after.
 
 Usage::
 
-    python3 benches/compare_ga.py            # full run (a few minutes)
-    python3 benches/compare_ga.py --quick    # smoke run (well under a minute)
+    python3 benches/compare_ga.py            # full run (~30 s on an idle 2-core machine)
+    python3 benches/compare_ga.py --quick    # smoke run (~5 s)
 """
 
 from __future__ import annotations
@@ -376,7 +376,7 @@ def main() -> int:
     load_before = load()
     started = time.perf_counter()
     try:
-        affinity = len(os.sched_getaffinity(0))
+        affinity: int | None = len(os.sched_getaffinity(0))
     except AttributeError:
         affinity = os.cpu_count()
 
@@ -438,12 +438,12 @@ def main() -> int:
         vertices = polygons.get(n)
         if vertices is None:
             vertices = fcgrasp.shapes.regular_polygon(n)
-        runs, wall, cpu = [], [], []
+        runs, wall, cpu_s = [], [], []
         for i in range(args.numpy_runs):
             c0, t0 = time.process_time(), time.perf_counter()
             runs.append(numpy_ga(vertices, seed=args.seed + i))
             wall.append(time.perf_counter() - t0)
-            cpu.append(time.process_time() - c0)
+            cpu_s.append(time.process_time() - c0)
         ours = by_edges.get(n) or time_solves([(n, FINGERS, POPULATION, GENERATIONS)], args.repeat, args.seed)[
             (n, FINGERS, POPULATION, GENERATIONS)
         ]
@@ -452,7 +452,7 @@ def main() -> int:
         assert all(r["evaluations"] == s.evaluations for r, s in zip(runs, same)), "different amount of work"
         t_np = statistics.median(wall)
         ratios[n] = t_np / ours["median"]
-        cpu_ratio = statistics.median(cpu) / ours["cpu"]
+        cpu_ratio = statistics.median(cpu_s) / ours["cpu"]
         q_np = ", ".join(f"{r['fitness']:.2g} ({'yes' if r['force_closure'] else 'no'})" for r in runs)
         q_fc = ", ".join(f"{s.fitness:.2g} ({'yes' if s.force_closure else 'no'})" for s in same)
         print(
@@ -483,9 +483,9 @@ def main() -> int:
         for threads in (1, 2):
             c0, t0 = time.process_time(), time.perf_counter()
             results[threads] = fcgrasp.solve_many(shapes, seed=args.seed, threads=threads)
-            wall = time.perf_counter() - t0
-            times[threads].append(wall)
-            cpu[threads].append((time.process_time() - c0) / wall)
+            elapsed = time.perf_counter() - t0
+            times[threads].append(elapsed)
+            cpu[threads].append((time.process_time() - c0) / elapsed)
     identical = all(
         a.fitness == b.fitness and a.contacts.tolist() == b.contacts.tolist() for a, b in zip(results[1], results[2])
     )

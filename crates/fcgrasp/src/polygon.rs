@@ -7,6 +7,8 @@ use parry2d_f64::shape::{Polyline, SegmentPointLocation};
 
 /// Largest admissible coordinate magnitude (the centroid sums cubes of coordinates).
 pub const MAX_COORDINATE: f64 = 1e100;
+/// Up to this many edges `project` scans them; above, it uses parry's polyline tree.
+pub const DIRECT_PROJECTION_LIMIT: usize = 16;
 /// Smallest admissible polygon extent (squares of lengths must not underflow).
 pub const MIN_SIZE: f64 = 1e-150;
 
@@ -34,8 +36,24 @@ pub struct Polygon {
 struct EdgeFrame {
     start: Point2<f64>,
     delta: Vector2<f64>,
+    inverse_length: f64,
+    length2: f64,
     direction: Vector2<f64>,
     normal: Vector2<f64>,
+}
+
+impl EdgeFrame {
+    /// The clamped parameter of the point `start + rel` projected on the edge: the
+    /// exact quotient `rel . delta / |delta|^2` (so a midpoint gives exactly 0.5)
+    /// unless `|delta|^2` underflows.
+    fn parameter(&self, rel: Vector2<f64>) -> f64 {
+        let t = if self.length2 > 1e-290 {
+            rel.dot(&self.delta) / self.length2
+        } else {
+            rel.dot(&self.direction) * self.inverse_length
+        };
+        t.clamp(0.0, 1.0)
+    }
 }
 
 /// Where a point of the plane projects onto the polygon's boundary.
@@ -167,6 +185,17 @@ impl Polygon {
                 short(diagonal)
             ));
         }
+        for i in 0..n {
+            let delta = pts[(i + 1) % n] - pts[i];
+            let length = delta.x.hypot(delta.y);
+            if length < 1e-14 * diagonal {
+                return bad(format!(
+                    "edge {i} has (nearly) zero length: {} against a polygon {} across",
+                    short(length),
+                    short(diagonal)
+                ));
+            }
+        }
         let twice_area = Self::twice_signed_area(&pts);
         let far = (1..n)
             .max_by(|&a, &b| {
@@ -247,6 +276,8 @@ impl Polygon {
                 EdgeFrame {
                     start: pts[i],
                     delta,
+                    inverse_length: 1.0 / delta.x.hypot(delta.y),
+                    length2: delta.norm_squared(),
                     direction,
                     normal,
                 }
@@ -444,7 +475,8 @@ impl Polygon {
         let (edge, t) = self.locate(s);
         self.point_on_edge(edge, t)
     }
-    /// Projects `p` onto the boundary (parry's polyline projection). A point more than
+    /// Projects `p` onto the boundary (parry's polyline projection; a direct scan for
+    /// polygons of at most [`DIRECT_PROJECTION_LIMIT`] edges). A point more than
     /// `1e100 rho` away (or not finite) gets its distance to the centroid and vertex 0.
     ///
     /// # Example
@@ -466,21 +498,35 @@ impl Polygon {
                 distance: far,
             };
         }
-        let local = Point2::from(offset / self.rho);
-        let (_, (segment, location)) = self
-            .boundary
-            .project_local_point_and_get_location(&local, false);
-        // parry picks the edge; the parameter and point are recomputed in the caller's
-        // coordinates, so that e.g. an exact midpoint gives t = 0.5 exactly.
-        let edge = segment as usize;
-        let f = self.frame(edge);
-        let t = match location {
-            SegmentPointLocation::OnVertex(0) => 0.0,
-            SegmentPointLocation::OnVertex(_) => 1.0,
-            SegmentPointLocation::OnEdge(_) => {
-                ((p - f.start).dot(&f.delta) / f.delta.norm_squared()).clamp(0.0, 1.0)
+        let (edge, t) = if self.edges.len() <= DIRECT_PROJECTION_LIMIT {
+            // A few edges: a scan is faster than descending parry's tree.
+            let mut best = (f64::INFINITY, 0, 0.0);
+            for (i, f) in self.edges.iter().enumerate() {
+                let rel = p - f.start;
+                let t = f.parameter(rel);
+                let d2 = (rel - f.delta * t).norm_squared();
+                if d2 < best.0 {
+                    best = (d2, i, t);
+                }
             }
+            (best.1, best.2)
+        } else {
+            let local = Point2::from(offset / self.rho);
+            let (_, (segment, location)) = self
+                .boundary
+                .project_local_point_and_get_location(&local, false);
+            // parry picks the edge; the parameter is recomputed in the caller's
+            // coordinates, so that e.g. an exact midpoint gives t = 0.5 exactly.
+            let edge = segment as usize;
+            let f = self.frame(edge);
+            let t = match location {
+                SegmentPointLocation::OnVertex(0) => 0.0,
+                SegmentPointLocation::OnVertex(_) => 1.0,
+                SegmentPointLocation::OnEdge(_) => f.parameter(p - f.start),
+            };
+            (edge, t)
         };
+        let f = self.frame(edge);
         let point = f.start + f.delta * t;
         let gap = p - point;
         BoundaryProjection {

@@ -212,6 +212,7 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
         return Err(Error::argument("fingers", "must be at least 1"));
     }
     let size = config.population;
+    let levels = operators::step_levels(config.mutation_scale, knots);
     let mut rng = Pcg64Mcg::seed_from_u64(config.seed);
     let mut population: Vec<f64> = (0..size * genes).map(|_| rng.random::<f64>()).collect();
     for individual in population.chunks_mut(genes) {
@@ -284,6 +285,7 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
                     child,
                     config.mutation_rate,
                     config.mutation_scale,
+                    levels,
                     knots,
                 );
                 child.sort_by(f64::total_cmp);

@@ -65,21 +65,28 @@ pub fn blend(rng: &mut Pcg64Mcg, a: &[f64], b: &[f64], child_a: &mut [f64], chil
 
 /// Mutates each gene with probability `rate`.
 ///
-/// One time in twelve the gene jumps: to a uniformly random place, or (when the
-/// boundary's vertex coordinates `knots` are given, with half of the jumps) to the
-/// same relative position on a random edge, which carries a finger that has settled
-/// (e.g. at a midpoint) over to another edge. Otherwise it takes a random step whose
-/// scale is one of `scale, scale / 2, ..., scale / 1024` (drawn uniformly): coarse
-/// steps explore, fine steps settle fingers precisely. The step has a triangular
-/// distribution of unit variance times that scale.
+/// The gene takes one of `levels + 1` moves, drawn uniformly: a random step whose
+/// scale is one of `scale, scale / 2, ..., scale / 2^(levels - 1)` (coarse steps
+/// explore, fine steps settle fingers precisely; the step has a triangular
+/// distribution of unit variance times that scale), or a jump: to a uniformly random
+/// place, or (when the boundary's vertex coordinates `knots` are given, with half of
+/// the jumps) to the same relative position on a random edge, which carries a finger
+/// that has settled (e.g. at a midpoint) over to another edge.
 ///
 /// `knots` are the perimeter coordinates of the vertices followed by 1
 /// (`[0, s_1, ..., s_{n-1}, 1]`), or empty.
-pub fn mutate(rng: &mut Pcg64Mcg, genes: &mut [f64], rate: f64, scale: f64, knots: &[f64]) {
+pub fn mutate(
+    rng: &mut Pcg64Mcg,
+    genes: &mut [f64],
+    rate: f64,
+    scale: f64,
+    levels: i32,
+    knots: &[f64],
+) {
     for g in genes.iter_mut() {
         if rng.random::<f64>() < rate {
-            let level: i32 = rng.random_range(0..12);
-            if level == 11 {
+            let level: i32 = rng.random_range(0..levels + 1);
+            if level == levels {
                 *g = if knots.len() >= 2 && rng.random::<bool>() {
                     edge_jump(rng, *g, knots)
                 } else {
@@ -91,6 +98,28 @@ pub fn mutate(rng: &mut Pcg64Mcg, genes: &mut [f64], rate: f64, scale: f64, knot
             }
         }
     }
+}
+
+/// How many step scales [`mutate`] uses: at least 11 (down to `scale / 1024`), and
+/// enough for the finest to be a thousandth of the shortest edge.
+///
+/// # Example
+/// ```
+/// use fcgrasp::ga::operators::step_levels;
+/// assert_eq!(step_levels(0.1, &[0.0, 0.25, 0.5, 0.75, 1.0]), 11);
+/// let thousand: Vec<f64> = (0..=1000).map(|i| i as f64 / 1000.0).collect();
+/// assert_eq!(step_levels(0.1, &thousand), 18);
+/// ```
+pub fn step_levels(scale: f64, knots: &[f64]) -> i32 {
+    let shortest = knots
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min);
+    if !(shortest > 0.0 && shortest.is_finite()) {
+        return 11;
+    }
+    let needed = (scale / (1e-3 * shortest)).log2().ceil() as i32 + 1;
+    needed.clamp(11, 40)
 }
 
 /// Moves perimeter coordinate `s` to the same relative position on a random edge.
@@ -160,7 +189,7 @@ mod tests {
         let mut rng = Pcg64Mcg::seed_from_u64(3);
         let mut genes = [0.0, 0.5, 0.999_999];
         for _ in 0..1000 {
-            mutate(&mut rng, &mut genes, 1.0, 0.5, &[0.0, 0.3, 1.0]);
+            mutate(&mut rng, &mut genes, 1.0, 0.5, 11, &[0.0, 0.3, 1.0]);
             assert!(genes.iter().all(|g| (0.0..1.0).contains(g)));
         }
     }
