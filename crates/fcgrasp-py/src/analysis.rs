@@ -18,16 +18,12 @@ fn batch_of(contacts: &PyReadonlyArray3<'_, f64>) -> PyResult<(Vec<[f64; 2]>, us
         )));
     }
     let fingers = shape[1];
-    let points = view
-        .outer_iter()
-        .flat_map(|grasp| {
-            grasp
-                .rows()
-                .into_iter()
-                .map(|r| [r[0], r[1]])
-                .collect::<Vec<_>>()
-        })
-        .collect();
+    // The Python layer passes C-contiguous arrays: copy them in one pass.
+    let flat: Vec<f64> = match view.as_slice() {
+        Some(flat) => flat.to_vec(),
+        None => view.iter().copied().collect(),
+    };
+    let points = flat.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
     Ok((points, fingers))
 }
 

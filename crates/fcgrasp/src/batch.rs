@@ -1,6 +1,6 @@
 //! Evaluating one measure on many grasps of the same polygon, in parallel.
 
-use crate::contact::contacts_at_points;
+use crate::contact::contacts_at_points_into;
 use crate::error::{Error, Result};
 use crate::polygon::Polygon;
 use crate::wrench::{push_primitive_wrenches, WrenchFrame};
@@ -18,13 +18,14 @@ fn check_split(points: usize, fingers: usize) -> Result<()> {
     Ok(())
 }
 
-/// The contacts of grasp `index`, with the grasp named in any error.
+/// The contacts of grasp `index` into `out`, with the grasp named in any error.
 fn grasp_contacts(
     polygon: &Polygon,
     index: usize,
     grasp: &[[f64; 2]],
-) -> Result<Vec<crate::Contact>> {
-    contacts_at_points(polygon, grasp).map_err(|err| match err {
+    out: &mut Vec<crate::Contact>,
+) -> Result<()> {
+    contacts_at_points_into(polygon, grasp, out).map_err(|err| match err {
         Error::InvalidContact(msg) => Error::InvalidContact(format!("grasp {index}: {msg}")),
         other => other,
     })
@@ -66,11 +67,11 @@ where
         .par_chunks(fingers)
         .enumerate()
         .map_init(
-            || Vec::with_capacity(2 * fingers),
-            |wrenches, (index, grasp)| {
-                let contacts = grasp_contacts(polygon, index, grasp)?;
+            || (Vec::with_capacity(fingers), Vec::with_capacity(2 * fingers)),
+            |(contacts, wrenches), (index, grasp)| {
+                grasp_contacts(polygon, index, grasp, contacts)?;
                 wrenches.clear();
-                push_primitive_wrenches(&frame, &contacts, mu, wrenches);
+                push_primitive_wrenches(&frame, contacts, mu, wrenches);
                 Ok(measure(wrenches))
             },
         )
@@ -104,9 +105,9 @@ where
     let results: Vec<Result<T>> = points
         .par_chunks(fingers)
         .enumerate()
-        .map(|(index, grasp)| {
-            let contacts = grasp_contacts(polygon, index, grasp)?;
-            Ok(measure(&contacts))
+        .map_init(Vec::new, |contacts, (index, grasp)| {
+            grasp_contacts(polygon, index, grasp, contacts)?;
+            Ok(measure(contacts))
         })
         .collect();
     results.into_iter().collect()

@@ -144,11 +144,25 @@ impl Contact {
 /// assert_eq!(cs[1].edge, 2);
 /// ```
 pub fn contacts_at_points(polygon: &Polygon, points: &[[f64; 2]]) -> Result<Vec<Contact>> {
-    points
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| Contact::at_point(polygon, i, p))
-        .collect()
+    let mut contacts = Vec::with_capacity(points.len());
+    contacts_at_points_into(polygon, points, &mut contacts)?;
+    Ok(contacts)
+}
+
+/// [`contacts_at_points`] into a reused buffer (cleared first).
+///
+/// # Errors
+/// As [`contacts_at_points`].
+pub fn contacts_at_points_into(
+    polygon: &Polygon,
+    points: &[[f64; 2]],
+    out: &mut Vec<Contact>,
+) -> Result<()> {
+    out.clear();
+    for (i, &p) in points.iter().enumerate() {
+        out.push(Contact::at_point(polygon, i, p)?);
+    }
+    Ok(())
 }
 
 #[cfg(test)]
