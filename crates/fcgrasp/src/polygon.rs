@@ -29,6 +29,8 @@ pub struct Polygon {
     /// Per edge: start vertex, edge vector, unit direction, unit inward normal, length.
     edges: Vec<EdgeFrame>,
     inverse_perimeter: f64,
+    /// Whether `project` scans the edges (few edges, none with an underflowing square).
+    direct_scan: bool,
 }
 
 /// The precomputed frame of one edge.
@@ -38,8 +40,20 @@ struct EdgeFrame {
     delta: Vector2<f64>,
     inverse_length: f64,
     length2: f64,
+    inverse_length2: f64,
     direction: Vector2<f64>,
     normal: Vector2<f64>,
+}
+
+/// `|v|`, by the plain square root when its square cannot overflow or underflow
+/// (several times faster than `hypot`), else by `hypot`.
+fn length(v: Vector2<f64>) -> f64 {
+    let big = v.x.abs().max(v.y.abs());
+    if big < 1e150 && big > 1e-150 {
+        v.norm()
+    } else {
+        v.x.hypot(v.y)
+    }
 }
 
 impl EdgeFrame {
@@ -262,7 +276,7 @@ impl Polygon {
                 "the boundary could not be indexed for projection; the coordinates are too extreme".into(),
             )
         })?;
-        let edges = (0..n)
+        let edges: Vec<EdgeFrame> = (0..n)
             .map(|i| {
                 let delta = pts[(i + 1) % n] - pts[i];
                 // hypot does not underflow for tiny edges, unlike x^2 + y^2.
@@ -278,6 +292,7 @@ impl Polygon {
                     delta,
                     inverse_length: 1.0 / delta.x.hypot(delta.y),
                     length2: delta.norm_squared(),
+                    inverse_length2: 1.0 / delta.norm_squared(),
                     direction,
                     normal,
                 }
@@ -292,6 +307,10 @@ impl Polygon {
             rho,
             convex,
             boundary,
+            direct_scan: edges.len() <= DIRECT_PROJECTION_LIMIT
+                && edges
+                    .iter()
+                    .all(|f: &EdgeFrame| f.length2 > 1e-290 && f.inverse_length2.is_finite()),
             edges,
             inverse_perimeter,
         })
@@ -439,7 +458,8 @@ impl Polygon {
     /// assert_eq!(square.perimeter_coordinate(1, 0.5), 0.375);
     /// ```
     pub fn perimeter_coordinate(&self, i: usize, t: f64) -> f64 {
-        let i = i % self.n_edges();
+        let n = self.n_edges();
+        let i = if i < n { i } else { i % n };
         let start = self.cumulative[i];
         let s = (start + t * (self.cumulative[i + 1] - start)) * self.inverse_perimeter;
         if (0.0..1.0).contains(&s) {
@@ -487,8 +507,9 @@ impl Polygon {
     /// ```
     pub fn project(&self, p: Point2<f64>) -> BoundaryProjection {
         let offset = p - self.centroid;
-        let far = offset.x.hypot(offset.y);
-        if !(far <= 1e100 * self.rho) {
+        let limit = 1e100 * self.rho;
+        if !(offset.x.abs() <= limit && offset.y.abs() <= limit) {
+            let far = length(offset);
             // So far away (or not finite) that squared distances would overflow inside
             // the projection: every boundary point is at distance far +- rho.
             return BoundaryProjection {
@@ -498,18 +519,21 @@ impl Polygon {
                 distance: far,
             };
         }
-        let (edge, t) = if self.edges.len() <= DIRECT_PROJECTION_LIMIT {
+        let (edge, t) = if self.direct_scan {
             // A few edges: a scan is faster than descending parry's tree.
-            let mut best = (f64::INFINITY, 0, 0.0);
+            // Multiplying by 1 / |delta|^2 is enough to rank the edges; the winner's
+            // parameter is then computed exactly.
+            let mut best = (f64::INFINITY, 0);
             for (i, f) in self.edges.iter().enumerate() {
                 let rel = p - f.start;
-                let t = f.parameter(rel);
+                let t = (rel.dot(&f.delta) * f.inverse_length2).clamp(0.0, 1.0);
                 let d2 = (rel - f.delta * t).norm_squared();
                 if d2 < best.0 {
-                    best = (d2, i, t);
+                    best = (d2, i);
                 }
             }
-            (best.1, best.2)
+            let f = &self.edges[best.1];
+            (best.1, f.parameter(p - f.start))
         } else {
             let local = Point2::from(offset / self.rho);
             let (_, (segment, location)) = self
@@ -528,12 +552,11 @@ impl Polygon {
         };
         let f = self.frame(edge);
         let point = f.start + f.delta * t;
-        let gap = p - point;
         BoundaryProjection {
             edge,
             t,
             point,
-            distance: gap.x.hypot(gap.y),
+            distance: length(p - point),
         }
     }
 
