@@ -19,6 +19,17 @@ SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
 GOOD = [[0.5, 0.0], [0.5, 1.0]]
 
 fc = fcgrasp.is_force_closure
+
+
+def _corrupt_png() -> str:
+    import tempfile
+    from pathlib import Path
+
+    path = Path(tempfile.mkdtemp()) / "corrupt.png"
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + b"not really a png" * 4)
+    return str(path)
+
+
 CASES = [
     # --- polygons: shapes and types
     ("(n,3) vertices", lambda: fcgrasp.Polygon([[0, 0, 0], [1, 0, 0], [0, 1, 0]]), Poly, "(n, 2)"),
@@ -104,6 +115,22 @@ CASES = [
     ("solve_many bad polygon", lambda: fcgrasp.solve_many([SQUARE, [[0, 0], [1, 0]]]), Poly, "polygon 1"),
     ("solve_many strings", lambda: fcgrasp.solve_many([SQUARE, [["a", "b"], ["c", "d"], ["e", "f"]]]), TypeError, "polygon 1"),
     ("solve_many threads", lambda: fcgrasp.solve_many([SQUARE], threads=0), Arg, "threads"),
+    # --- classic constructions and approachability
+    ("nguyen 3 edges", lambda: fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2]), Arg, "edges"),
+    ("nguyen edge out of range", lambda: fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 9]), Arg, "edges"),
+    ("nguyen repeated edge", lambda: fcgrasp.nguyen_grasp(SQUARE, [0, 1, 1, 2]), Arg, "edges"),
+    ("nguyen pairing", lambda: fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 3], pairing="odd"), Arg, "pairing"),
+    ("nguyen limit", lambda: fcgrasp.nguyen_grasps(SQUARE, limit=-1), Arg, "limit"),
+    ("three forces, two contacts", lambda: fcgrasp.three_force_equilibrium(SQUARE, GOOD, [[0, 1], [0, -1]]), Arg, "3"),
+    ("three forces, zero direction", lambda: fcgrasp.three_force_equilibrium(SQUARE, GOOD + [[0, 0.5]], [[0, 1], [0, -1], [0, 0]]), Arg, "direction"),
+    ("finger width negative", lambda: fcgrasp.approachable(SQUARE, GOOD, finger_width=-1), Arg, "finger_width"),
+    ("approach name", lambda: fcgrasp.solve(SQUARE, approach="sideways"), Arg, "approach"),
+    # --- images and files
+    ("missing image", lambda: fcgrasp.polygon_from_image("/nonexistent/part.png"), FileNotFoundError, "part.png"),
+    ("corrupt image", lambda: fcgrasp.polygon_from_image(_corrupt_png()), fcgrasp.InvalidImageError, "corrupt.png"),
+    ("blank image", lambda: fcgrasp.polygon_from_image(np.zeros((40, 40))), fcgrasp.InvalidImageError, "object"),
+    ("3-D image array", lambda: fcgrasp.polygon_from_image(np.zeros((4, 4, 4, 4))), fcgrasp.FcgraspError, "2"),
+    ("missing result file", lambda: fcgrasp.io.load_result("/nonexistent/result.json"), FileNotFoundError, "result.json"),
     # --- shapes
     ("unknown shape", lambda: fcgrasp.shapes.get("blob"), Arg, "unknown shape 'blob'"),
     ("regular 2-gon", lambda: fcgrasp.shapes.regular_polygon(2), Arg, "3 <= n"),
@@ -118,7 +145,7 @@ def test_bad_input_is_named(name, call, error, fragment):
     with pytest.raises(error) as info:
         call()
     assert fragment in str(info.value), f"{name}: {info.value}"
-    if error is not TypeError and not name.startswith("private"):
+    if error not in (TypeError, FileNotFoundError) and not name.startswith("private"):
         assert isinstance(info.value, fcgrasp.FcgraspError) and isinstance(info.value, ValueError)
 
 

@@ -88,3 +88,36 @@ def test_solve_never_panics(vertices, fingers, mu, seed):
     r = call(fcgrasp.solve, vertices, fingers=fingers, mu=mu, seed=seed, population=6, generations=3)
     if r is not None:
         assert r.history.shape == (4, 2) and r.force_closure == fcgrasp.is_force_closure(vertices, r.contacts, r.mu)
+
+
+@FUZZ
+@given(
+    vertices=st.one_of(arrays(3, 7), grid_polygons()),
+    points=arrays(0, 5, last=None),
+    directions=arrays(0, 4, last=None),
+    edges=st.lists(st.integers(-2, 14), max_size=6),
+    s=hnp.arrays(np.float64, st.integers(0, 5), elements=floats),
+    width=floats,
+)
+def test_the_other_public_functions_never_panic(vertices, points, directions, edges, s, width):
+    call(fcgrasp.contacts_at, vertices, s)
+    call(fcgrasp.nguyen_grasp, vertices, edges)
+    call(fcgrasp.three_force_equilibrium, vertices, points, directions)
+    call(fcgrasp.approachable, vertices, points, finger_width=width)
+    call(fcgrasp.solve_many, [vertices, vertices], population=4, generations=1, seed=1)
+
+
+@FUZZ
+@given(
+    image=hnp.arrays(
+        st.sampled_from([np.uint8, np.float64, np.bool_]),
+        st.tuples(st.integers(0, 24), st.integers(0, 24)),
+    ),
+    tolerance=st.one_of(st.none(), floats),
+    max_vertices=st.one_of(st.none(), st.integers(-3, 12)),
+    invert=st.booleans(),
+)
+def test_images_never_panic(image, tolerance, max_vertices, invert):
+    vertices = call(fcgrasp.polygon_from_image, image, tolerance=tolerance, max_vertices=max_vertices, invert=invert)
+    if vertices is not None:
+        assert fcgrasp.Polygon(vertices).area > 0
