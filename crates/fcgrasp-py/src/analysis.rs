@@ -146,16 +146,14 @@ pub fn analyze(
     finger_width: f64,
 ) -> PyResult<PyGraspAnalysis> {
     let points = points_of(&contacts)?;
-    let options = QualityOptions {
+    let options = quality_options(
         static_penalty,
         dynamic_penalty,
         margin_threshold,
         finger_extension,
-        finger: fcgrasp::approach::Finger {
-            length: finger_length,
-            width: finger_width,
-        },
-    };
+        finger_length,
+        finger_width,
+    );
     let inner = &polygon.inner;
     let analysis = py
         .detach(|| {
@@ -165,6 +163,27 @@ pub fn analyze(
         })
         .py(py)?;
     Ok(PyGraspAnalysis::new(analysis, inner))
+}
+
+/// The quality settings shared by `analyze` and `SolveSettings`.
+pub fn quality_options(
+    static_penalty: f64,
+    dynamic_penalty: f64,
+    margin_threshold: f64,
+    finger_extension: Option<f64>,
+    finger_length: Option<f64>,
+    finger_width: f64,
+) -> QualityOptions {
+    QualityOptions {
+        static_penalty,
+        dynamic_penalty,
+        margin_threshold,
+        finger_extension,
+        finger: fcgrasp::approach::Finger {
+            length: finger_length,
+            width: finger_width,
+        },
+    }
 }
 
 fn finite(x: f64) -> Option<f64> {

@@ -1,10 +1,10 @@
 //! `solve` and `solve_many`: the GA run with the GIL released, and its raw result class.
 
-use crate::analysis::PyGraspAnalysis;
+use crate::analysis::{quality_options, PyGraspAnalysis};
 use crate::error::{run_interruptible, IntoPyResult};
 use crate::polygon::PyPolygon;
 use fcgrasp::ga::GaConfig;
-use fcgrasp::{Approach, Objective, Polygon, QualityOptions, Solution, SolveOptions};
+use fcgrasp::{Approach, Objective, Polygon, Solution, SolveOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 
@@ -112,21 +112,19 @@ impl PySolveSettings {
             Some(name) => Approach::parse(name).py(py)?,
             None => Approach::Auto,
         };
-        let immigrant_rate = Some(immigrant_rate.unwrap_or(objective.default_immigrant_rate()));
+        // `None` stays `None`: `fcgrasp::solve` resolves it to the objective's default.
         let options = SolveOptions {
             fingers,
             mu,
             objective,
-            quality: QualityOptions {
+            quality: quality_options(
                 static_penalty,
                 dynamic_penalty,
                 margin_threshold,
                 finger_extension,
-                finger: fcgrasp::approach::Finger {
-                    length: finger_length,
-                    width: finger_width,
-                },
-            },
+                finger_length,
+                finger_width,
+            ),
             approach,
             ga: GaConfig {
                 population,
