@@ -16,7 +16,8 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use fcgrasp::batch::evaluate;
 use fcgrasp::closure::{epsilon, is_equilibrium, is_force_closure, signed_epsilon};
 use fcgrasp::contact::contacts_at_points;
 use fcgrasp::quality::required_friction;
@@ -164,6 +165,36 @@ fn benches(c: &mut Criterion) {
     cycle(c, "contacts_at_points/4096", &many, |g| {
         contacts_at_points(&large.polygon, &g.points).expect("points lie on the boundary")
     });
+
+    // The whole batch path on one thread, as `fcgrasp.is_force_closure(P, contacts)`
+    // runs it per grasp: project the points, build the wrenches, test. Reported per
+    // batch of 4,096 grasps (divide by 4,096 for the time per grasp).
+    let points: Vec<[f64; 2]> = many.iter().flat_map(|g| g.points.iter().copied()).collect();
+    let one_thread = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a one-thread pool");
+    let mut group = c.benchmark_group("batch_4096_one_thread");
+    group.throughput(Throughput::Elements(MANY_GRASPS as u64));
+    group.bench_function("is_force_closure", |b| {
+        b.iter(|| {
+            one_thread.install(|| {
+                evaluate(&large.polygon, black_box(&points), FINGERS, MU, |w| {
+                    is_force_closure(w)
+                })
+            })
+        })
+    });
+    group.bench_function("epsilon", |b| {
+        b.iter(|| {
+            one_thread.install(|| {
+                evaluate(&large.polygon, black_box(&points), FINGERS, MU, |w| {
+                    epsilon(w)
+                })
+            })
+        })
+    });
+    group.finish();
 
     cycle(c, "required_friction/mixed", &all, |g| {
         required_friction(&fx.polygon, &g.contacts)

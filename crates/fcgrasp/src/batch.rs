@@ -1,6 +1,6 @@
 //! Evaluating one measure on many grasps of the same polygon, in parallel.
 
-use crate::contact::contacts_at_points_into;
+use crate::contact::{contacts_at_points_into, push_wrenches_at_points};
 use crate::error::{Error, Result};
 use crate::polygon::Polygon;
 use crate::wrench::{push_primitive_wrenches, WrenchFrame};
@@ -67,11 +67,16 @@ where
         .par_chunks(fingers)
         .enumerate()
         .map_init(
-            || (Vec::with_capacity(fingers), Vec::with_capacity(2 * fingers)),
-            |(contacts, wrenches), (index, grasp)| {
-                grasp_contacts(polygon, index, grasp, contacts)?;
+            || Vec::with_capacity(2 * fingers),
+            |wrenches, (index, grasp)| {
                 wrenches.clear();
-                push_primitive_wrenches(&frame, contacts, mu, wrenches);
+                if !push_wrenches_at_points(polygon, &frame, grasp, mu, wrenches) {
+                    // Some point is not a contact: the contacts say which and why.
+                    let mut contacts = Vec::with_capacity(fingers);
+                    grasp_contacts(polygon, index, grasp, &mut contacts)?;
+                    wrenches.clear();
+                    push_primitive_wrenches(&frame, &contacts, mu, wrenches);
+                }
                 Ok(measure(wrenches))
             },
         )

@@ -1,8 +1,9 @@
 //! Contact points on a polygon's boundary and their frames (edge, parameter, normal, tangent).
 
 use crate::error::{short, Error, Result};
-use crate::polygon::Polygon;
-use nalgebra::{Point2, Vector2};
+use crate::polygon::{BoundaryProjection, Polygon};
+use crate::wrench::{push_contact_wrenches, WrenchFrame};
+use nalgebra::{Point2, Vector2, Vector3};
 
 /// Contacts closer than this fraction of the edge length to a vertex have no normal.
 pub const VERTEX_TOLERANCE: f64 = 1e-9;
@@ -59,14 +60,24 @@ impl Contact {
                 "the contact on edge {edge} at t = {t} is at vertex {vertex}, where the normal is undefined"
             )));
         }
-        Ok(Contact {
+        Ok(Contact::checked(
+            polygon,
+            edge,
+            t,
+            polygon.point_on_edge(edge, t),
+        ))
+    }
+
+    /// The contact at an already validated place.
+    fn checked(polygon: &Polygon, edge: usize, t: f64, point: Point2<f64>) -> Contact {
+        Contact {
             edge,
             t,
             s: polygon.perimeter_coordinate(edge, t),
-            point: polygon.point_on_edge(edge, t),
+            point,
             normal: polygon.inward_normal(edge),
             tangent: polygon.edge_direction(edge),
-        })
+        }
     }
 
     /// The contact at perimeter coordinate `s` (wrapped into `[0, 1)`).
@@ -109,26 +120,95 @@ impl Contact {
     /// ```
     pub fn at_point(polygon: &Polygon, index: usize, point: [f64; 2]) -> Result<Contact> {
         let [x, y] = point;
-        if !x.is_finite() || !y.is_finite() {
-            return Err(Error::InvalidContact(format!(
+        match snap(polygon, point) {
+            Ok(proj) => Ok(Contact::checked(polygon, proj.edge, proj.t, proj.point)),
+            Err(Fault::NotFinite) => Err(Error::InvalidContact(format!(
                 "contact {index} is ({x}, {y}); coordinates must be finite numbers"
-            )));
-        }
-        let proj = polygon.project(Point2::new(x, y));
-        if proj.distance > BOUNDARY_TOLERANCE * polygon.rho() {
-            return Err(Error::InvalidContact(format!(
+            ))),
+            Err(Fault::OffBoundary(distance)) => Err(Error::InvalidContact(format!(
                 "contact {index} at ({x}, {y}) is {} from the boundary (tolerance {})",
-                short(proj.distance),
+                short(distance),
                 short(BOUNDARY_TOLERANCE * polygon.rho())
-            )));
-        }
-        Contact::on_edge(polygon, proj.edge, proj.t).map_err(|err| match err {
-            Error::InvalidContact(msg) => {
-                Error::InvalidContact(format!("contact {index} at ({x}, {y}): {msg}"))
+            ))),
+            Err(Fault::AtVertex { edge, t }) => {
+                // `on_edge` words the vertex case.
+                let reason = match Contact::on_edge(polygon, edge, t) {
+                    Err(Error::InvalidContact(msg)) => msg,
+                    _ => format!("the contact on edge {edge} at t = {t} is at a vertex"),
+                };
+                Err(Error::InvalidContact(format!(
+                    "contact {index} at ({x}, {y}): {reason}"
+                )))
             }
-            other => other,
-        })
+        }
     }
+}
+
+/// Why a point is not a contact; worded into a message only when it is reported.
+#[derive(Debug, Clone, Copy)]
+enum Fault {
+    NotFinite,
+    OffBoundary(f64),
+    AtVertex { edge: usize, t: f64 },
+}
+
+/// The one decision of whether a user-given point is a contact: finite, within
+/// `1e-6 rho` of the boundary, and not within `1e-9` of an edge length of a vertex.
+#[inline]
+fn snap(polygon: &Polygon, point: [f64; 2]) -> std::result::Result<BoundaryProjection, Fault> {
+    let [x, y] = point;
+    if !x.is_finite() || !y.is_finite() {
+        return Err(Fault::NotFinite);
+    }
+    let proj = polygon.project(Point2::new(x, y));
+    if proj.distance > BOUNDARY_TOLERANCE * polygon.rho() {
+        return Err(Fault::OffBoundary(proj.distance));
+    }
+    if !(VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&proj.t) {
+        return Err(Fault::AtVertex {
+            edge: proj.edge,
+            t: proj.t,
+        });
+    }
+    Ok(proj)
+}
+
+/// Appends the primitive wrenches (as [`push_primitive_wrenches`]) of the contacts at
+/// `points`, without building [`Contact`]s: the batch path. Returns `false`, with
+/// `out` in an unspecified state, when some point is not a valid contact; then
+/// [`contacts_at_points`] says which and why.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{contact::push_wrenches_at_points, Polygon, WrenchFrame};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let frame = WrenchFrame::of(&square);
+/// let mut w = Vec::new();
+/// assert!(push_wrenches_at_points(&square, &frame, &[[0.5, 0.0], [0.5, 1.0]], 0.3, &mut w));
+/// assert_eq!(w.len(), 4);
+/// assert!(!push_wrenches_at_points(&square, &frame, &[[0.5, 0.5]], 0.3, &mut w));
+/// ```
+pub fn push_wrenches_at_points(
+    polygon: &Polygon,
+    frame: &WrenchFrame,
+    points: &[[f64; 2]],
+    mu: f64,
+    out: &mut Vec<Vector3<f64>>,
+) -> bool {
+    for &p in points {
+        let Ok(proj) = snap(polygon, p) else {
+            return false;
+        };
+        push_contact_wrenches(
+            frame,
+            proj.point,
+            polygon.inward_normal(proj.edge),
+            polygon.edge_direction(proj.edge),
+            mu,
+            out,
+        );
+    }
+    true
 }
 
 /// Contacts for a list of user-given points (see [`Contact::at_point`]).

@@ -29,8 +29,123 @@ pub struct Polygon {
     /// Per edge: start vertex, edge vector, unit direction, unit inward normal, length.
     edges: Vec<EdgeFrame>,
     inverse_perimeter: f64,
-    /// Whether `project` scans the edges (few edges, none with an underflowing square).
-    direct_scan: bool,
+    /// The edges laid out for `project`'s scan (`None` with many edges, or with an
+    /// edge whose square underflows: then parry's tree is used).
+    scan: Option<Box<EdgeScan>>,
+}
+
+/// The edges in structure-of-arrays form for the projection scan.
+///
+/// Each edge is kept as its line in the frame of the centroid: unit direction `tau`,
+/// unit normal `n`, and the offsets `tau . (start - c)`, `n . (start - c)`. For a
+/// point `q = p - c`, with `u = tau . q - tau . (start - c)` (position along the
+/// edge's line) and `v = n . q - n . (start - c)` (distance from it), the squared
+/// distance to the segment is `v^2 + e^2` with `e = max(-u, u - length, 0)` (how
+/// far `u` overshoots the segment). That is a handful of multiplications per edge,
+/// with no division and no data-dependent branch, so the scan over the edges
+/// compiles to straight-line vector arithmetic.
+///
+/// The columns have [`DIRECT_PROJECTION_LIMIT`] slots; the unused ones hold an edge at
+/// infinite distance. The scan covers the first `M` slots, `M` the edge count rounded
+/// up to even and known at compile time, so that its loops are unrolled and
+/// vectorised two edges at a time.
+#[derive(Debug, Clone)]
+struct EdgeScan {
+    edges: usize,
+    direction_x: [f64; DIRECT_PROJECTION_LIMIT],
+    direction_y: [f64; DIRECT_PROJECTION_LIMIT],
+    normal_x: [f64; DIRECT_PROJECTION_LIMIT],
+    normal_y: [f64; DIRECT_PROJECTION_LIMIT],
+    along: [f64; DIRECT_PROJECTION_LIMIT],
+    across: [f64; DIRECT_PROJECTION_LIMIT],
+    length: [f64; DIRECT_PROJECTION_LIMIT],
+}
+
+/// `max(a, b)` without `f64::max`'s NaN handling (the scan's values are never NaN).
+#[inline(always)]
+fn larger(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+impl EdgeScan {
+    /// The scan of `edges`, or `None` when there are more than
+    /// [`DIRECT_PROJECTION_LIMIT`] of them.
+    fn of(edges: &[EdgeFrame], centroid: Point2<f64>) -> Option<Box<EdgeScan>> {
+        if edges.len() > DIRECT_PROJECTION_LIMIT {
+            return None;
+        }
+        // Padding: zero direction and normal and `across = -inf`, so that v = inf.
+        let column = |value: &dyn Fn(&EdgeFrame) -> f64, pad: f64| {
+            std::array::from_fn(|i| edges.get(i).map_or(pad, value))
+        };
+        Some(Box::new(EdgeScan {
+            edges: edges.len(),
+            direction_x: column(&|f| f.direction.x, 0.0),
+            direction_y: column(&|f| f.direction.y, 0.0),
+            normal_x: column(&|f| f.normal.x, 0.0),
+            normal_y: column(&|f| f.normal.y, 0.0),
+            along: column(&|f| f.direction.dot(&(f.start - centroid)), 0.0),
+            across: column(&|f| f.normal.dot(&(f.start - centroid)), f64::NEG_INFINITY),
+            length: column(&|f| f.length2.sqrt(), 0.0),
+        }))
+    }
+
+    /// The edge nearest to the point at `offset` from the centroid (the lowest index
+    /// among equally near ones, up to rounding); the caller computes the parameter.
+    fn nearest(&self, offset: Vector2<f64>) -> usize {
+        match self.edges {
+            0..=4 => self.nearest_among::<4>(offset),
+            5..=6 => self.nearest_among::<6>(offset),
+            7..=8 => self.nearest_among::<8>(offset),
+            9..=10 => self.nearest_among::<10>(offset),
+            11..=12 => self.nearest_among::<12>(offset),
+            13..=14 => self.nearest_among::<14>(offset),
+            _ => self.nearest_among::<DIRECT_PROJECTION_LIMIT>(offset),
+        }
+    }
+
+    #[inline(always)]
+    fn nearest_among<const M: usize>(&self, offset: Vector2<f64>) -> usize {
+        let mut squared = [0.0; M];
+        for (i, d2) in squared.iter_mut().enumerate() {
+            let u = self.direction_x[i] * offset.x + self.direction_y[i] * offset.y - self.along[i];
+            let v = self.normal_x[i] * offset.x + self.normal_y[i] * offset.y - self.across[i];
+            let overshoot = larger(larger(-u, u - self.length[i]), 0.0);
+            *d2 = v * v + overshoot * overshoot;
+        }
+        // Argmin by a tournament of adjacent pairs: branch-free (which edge wins is
+        // unpredictable) and log2(M) selections deep instead of M. On a tie the left
+        // entry, which holds the lower indices, wins.
+        let mut index: [usize; M] = std::array::from_fn(|i| i);
+        let mut count = M;
+        while count > 1 {
+            let half = count / 2;
+            for j in 0..half {
+                let (left, right) = (2 * j, 2 * j + 1);
+                let take_right = squared[right] < squared[left];
+                squared[j] = if take_right {
+                    squared[right]
+                } else {
+                    squared[left]
+                };
+                index[j] = if take_right {
+                    index[right]
+                } else {
+                    index[left]
+                };
+            }
+            if count % 2 == 1 {
+                squared[half] = squared[count - 1];
+                index[half] = index[count - 1];
+            }
+            count = half + count % 2;
+        }
+        index[0]
+    }
 }
 
 /// The precomputed frame of one edge.
@@ -51,6 +166,9 @@ fn length(v: Vector2<f64>) -> f64 {
     let big = v.x.abs().max(v.y.abs());
     if big < 1e150 && big > 1e-150 {
         v.norm()
+    } else if big == 0.0 {
+        // A point exactly on the boundary: common, and hypot is slow.
+        0.0
     } else {
         v.x.hypot(v.y)
     }
@@ -299,6 +417,10 @@ impl Polygon {
             })
             .collect();
         let inverse_perimeter = 1.0 / cumulative[n];
+        let direct_scan = edges.len() <= DIRECT_PROJECTION_LIMIT
+            && edges
+                .iter()
+                .all(|f: &EdgeFrame| f.length2 > 1e-290 && f.inverse_length2.is_finite());
         Ok(Polygon {
             vertices: pts,
             cumulative,
@@ -307,10 +429,11 @@ impl Polygon {
             rho,
             convex,
             boundary,
-            direct_scan: edges.len() <= DIRECT_PROJECTION_LIMIT
-                && edges
-                    .iter()
-                    .all(|f: &EdgeFrame| f.length2 > 1e-290 && f.inverse_length2.is_finite()),
+            scan: if direct_scan {
+                EdgeScan::of(&edges, centroid)
+            } else {
+                None
+            },
             edges,
             inverse_perimeter,
         })
@@ -519,21 +642,11 @@ impl Polygon {
                 distance: far,
             };
         }
-        let (edge, t) = if self.direct_scan {
+        let (edge, t) = if let Some(scan) = &self.scan {
             // A few edges: a scan is faster than descending parry's tree.
-            // Multiplying by 1 / |delta|^2 is enough to rank the edges; the winner's
-            // parameter is then computed exactly.
-            let mut best = (f64::INFINITY, 0);
-            for (i, f) in self.edges.iter().enumerate() {
-                let rel = p - f.start;
-                let t = (rel.dot(&f.delta) * f.inverse_length2).clamp(0.0, 1.0);
-                let d2 = (rel - f.delta * t).norm_squared();
-                if d2 < best.0 {
-                    best = (d2, i);
-                }
-            }
-            let f = &self.edges[best.1];
-            (best.1, f.parameter(p - f.start))
+            let edge = scan.nearest(offset);
+            let f = self.frame(edge);
+            (edge, f.parameter(p - f.start))
         } else {
             let local = Point2::from(offset / self.rho);
             let (_, (segment, location)) = self
@@ -705,6 +818,76 @@ mod tests {
         assert_eq!(proj.edge, 1);
         assert!((proj.t - 0.75).abs() < 1e-15);
         assert!((proj.distance - 1.0).abs() < 1e-15);
+    }
+
+    /// Distance from `p` to edge `i`, the textbook way (clamped projection).
+    fn distance_to_edge(polygon: &Polygon, i: usize, p: Point2<f64>) -> f64 {
+        let (a, b) = polygon.edge(i);
+        let d = b - a;
+        let t = ((p - a).dot(&d) / d.norm_squared()).clamp(0.0, 1.0);
+        (p - (a + d * t)).norm()
+    }
+
+    #[test]
+    fn edge_scan_finds_the_nearest_edge_of_star_polygons_with_3_to_16_edges() {
+        // Deterministic star-shaped polygons around (3, -2) and points around them;
+        // the scan must pick an edge whose textbook distance is the least.
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for n in 3..=DIRECT_PROJECTION_LIMIT {
+            for _ in 0..20 {
+                let v: Vec<[f64; 2]> = (0..n)
+                    .map(|i| {
+                        let angle = std::f64::consts::TAU * (i as f64 + 0.8 * uniform()) / n as f64;
+                        let radius = 0.3 + uniform();
+                        [3.0 + radius * angle.cos(), -2.0 + radius * angle.sin()]
+                    })
+                    .collect();
+                let polygon = Polygon::new(&v).unwrap();
+                assert!(polygon.scan.is_some(), "{n} edges are scanned");
+                for k in 0..200 {
+                    let p = if k % 2 == 0 {
+                        Point2::new(
+                            3.0 + 3.0 * (uniform() - 0.5),
+                            -2.0 + 3.0 * (uniform() - 0.5),
+                        )
+                    } else {
+                        polygon.point_at(uniform())
+                    };
+                    let got = polygon.project(p);
+                    let best = (0..n)
+                        .map(|i| distance_to_edge(&polygon, i, p))
+                        .fold(f64::INFINITY, f64::min);
+                    let mine = distance_to_edge(&polygon, got.edge, p);
+                    assert!(
+                        mine <= best + 1e-12,
+                        "{n} edges, {p}: edge {} at {mine}, best {best}",
+                        got.edge
+                    );
+                    assert!(
+                        (got.distance - best).abs() <= 1e-12,
+                        "{n} edges, {p}: {} vs {best}",
+                        got.distance
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn edge_scan_prefers_the_lower_edge_on_an_exact_tie() {
+        // A vertex is equally near both of its edges: the scan reports the lower one,
+        // as a scan in index order would.
+        let square = Polygon::new(&[[0., 0.], [1., 0.], [1., 1.], [0., 1.]]).unwrap();
+        assert_eq!(square.project(Point2::new(1.0, 0.0)).edge, 0);
+        assert_eq!(square.project(Point2::new(2.0, 2.0)).edge, 1);
+        assert_eq!(square.project(Point2::new(0.0, 0.0)).edge, 0);
+        assert_eq!(square.project(Point2::new(-1.0, -1.0)).edge, 0);
     }
 
     #[test]

@@ -64,12 +64,26 @@ pub fn push_primitive_wrenches(
     out: &mut Vec<Vector3<f64>>,
 ) {
     for c in contacts {
-        if mu > 0.0 {
-            out.push(frame.wrench(c.point, c.normal + c.tangent * mu));
-            out.push(frame.wrench(c.point, c.normal - c.tangent * mu));
-        } else {
-            out.push(frame.wrench(c.point, c.normal));
-        }
+        push_contact_wrenches(frame, c.point, c.normal, c.tangent, mu, out);
+    }
+}
+
+/// Appends the primitive wrenches of one contact at `point` with unit inward normal
+/// `normal` and unit edge direction `tangent`.
+#[inline]
+pub(crate) fn push_contact_wrenches(
+    frame: &WrenchFrame,
+    point: Point2<f64>,
+    normal: Vector2<f64>,
+    tangent: Vector2<f64>,
+    mu: f64,
+    out: &mut Vec<Vector3<f64>>,
+) {
+    if mu > 0.0 {
+        out.push(frame.wrench(point, normal + tangent * mu));
+        out.push(frame.wrench(point, normal - tangent * mu));
+    } else {
+        out.push(frame.wrench(point, normal));
     }
 }
 
