@@ -414,24 +414,24 @@ fn inradius_by_triples(w: &[Vector3<f64>], scale: f64) -> f64 {
                 if nn <= 1e-13 * scale2 {
                     continue;
                 }
-                let u = normal / nn;
+                let u = normal * (1.0 / nn);
                 let h = u.dot(&w[i]);
+                if h.abs() >= best {
+                    // Facet or not, this plane cannot lower the minimum.
+                    continue;
+                }
                 // Rounding in u grows as the triple gets thinner.
                 let tol = 1e-13 * scale * (scale2 / nn).max(1.0);
-                let (mut above, mut below) = (false, false);
+                // Branch-free: whether a plane is a facet is unpredictable, and the
+                // sides of a few points cost less than a mispredicted early exit.
+                let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
                 for x in w {
-                    let side = u.dot(x) - h;
-                    if side > tol {
-                        above = true;
-                    } else if side < -tol {
-                        below = true;
-                    }
-                    if above && below {
-                        break;
-                    }
+                    let side = u.dot(x);
+                    highest = if side > highest { side } else { highest };
+                    lowest = if side < lowest { side } else { lowest };
                 }
-                if !(above && below) {
-                    best = best.min(h.abs());
+                if !(highest - h > tol && lowest - h < -tol) {
+                    best = h.abs();
                 }
             }
         }
