@@ -606,8 +606,15 @@ impl Polygon {
             s.rem_euclid(1.0)
         };
         let arc = s * self.perimeter();
-        // First vertex whose arc length exceeds `arc`, minus one.
-        let upper = self.cumulative[1..=n].partition_point(|&c| c <= arc);
+        // First vertex whose arc length exceeds `arc`, minus one. The arc lengths are
+        // sorted, so that is the number not exceeding `arc`: counted without branches
+        // for a few edges (where a binary search's branches are unpredictable).
+        let ends = &self.cumulative[1..=n];
+        let upper = if n <= 2 * DIRECT_PROJECTION_LIMIT {
+            ends.iter().map(|&c| usize::from(c <= arc)).sum()
+        } else {
+            ends.partition_point(|&c| c <= arc)
+        };
         let edge = upper.min(n - 1);
         let len = self.cumulative[edge + 1] - self.cumulative[edge];
         let t = ((arc - self.cumulative[edge]) / len).clamp(0.0, 1.0);

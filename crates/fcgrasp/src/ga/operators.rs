@@ -93,11 +93,17 @@ pub fn mutate(
                     rng.random::<f64>()
                 };
             } else {
-                let sigma = scale * f64::powi(0.5, level);
+                let sigma = scale * half_power(level);
                 *g = wrap(*g + sigma * unit_triangular(rng));
             }
         }
     }
+}
+
+/// `2^-level` for `0 <= level <= 1022`, exactly, from its bits (`powi` is a slow
+/// library call on the GA's hot path).
+fn half_power(level: i32) -> f64 {
+    f64::from_bits(((1023 - level) as u64) << 52)
 }
 
 /// How many step scales [`mutate`] uses: at least 11 (down to `scale / 1024`), and
@@ -182,6 +188,15 @@ mod tests {
             .count();
         // P(best among 3 draws with replacement) = 1 - (2/3)^3 = 19/27 ~ 0.70.
         assert!((1900..2300).contains(&wins), "{wins}");
+    }
+
+    #[test]
+    fn half_power_is_exact_over_the_step_levels() {
+        let mut expected = 1.0;
+        for level in 0..=40 {
+            assert_eq!(half_power(level), expected, "level {level}");
+            expected /= 2.0;
+        }
     }
 
     #[test]
