@@ -45,9 +45,27 @@ fn max_norm(w: &[Vector3<f64>]) -> f64 {
 /// assert!(!is_force_closure(&octahedron[..5]));
 /// ```
 pub fn is_force_closure(w: &[Vector3<f64>]) -> bool {
+    matches!(plane_test(w), PlaneTest::ForceClosure)
+}
+
+/// What the pair-plane test found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum PlaneTest {
+    /// Every independent pair's plane has wrenches strictly on both sides.
+    ForceClosure,
+    /// The plane of `pair` has every wrench on its `side` (`1.0` or `-1.0` times the
+    /// normal `w_i x w_j`), some strictly: a witness that is not force closure.
+    Separated { pair: (usize, usize), side: f64 },
+    /// Not force closure for another reason: fewer than 4 wrenches, no independent
+    /// pair, or a plane with every wrench on it.
+    Flat,
+}
+
+/// The pair-plane test behind [`is_force_closure`], with its witness.
+fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
     let m = w.len();
     if m < 4 {
-        return false;
+        return PlaneTest::Flat;
     }
     let mut stack = [0.0f64; 32];
     let heap: Vec<f64>;
@@ -88,11 +106,97 @@ pub fn is_force_closure(w: &[Vector3<f64>]) -> bool {
                 }
             }
             if !(above && below) {
-                return false;
+                return match (above, below) {
+                    (true, _) => PlaneTest::Separated {
+                        pair: (i, j),
+                        side: 1.0,
+                    },
+                    (_, true) => PlaneTest::Separated {
+                        pair: (i, j),
+                        side: -1.0,
+                    },
+                    _ => PlaneTest::Flat,
+                };
             }
         }
     }
-    independent_pair
+    if independent_pair {
+        PlaneTest::ForceClosure
+    } else {
+        PlaneTest::Flat
+    }
+}
+
+/// Relative distance from the origin to `conv(W)` beyond which a separating plane's
+/// witness is trusted without computing the distance (1000 times the equilibrium
+/// tolerance, far above rounding).
+const SEPARATION_CERTIFICATE: f64 = 1e3 * EQUILIBRIUM_TOLERANCE;
+
+/// A lower bound on the distance from the origin to `conv(W)`, from the witness of
+/// the pair-plane test (0 when it proves nothing).
+///
+/// Every wrench lies on the closed `side` of the plane of `w_i, w_j` through the
+/// origin, with `w_i`, `w_j` on it. Tilting the plane's unit normal `n` towards the
+/// in-plane bisector `b` of `w_i`, `w_j` gives `y = n + e b`, for which
+/// `y . w >= 0` for every wrench once `e` is small; then
+/// `min_l y . w_l / |y|` bounds the distance of every point of `conv(W)` from below.
+fn separation_bound(w: &[Vector3<f64>], (i, j): (usize, usize), side: f64) -> f64 {
+    let d = w[i].cross(&w[j]) * side;
+    let normal = d / d.norm();
+    let mut bisector = w[i] / w[i].norm() + w[j] / w[j].norm();
+    bisector -= normal * normal.dot(&bisector);
+    let length = bisector.norm();
+    if !(length > 1e-6) {
+        // w_i, w_j (nearly) opposite: the origin may be on their segment.
+        return 0.0;
+    }
+    bisector /= length;
+    let mut tilt = 1.0f64;
+    for (l, x) in w.iter().enumerate() {
+        let along = bisector.dot(x);
+        if l != i && l != j && along < 0.0 {
+            tilt = tilt.min(normal.dot(x) / (-2.0 * along));
+        }
+    }
+    if !(tilt > 0.0) {
+        return 0.0;
+    }
+    let lowest = w
+        .iter()
+        .map(|x| normal.dot(x) + tilt * bisector.dot(x))
+        .fold(f64::INFINITY, f64::min);
+    lowest.max(0.0) / (1.0 + tilt * tilt).sqrt()
+}
+
+/// Equilibrium of wrenches that the pair-plane test found not force closure.
+fn equilibrium_after(w: &[Vector3<f64>], test: PlaneTest) -> bool {
+    let scale = max_norm(w);
+    if let PlaneTest::Separated { pair, side } = test {
+        if separation_bound(w, pair, side) > SEPARATION_CERTIFICATE * scale {
+            return false;
+        }
+    }
+    hull_distance(w) <= EQUILIBRIUM_TOLERANCE * scale
+}
+
+/// Force closure and equilibrium together (the paper's two static measures), sharing
+/// the work: `(is_force_closure(w), is_equilibrium(w))`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::closure::closure_and_equilibrium;
+/// use nalgebra::Vector3;
+/// let pair = [Vector3::new(1.0, 0.0, 0.0), Vector3::new(-1.0, 0.0, 0.0)];
+/// assert_eq!(closure_and_equilibrium(&pair), (false, true));
+/// ```
+pub fn closure_and_equilibrium(w: &[Vector3<f64>]) -> (bool, bool) {
+    if w.is_empty() {
+        return (false, false);
+    }
+    match plane_test(w) {
+        PlaneTest::ForceClosure => (true, true),
+        test => (false, equilibrium_after(w, test)),
+    }
 }
 
 /// The point of `conv(W)` nearest the origin, with convex weights that produce it.
@@ -392,10 +496,7 @@ pub fn hull_distance(w: &[Vector3<f64>]) -> f64 {
 /// assert!(!is_equilibrium(&pair[..1]));
 /// ```
 pub fn is_equilibrium(w: &[Vector3<f64>]) -> bool {
-    if w.is_empty() {
-        return false;
-    }
-    is_force_closure(w) || hull_distance(w) <= EQUILIBRIUM_TOLERANCE * max_norm(w)
+    closure_and_equilibrium(w).1
 }
 
 /// Distance from the origin to the nearest facet plane of `conv(W)`, by enumerating
@@ -416,8 +517,9 @@ fn inradius_by_triples(w: &[Vector3<f64>], scale: f64) -> f64 {
                 }
                 let u = normal * (1.0 / nn);
                 let h = u.dot(&w[i]);
-                if h.abs() >= best {
-                    // Facet or not, this plane cannot lower the minimum.
+                if !(h.abs() < best) {
+                    // Facet or not, this plane cannot lower the minimum (or it
+                    // overflowed to NaN).
                     continue;
                 }
                 // Rounding in u grows as the triple gets thinner.
@@ -697,6 +799,46 @@ mod tests {
                 assert!(got < 1e-9, "case {case}: {got} vs {expected}");
             }
         }
+    }
+
+    #[test]
+    fn separation_bound_is_a_lower_bound_of_the_brute_force_distance() {
+        // Clouds on one side of the origin, some touching it: whenever the plane
+        // test has a witness, its bound never exceeds the true distance, and the
+        // shortcut gives the same equilibrium answer as the distance alone.
+        let mut state = 7u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        let mut certified = 0;
+        for case in 0..3000 {
+            let m = 4 + case % 9;
+            let shift = v(next(), next(), next()) * [0.0, 0.3, 1.0, 2.0][case % 4];
+            let flat = if case % 5 == 0 { 1e-7 } else { 1.0 };
+            let pts: Vec<_> = (0..m)
+                .map(|_| v(next(), next(), next() * flat) + shift)
+                .collect();
+            let test = plane_test(&pts);
+            let expected = brute_force_distance(&pts);
+            if let PlaneTest::Separated { pair, side } = test {
+                let bound = separation_bound(&pts, pair, side);
+                assert!(
+                    bound <= expected * (1.0 + 1e-9) + 1e-15,
+                    "case {case}: {bound} > {expected}"
+                );
+                if bound > SEPARATION_CERTIFICATE * max_norm(&pts) {
+                    certified += 1;
+                }
+            }
+            let by_distance = test == PlaneTest::ForceClosure
+                || hull_distance(&pts) <= EQUILIBRIUM_TOLERANCE * max_norm(&pts);
+            assert_eq!(is_equilibrium(&pts), by_distance, "case {case}");
+        }
+        // The shortcut must actually be taken on clouds clearly off the origin.
+        assert!(certified > 1000, "only {certified} certified");
     }
 
     #[test]

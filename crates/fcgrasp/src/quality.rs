@@ -1,7 +1,7 @@
 //! Required friction, equilibrium forces, the focus, the paper's stability measures and Q1–Q3.
 
 use crate::approach::{self, Finger};
-use crate::closure::{self, is_equilibrium, is_force_closure};
+use crate::closure::{self, closure_and_equilibrium, is_equilibrium};
 use crate::contact::Contact;
 use crate::error::{check_mu, Error, Result};
 use crate::polygon::Polygon;
@@ -362,8 +362,7 @@ pub fn analyze(
     let frame = WrenchFrame::of(polygon);
     let mut w = Vec::with_capacity(2 * contacts.len());
     push_primitive_wrenches(&frame, contacts, mu, &mut w);
-    let force_closure = is_force_closure(&w);
-    let equilibrium = force_closure || is_equilibrium(&w);
+    let (force_closure, equilibrium) = closure_and_equilibrium(&w);
     let epsilon = if force_closure {
         closure::epsilon(&w)
     } else {

@@ -1,7 +1,7 @@
 //! Grasp synthesis: the GA with the paper's or the epsilon objective, for one polygon or many.
 
 use crate::approach::blocked_count;
-use crate::closure::{is_equilibrium, is_force_closure, signed_epsilon};
+use crate::closure::{closure_and_equilibrium, signed_epsilon};
 use crate::contact::{Contact, VERTEX_TOLERANCE};
 use crate::error::{check_mu, Error, Result};
 use crate::ga::{self, GaConfig};
@@ -305,8 +305,7 @@ impl<'a> Evaluator<'a> {
         }
         let value = match self.options.objective {
             Objective::Paper => {
-                let force_closure = is_force_closure(&self.wrenches);
-                let equilibrium = force_closure || is_equilibrium(&self.wrenches);
+                let (force_closure, equilibrium) = closure_and_equilibrium(&self.wrenches);
                 let mean_margin = margin / genes.len() as f64;
                 fitness_from_tests(
                     equilibrium,
