@@ -19,11 +19,13 @@ fn batch_of(contacts: &PyReadonlyArray3<'_, f64>) -> PyResult<(Vec<[f64; 2]>, us
     }
     let fingers = shape[1];
     // The Python layer passes C-contiguous arrays: copy them in one pass.
-    let flat: Vec<f64> = match view.as_slice() {
-        Some(flat) => flat.to_vec(),
-        None => view.iter().copied().collect(),
+    let points = match view.as_slice() {
+        Some(flat) => flat.as_chunks::<2>().0.to_vec(),
+        None => {
+            let flat: Vec<f64> = view.iter().copied().collect();
+            flat.as_chunks::<2>().0.to_vec()
+        }
     };
-    let points = flat.chunks_exact(2).map(|c| [c[0], c[1]]).collect();
     Ok((points, fingers))
 }
 
