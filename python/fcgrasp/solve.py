@@ -42,6 +42,13 @@ class GraspResult:
     >>> r = fcgrasp.solve(fcgrasp.shapes.get("square"), seed=1)
     >>> r.force_closure, r.history.shape, r.seed
     (True, (101, 2), 1)
+
+    Results pickle (for multiprocessing and Dask): the copy equals the original
+    field by field.
+
+    >>> import pickle
+    >>> pickle.loads(pickle.dumps(r)).to_dict() == r.to_dict()
+    True
     """
 
     __slots__ = ("_solution", "_analysis", "_settings")
@@ -53,6 +60,11 @@ class GraspResult:
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("GraspResult is immutable")
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        # The compiled Solution pickles itself field by field (exact floats); the
+        # settings dict is plain Python.
+        return (GraspResult, (self._solution, self._settings))
 
     @property
     def analysis(self) -> _core.GraspAnalysis:
@@ -343,5 +355,13 @@ def _run_many(
     """Solve validated core polygons ``shapes``, numbered from ``first`` for the seeds
     (so that solving a long list in chunks gives what one ``solve_many`` call gives)."""
     seeds = [_core.derive_seed(base, first + i) for i in range(len(shapes))]
+    return _solve_seeded(shapes, core_settings, settings, seeds, threads)
+
+
+def _solve_seeded(
+    shapes: list[Any], core_settings: Any, settings: dict[str, Any], seeds: list[int], threads: Optional[int]
+) -> list[GraspResult]:
+    """Solve validated core polygons in parallel, ``shapes[i]`` with ``seeds[i]`` (the
+    engine of ``solve_many`` and of ``fcgrasp.batch``)."""
     solutions = _core.solve_many(shapes, core_settings, seeds, threads)
     return [GraspResult(solution, settings) for solution in solutions]

@@ -194,9 +194,9 @@ fn finite(x: f64) -> Option<f64> {
 #[pyclass(name = "GraspAnalysis", module = "fcgrasp._core", frozen)]
 pub struct PyGraspAnalysis {
     pub inner: Analysis,
-    vertices: Vec<[f64; 2]>,
-    centroid: [f64; 2],
-    rho: f64,
+    pub(crate) vertices: Vec<[f64; 2]>,
+    pub(crate) centroid: [f64; 2],
+    pub(crate) rho: f64,
 }
 
 impl PyGraspAnalysis {
@@ -399,6 +399,14 @@ impl PyGraspAnalysis {
         d.set_item("focus", a.focus.map(|f| vec![f.x, f.y]))?;
         d.set_item("focus_offset", finite(a.focus_offset))?;
         Ok(d)
+    }
+
+    /// Pickle support (see `pickle.rs`).
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        crate::pickle::reduce_analysis(py, self)
     }
 
     fn __repr__(&self) -> String {

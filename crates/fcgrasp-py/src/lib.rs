@@ -7,6 +7,7 @@ mod analysis;
 mod classic;
 mod error;
 mod outline;
+mod pickle;
 mod polygon;
 mod solve;
 
@@ -29,6 +30,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(solve::solve, m)?)?;
     m.add_function(wrap_pyfunction!(solve::solve_many, m)?)?;
     m.add_function(wrap_pyfunction!(solve::derive_seed, m)?)?;
+    m.add_function(wrap_pyfunction!(pickle::_restore_analysis, m)?)?;
+    m.add_function(wrap_pyfunction!(pickle::_restore_solution, m)?)?;
     m.add_function(wrap_pyfunction!(outline::decode_image, m)?)?;
     m.add_function(wrap_pyfunction!(outline::outline, m)?)?;
     m.add_class::<classic::PyNguyenGrasp>()?;

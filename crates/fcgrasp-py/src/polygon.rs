@@ -4,6 +4,7 @@ use crate::error::IntoPyResult;
 use fcgrasp::Polygon;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
+use pyo3::types::PyType;
 
 /// Copies an `(n, 2)` float array into points.
 ///
@@ -77,6 +78,14 @@ impl PyPolygon {
     #[getter]
     fn is_ccw(&self) -> bool {
         self.inner.is_ccw()
+    }
+    /// Pickle support: `Polygon(vertices)` (validated again; the same polygon).
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyType>, (Bound<'py, PyArray2<f64>>,))> {
+        let vertices = slf.get().vertices(slf.py())?;
+        Ok((slf.get_type(), (vertices,)))
     }
     fn __repr__(&self) -> String {
         format!(

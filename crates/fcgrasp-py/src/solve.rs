@@ -7,12 +7,13 @@ use fcgrasp::ga::GaConfig;
 use fcgrasp::{Approach, Objective, Polygon, Solution, SolveOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyTuple, PyType};
 
 /// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
 #[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
 pub struct PySolution {
-    inner: Solution,
-    polygon: Polygon,
+    pub(crate) inner: Solution,
+    pub(crate) polygon: Polygon,
 }
 
 #[pymethods]
@@ -60,6 +61,13 @@ impl PySolution {
     fn approach(&self) -> &'static str {
         self.inner.approach.name()
     }
+    /// Pickle support (see `pickle.rs`).
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
+        crate::pickle::reduce_solution(py, self)
+    }
     fn __repr__(&self) -> String {
         format!(
             "Solution(objective={:?}, fitness={}, generations={}, seed={})",
@@ -75,7 +83,7 @@ impl PySolution {
 #[pyclass(name = "SolveSettings", module = "fcgrasp._core", frozen)]
 #[derive(Clone)]
 pub struct PySolveSettings {
-    options: SolveOptions,
+    pub(crate) options: SolveOptions,
 }
 
 #[pymethods]
@@ -151,6 +159,14 @@ impl PySolveSettings {
             .ga
             .immigrant_rate
             .unwrap_or(self.options.objective.default_immigrant_rate())
+    }
+
+    /// Pickle support: `SolveSettings(*args)` with the same arguments.
+    fn __reduce__<'py>(
+        slf: &Bound<'py, Self>,
+    ) -> PyResult<(Bound<'py, PyType>, Bound<'py, PyTuple>)> {
+        let args = crate::pickle::settings_args(slf.py(), &slf.get().options)?;
+        Ok((slf.get_type(), args))
     }
 }
 
