@@ -27,7 +27,7 @@ from .errors import (
     InvalidImageError,
     InvalidPolygonError,
 )
-from . import io, shapes
+from . import batch, io, shapes
 from .imaging import ImageOutline, image_outline, polygon_from_image, read_image
 from .approach import approachable
 from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
@@ -57,6 +57,7 @@ __all__ = [
     "GraspResult",
     "shapes",
     "io",
+    "batch",
     "polygon_from_image",
     "image_outline",
     "ImageOutline",

@@ -329,6 +329,11 @@ def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarra
     objects with ``vertices`` (optionally a ``name``), a GeoJSON Polygon/Feature, or a
     gallery ``name`` alone. Used by ``fcgrasp batch``.
 
+    Raises
+    ------
+    FcgraspError
+        At the first line that is not a shape (the message names the file and line).
+
     Examples
     --------
     >>> import fcgrasp.io, tempfile, pathlib
@@ -338,17 +343,32 @@ def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarra
     [(1, 'square', (4, 2)), (2, None, (3, 2))]
     """
     out = []
+    for number, name, vertices, error in _shape_lines(path):
+        if error is not None:
+            raise FcgraspError(error)
+        assert vertices is not None
+        out.append((number, name, vertices))
+    return out
+
+
+def _shape_lines(path: PathLike) -> Iterator[tuple[int, Optional[str], Optional[np.ndarray], Optional[str]]]:
+    """``(line number, name, vertices, None)`` for each shape line of a JSONL file, read
+    lazily; a line that is not a shape gives ``(line number, name or None, None,
+    message)`` instead, the message naming the file and line. Blank lines are skipped."""
     for number, line in _lines(path):
         where = f"{os.fspath(path)}, line {number}"
         try:
             data = json.loads(line)
         except json.JSONDecodeError as exc:
-            raise FcgraspError(f"{where}: not valid JSON ({exc})") from None
+            yield number, None, None, f"{where}: not valid JSON ({exc})"
+            continue
         if not isinstance(data, dict):
-            raise FcgraspError(f'{where}: expected a JSON object with "vertices" or a gallery "name"')
+            yield number, None, None, f'{where}: expected a JSON object with "vertices" or a gallery "name"'
+            continue
         name = data.get("name")
         if name is not None and not isinstance(name, str):
-            raise FcgraspError(f"{where}: name must be a string")
+            yield number, None, None, f"{where}: name must be a string"
+            continue
         try:
             if "vertices" in data or data.get("type") in ("Polygon", "Feature"):
                 vertices = _vertices_from_json(data, where)
@@ -361,7 +381,10 @@ def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarra
                 vertices = shapes.get(name)
             else:
                 raise FcgraspError(f'{where}: expected "vertices" or a gallery "name"')
+        except FcgraspError as err:
+            yield number, name, None, str(err)
+            continue
         except (ValueError, TypeError) as err:
-            raise FcgraspError(f"{where}: vertices must be [[x, y], ...] numbers ({err})") from None
-        out.append((number, name, vertices))
-    return out
+            yield number, name, None, f"{where}: vertices must be [[x, y], ...] numbers ({err})"
+            continue
+        yield number, name, vertices, None
