@@ -14,6 +14,7 @@ import fcgrasp
 from fcgrasp import InvalidArgumentError as Arg
 from fcgrasp import InvalidContactError as Contact
 from fcgrasp import InvalidPolygonError as Poly
+from fcgrasp.batch import shape_seed, solve_dataset, write_parquet, write_records
 
 SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
 GOOD = [[0.5, 0.0], [0.5, 1.0]]
@@ -131,6 +132,21 @@ CASES = [
     ("blank image", lambda: fcgrasp.polygon_from_image(np.zeros((40, 40))), fcgrasp.InvalidImageError, "object"),
     ("3-D image array", lambda: fcgrasp.polygon_from_image(np.zeros((4, 4, 4, 4))), fcgrasp.FcgraspError, "2"),
     ("missing result file", lambda: fcgrasp.io.load_result("/nonexistent/result.json"), FileNotFoundError, "result.json"),
+    # --- datasets (fcgrasp.batch); checked when solve_dataset is called, before any work
+    ("dataset chunk_size 0", lambda: solve_dataset([SQUARE], chunk_size=0), Arg, "chunk_size"),
+    ("dataset chunk_size float", lambda: solve_dataset([SQUARE], chunk_size=2.5), TypeError, "chunk_size"),
+    ("dataset threads 0", lambda: solve_dataset([SQUARE], threads=0), Arg, "threads"),
+    ("dataset max_in_flight 0", lambda: solve_dataset([SQUARE], max_in_flight=0), Arg, "max_in_flight"),
+    ("dataset settings", lambda: solve_dataset([SQUARE], fingers=40), Arg, "fingers"),
+    ("dataset seed", lambda: solve_dataset([SQUARE], seed=-1), Arg, "seed"),
+    ("dataset shapes a number", lambda: solve_dataset(3), TypeError, "iterable of polygons"),
+    ("dataset shapes one polygon", lambda: solve_dataset(np.array(SQUARE)), Arg, "one polygon"),
+    ("dataset missing file", lambda: solve_dataset("/nonexistent/shapes.jsonl"), FileNotFoundError, "shapes.jsonl"),
+    ("dataset client address", lambda: solve_dataset([SQUARE], client="tcp://127.0.0.1:8786"), TypeError, "dask.distributed.Client"),
+    ("records suffix", lambda: write_records([], "grasps.csv"), Arg, "suffix"),
+    ("parquet row groups", lambda: write_parquet([], "/nonexistent/g.parquet", rows_per_group=0), Arg, "rows_per_group"),
+    ("shape seed index", lambda: shape_seed(1, -1), Arg, "index"),
+    ("shape seed None", lambda: shape_seed(None, 0), TypeError, "run_seed"),
     # --- shapes
     ("unknown shape", lambda: fcgrasp.shapes.get("blob"), Arg, "unknown shape 'blob'"),
     ("regular 2-gon", lambda: fcgrasp.shapes.regular_polygon(2), Arg, "3 <= n"),
@@ -161,6 +177,8 @@ def test_catalogue_size():
         (["solve", "square", "--objective", "best"], "invalid choice"),
         (["solve", "square", "--generations", "-2"], "generations"),
         (["solve", "square", "--population", "99999999999999999999999"], "population"),
+        (["batch", "missing.jsonl", "--out", "r.jsonl", "--workers", "2", "--scheduler", "tcp://h:1"], "not allowed with"),
+        (["batch", "missing.jsonl", "--out", "r.jsonl", "--workers", "two"], "invalid int value"),
     ],
 )
 def test_cli_bad_input(args, fragment):

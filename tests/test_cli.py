@@ -194,7 +194,8 @@ def test_batch_solves_in_parallel_and_matches_solve_many(tmp_path: Path):
     assert "4 shapes solved" in out.stdout and "\r" not in out.stderr  # no progress bar off a terminal
     records = fcgrasp.io.load_results(target)
     assert [r.line for r in records] == [1, 2, 3, 4]
-    assert records[0].name == "square" and records[1].name == "mine" and "name" not in records[2].keys()
+    # every record has a name: the input's, or None for a line without one
+    assert records[0].name == "square" and records[1].name == "mine" and records[2].name is None
     polygons = [fcgrasp.shapes.get("square"), lines[1]["vertices"], lines[2]["vertices"], [[0, 0], [2, 0], [1, 2]]]
     direct = fcgrasp.solve_many(polygons, seed=7)
     for record, result in zip(records, direct):

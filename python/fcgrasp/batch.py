@@ -410,10 +410,10 @@ def write_parquet(records: Iterable[Any], path: PathLike, *, rows_per_group: int
     >>> list(read_records(write_parquet(records, path))) == records
     True
     """
+    rows_per_group = _integer(rows_per_group, "rows_per_group", 1, 10**8)
     pa = _require_pyarrow()
     import pyarrow.parquet as pq
 
-    rows_per_group = _integer(rows_per_group, "rows_per_group", 1, 10**8)
     path = Path(path)
     rows = (_as_dict(record) for record in records)
     first = next(rows, None)

@@ -183,55 +183,106 @@ def _progress(stream: TextIO, done: int, total: int, started: float) -> None:
     stream.flush()
 
 
-def _batch(args: argparse.Namespace) -> int:
+def _count_shapes(source: Path, stop_at_errors: bool) -> int:
+    """The number of shape lines; with ``stop_at_errors`` every line is also checked
+    (parsed and validated) and the first bad one raises, before any work starts."""
     from ._coerce import core_polygon
-    from .io import read_shape_lines
-    from .solve import _integer, _run_many, _seed, _settings
+    from .io import _shape_lines
+
+    count = 0
+    for number, _, vertices, error in _shape_lines(source):
+        if stop_at_errors:
+            if error is not None:
+                raise FcgraspError(error)
+            try:
+                core_polygon(vertices)
+            except (FcgraspError, ValueError, TypeError) as err:
+                raise FcgraspError(f"{source}, line {number}: {err}") from None
+        count += 1
+    return count
+
+
+def _dask_client(args: argparse.Namespace) -> tuple[Any, Any]:
+    """``(client, cluster)`` for ``--scheduler`` or ``--workers`` (None, None without)."""
+    from .batch import _require_distributed
+    from .solve import _integer
+
+    if args.scheduler is None and args.workers is None:
+        return None, None
+    workers = None if args.workers is None else _integer(args.workers, "workers", 1, 1024)
+    distributed = _require_distributed()
+    if workers is None:
+        return distributed.Client(args.scheduler), None
+    cluster = distributed.LocalCluster(
+        n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None
+    )
+    try:
+        return distributed.Client(cluster), cluster
+    except BaseException:
+        cluster.close()
+        raise
+
+
+def _batch(args: argparse.Namespace) -> int:
+    from .batch import DEFAULT_CHUNK_SIZE, _require_pyarrow, solve_dataset, write_parquet
+    from .solve import _integer, _seed, _settings
 
     source = Path(args.shapes)
     if not source.exists():
         raise FileNotFoundError(f"no such file: {args.shapes}")
-    lines = read_shape_lines(source)
-    if not lines:
+    parquet = args.out != "-" and Path(args.out).suffix.lower() in (".parquet", ".pq")
+    if parquet:
+        _require_pyarrow()
+    # every setting is checked before the file is read and a cluster started
+    options = {**_ga_options(args), "seed": _seed(args.seed)}
+    _settings(options["fingers"], options["mu"], options["objective"], options["population"], options["generations"], {})
+    chunk_size = DEFAULT_CHUNK_SIZE if args.chunk_size is None else _integer(args.chunk_size, "chunk_size", 1, 10**7)
+    if args.threads is not None:
+        _integer(args.threads, "threads", 1, 4096)
+    total = _count_shapes(source, stop_at_errors=args.on_error == "stop")
+    if not total:
         raise FcgraspError(f"{args.shapes}: no shapes (expected one JSON object per line)")
-    polygons = []
-    for number, _, vertices in lines:
-        try:
-            polygons.append(core_polygon(vertices))
-        except (FcgraspError, ValueError, TypeError) as err:
-            raise FcgraspError(f"{args.shapes}, line {number}: {err}") from None
-    options = _ga_options(args)
-    core_settings, settings = _settings(
-        options["fingers"], options["mu"], options["objective"], options["population"], options["generations"], {}
-    )
-    base = _seed(args.seed)
-    threads = None if args.threads is None else _integer(args.threads, "threads", 1)
+    client, cluster = _dask_client(args)
     show = sys.stderr.isatty() and not args.quiet
-    chunk = max(4 * (threads or os.cpu_count() or 1), 8)
     started = time.monotonic()
-    out: TextIO = sys.stdout if args.out == "-" else open(args.out, "w")
+    counts = {"done": 0, "closures": 0, "errors": 0}
     try:
-        if show:
-            _progress(sys.stderr, 0, len(polygons), started)
-        closures = 0
-        for first in range(0, len(polygons), chunk):
-            results = _run_many(polygons[first:first + chunk], core_settings, settings, base, first, threads)
-            for (number, name, _), result in zip(lines[first:first + chunk], results):
-                record: dict[str, Any] = {"line": number}
-                if name is not None:
-                    record["name"] = name
-                record.update(result.to_dict())
-                out.write(json.dumps(record, allow_nan=False) + "\n")
-                closures += bool(result.force_closure)
+        records = solve_dataset(source, **options, client=client, chunk_size=chunk_size, threads=args.threads)
+
+        def counted() -> Any:
+            shown = 0.0
             if show:
-                _progress(sys.stderr, min(first + chunk, len(polygons)), len(polygons), started)
+                _progress(sys.stderr, 0, total, started)
+            for record in records:
+                counts["done"] += 1
+                counts["closures"] += bool(record["force_closure"])
+                counts["errors"] += record["error"] is not None
+                now = time.monotonic()
+                if show and (now - shown > 0.1 or counts["done"] == total):
+                    _progress(sys.stderr, counts["done"], total, started)
+                    shown = now
+                yield record
+
+        if parquet:
+            write_parquet(counted(), args.out)
+        else:
+            out: TextIO = sys.stdout if args.out == "-" else open(args.out, "w")
+            try:
+                for record in counted():
+                    out.write(json.dumps(record, allow_nan=False) + "\n")
+            finally:
+                if out is not sys.stdout:
+                    out.close()
     finally:
-        if out is not sys.stdout:
-            out.close()
+        if client is not None:
+            client.close()
+        if cluster is not None:
+            cluster.close()
     if args.out != "-":
+        invalid = f", {counts['errors']} invalid (error records)" if counts["errors"] else ""
         print(
-            f"{len(polygons)} shapes solved in {time.monotonic() - started:.2f} s (seed {base}), "
-            f"{closures} force closure; results written to {args.out}"
+            f"{counts['done']} shapes solved in {time.monotonic() - started:.2f} s (seed {options['seed']}), "
+            f"{counts['closures']} force closure{invalid}; results written to {args.out}"
         )
     return 0
 
@@ -337,22 +388,52 @@ def build_parser() -> argparse.ArgumentParser:
 
     batch = commands.add_parser(
         "batch",
-        help="solve many shapes in parallel (JSON lines in, JSON lines out)",
+        help="solve many shapes in parallel, locally or on a Dask cluster (JSON lines in, JSON lines or Parquet out)",
         description=_wrap(
             "Solve every shape of a JSON-lines file in parallel and write one result per line. "
             'Each input line is an object with "vertices": [[x, y], ...] (and optionally a "name"), '
             'a GeoJSON Polygon, or just the "name" of a gallery shape. Each output line is the result '
-            '(as fcgrasp solve --json) with the input\'s "line" number and "name". Shape i gets the seed '
-            "derived from --seed and i, so a run is reproducible. A progress bar shows on a terminal."
+            '(as fcgrasp solve --json) with the shape\'s "index" (from 0), the input\'s "line" number '
+            'and "name", "error" (null) and the run\'s seed "run_seed". Shape i gets the seed derived '
+            "from --seed and i, so a run is reproducible, in any chunks and on any cluster. The shapes "
+            "are streamed in chunks: on the local cores, on a running Dask cluster (--scheduler) or on "
+            "a local one started for the run (--workers). A progress bar shows on a terminal."
         ),
-        epilog='examples:\n  fcgrasp batch shapes.jsonl --out results.jsonl --seed 7\n\n'
+        epilog="examples:\n  fcgrasp batch shapes.jsonl --out results.jsonl --seed 7\n"
+        "  fcgrasp batch shapes.jsonl --out results.parquet --workers 4 --on-error record\n"
+        "  fcgrasp batch shapes.jsonl --out results.jsonl --scheduler tcp://10.0.0.5:8786\n\n"
         'shapes.jsonl:\n  {"name": "square"}\n  {"name": "part 7", "vertices": [[0, 0], [3, 0], [3, 1], [0, 1]]}',
         formatter_class=raw,
     )
     batch.add_argument("shapes", metavar="SHAPES.jsonl", help="one JSON object per line")
-    batch.add_argument("--out", metavar="RESULTS.jsonl", required=True, help="where to write the results ('-': stdout)")
+    batch.add_argument(
+        "--out", metavar="RESULTS", required=True,
+        help="where to write the results: .parquet or .pq for Parquet (needs pyarrow), else JSON lines ('-': stdout)",
+    )
     _add_ga_arguments(batch)
-    batch.add_argument("--threads", type=int, default=None, help="worker threads (default: all cores)")
+    run = batch.add_argument_group("where it runs")
+    run.add_argument(
+        "--threads", type=int, default=None,
+        help="threads per chunk (default: all cores locally, 1 per chunk on a Dask cluster)",
+    )
+    where = run.add_mutually_exclusive_group()
+    where.add_argument(
+        "--scheduler", metavar="ADDRESS", default=None,
+        help="run on the Dask cluster of this scheduler, e.g. tcp://HOST:8786 (needs fcgrasp[dask])",
+    )
+    where.add_argument(
+        "--workers", type=int, default=None, metavar="N",
+        help="start a local Dask cluster of N worker processes (1 thread each) for the run",
+    )
+    run.add_argument(
+        "--chunk-size", type=int, default=None, metavar="N",
+        help="shapes per chunk, i.e. per solve_many call or Dask task (default 256)",
+    )
+    batch.add_argument(
+        "--on-error", choices=["stop", "record"], default="stop",
+        help="stop (default): check every line first and exit with code 2 at the first bad one; "
+        "record: write an error record for each bad line and go on",
+    )
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
     batch.set_defaults(run=_batch)
     return parser

@@ -131,7 +131,9 @@ class ResultRecord:
     ``required_friction`` which becomes ``inf`` (no friction admits an equilibrium);
     ``forces`` that were ``None`` become a ``(k, 2)`` array of ``nan``; ``focus``
     stays ``None`` or is a ``(2,)`` array. Keys that are not result fields (such as
-    the ``name`` and ``line`` that ``fcgrasp batch`` adds) are attributes too.
+    the ``index``, ``line``, ``name``, ``error`` and ``run_seed`` that ``fcgrasp batch``
+    adds) are attributes too. An error record (``error`` not None: a shape that
+    failed validation) keeps every value as read, its result fields None.
     :meth:`to_dict` returns the JSON object as it was read, so a record can be
     written again unchanged, and the record can be drawn by :mod:`fcgrasp.plot`.
 
@@ -150,6 +152,10 @@ class ResultRecord:
     def __init__(self, data: dict[str, Any]) -> None:
         if not isinstance(data, dict):
             raise TypeError(f"a result record is built from a dict, got {type(data).__name__}")
+        if data.get("error") is not None:  # a shape that failed (fcgrasp.batch): no result
+            object.__setattr__(self, "_data", json.loads(json.dumps(data)))
+            object.__setattr__(self, "_fields", json.loads(json.dumps(data)))
+            return
         missing = [k for k in ("vertices", "contacts", "mu") if k not in data]
         if missing:
             raise FcgraspError(f"not a fcgrasp result: missing {', '.join(missing)}")
@@ -169,7 +175,7 @@ class ResultRecord:
                 fields[key] = None if value is None else np.array(value, dtype=float)
             elif key in _INF_WHEN_NONE and value is None:
                 fields[key] = math.inf
-            elif value is None and key not in ("seed", "settings", "focus", "name"):
+            elif value is None and key not in ("seed", "settings", "focus", "name", "error"):
                 fields[key] = math.nan
             else:
                 fields[key] = value
