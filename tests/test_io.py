@@ -103,3 +103,15 @@ def test_load_shape_reads_images(tmp_path: Path):
     plt.imsave(tmp_path / "part.png", image, cmap="gray")
     vertices = fio.load_shape(tmp_path / "part.png")
     assert sorted(map(tuple, np.round(vertices, 6).tolist())) == [(30, 40), (30, 80), (100, 40), (100, 80)]
+
+
+def test_records_pickle():
+    import pickle
+
+    result = fcgrasp.solve(fcgrasp.shapes.get("pentagon"), seed=3, generations=10)
+    record = fio.ResultRecord({"line": 4, **result.to_dict()})
+    copy = pickle.loads(pickle.dumps(record))
+    assert copy.to_dict() == record.to_dict() and copy.line == 4
+    np.testing.assert_array_equal(copy.history, result.history)
+    failed = fio.ResultRecord({"index": 2, "error": "polygon 2: invalid polygon", "contacts": None})
+    assert pickle.loads(pickle.dumps(failed)).error == "polygon 2: invalid polygon"

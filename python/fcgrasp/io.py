@@ -200,6 +200,9 @@ class ResultRecord:
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("ResultRecord is immutable")
 
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (ResultRecord, (self.to_dict(),))
+
     def __dir__(self) -> list[str]:
         return sorted(set(object.__dir__(self)) | set(self._fields))
 
