@@ -26,9 +26,11 @@ from fcgrasp.batch import (
     write_records,
 )
 
-distributed = pytest.importorskip("distributed")
-pa = pytest.importorskip("pyarrow")
-pq = pytest.importorskip("pyarrow.parquet")
+
+def needs(module: str):
+    """The optional package ``module`` (``fcgrasp[dask]``, ``fcgrasp[parquet]``), or skip."""
+    return pytest.importorskip(module)
+
 
 #: A small GA keeps the 2,000-shape runs to about a second of work.
 SMALL = dict(population=20, generations=10)
@@ -72,6 +74,7 @@ def without_elapsed(record: dict) -> dict:
 @pytest.fixture(scope="module")
 def client():
     """A LocalCluster of 2 worker processes with one thread each, closed after the module."""
+    distributed = needs("distributed")
     cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
     dask_client = distributed.Client(cluster)
     try:
@@ -401,6 +404,7 @@ def test_jsonl_round_trip(tmp_path: Path, records_with_errors):
 
 
 def test_parquet_has_one_row_per_shape(tmp_path: Path, records_with_errors):
+    pa, pq = needs("pyarrow"), needs("pyarrow.parquet")
     path = write_records(iter(records_with_errors), tmp_path / "grasps.parquet")
     table = pq.read_table(path)
     assert table.num_rows == len(records_with_errors)
@@ -415,6 +419,7 @@ def test_parquet_has_one_row_per_shape(tmp_path: Path, records_with_errors):
 
 
 def test_parquet_row_groups_and_consistent_columns(tmp_path: Path, records_with_errors):
+    pq = needs("pyarrow.parquet")
     path = write_parquet(records_with_errors, tmp_path / "grasps.pq", rows_per_group=7)
     assert pq.ParquetFile(path).metadata.num_row_groups == math.ceil(len(records_with_errors) / 7)
     odd = [*records_with_errors[:2], {**records_with_errors[2], "colour": "red"}]
@@ -425,6 +430,7 @@ def test_parquet_row_groups_and_consistent_columns(tmp_path: Path, records_with_
 
 
 def test_results_and_the_gallery_write_as_records(tmp_path: Path):
+    needs("pyarrow")
     results = fcgrasp.solve_many([SQUARE, fcgrasp.shapes.get("pentagon")], seed=2, **SMALL)
     path = write_records(results, tmp_path / "results.parquet")
     assert [r["contacts"] for r in read_records(path)] == [r.contacts.tolist() for r in results]
@@ -458,6 +464,7 @@ def expected_records(shapes_file: Path) -> list[dict]:
 
 
 def test_batch_on_a_local_cluster_of_two_workers(tmp_path: Path, shapes_file: Path):
+    needs("distributed"), needs("pyarrow")
     target = tmp_path / "results.parquet"
     out = run("batch", str(shapes_file), "--out", str(target), "--seed", "6", "--population", "20",
               "--generations", "10", "--workers", "2", "--chunk-size", "2", "--on-error", "record")
@@ -478,6 +485,7 @@ def test_batch_on_a_running_scheduler(client, tmp_path: Path, shapes_file: Path)
 
 
 def test_batch_stops_at_a_bad_line_by_default(tmp_path: Path, shapes_file: Path):
+    needs("distributed")
     target = tmp_path / "results.jsonl"
     out = run("batch", str(shapes_file), "--out", str(target), "--workers", "2")
     assert out.returncode == 2 and not target.exists()
