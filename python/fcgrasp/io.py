@@ -131,7 +131,9 @@ class ResultRecord:
     ``required_friction`` which becomes ``inf`` (no friction admits an equilibrium);
     ``forces`` that were ``None`` become a ``(k, 2)`` array of ``nan``; ``focus``
     stays ``None`` or is a ``(2,)`` array. Keys that are not result fields (such as
-    the ``name`` and ``line`` that ``fcgrasp batch`` adds) are attributes too.
+    the ``index``, ``line``, ``name``, ``error`` and ``run_seed`` that ``fcgrasp batch``
+    adds) are attributes too. An error record (``error`` not None: a shape that
+    failed validation) keeps every value as read, its result fields None.
     :meth:`to_dict` returns the JSON object as it was read, so a record can be
     written again unchanged, and the record can be drawn by :mod:`fcgrasp.plot`.
 
@@ -150,6 +152,10 @@ class ResultRecord:
     def __init__(self, data: dict[str, Any]) -> None:
         if not isinstance(data, dict):
             raise TypeError(f"a result record is built from a dict, got {type(data).__name__}")
+        if data.get("error") is not None:  # a shape that failed (fcgrasp.batch): no result
+            object.__setattr__(self, "_data", json.loads(json.dumps(data)))
+            object.__setattr__(self, "_fields", json.loads(json.dumps(data)))
+            return
         missing = [k for k in ("vertices", "contacts", "mu") if k not in data]
         if missing:
             raise FcgraspError(f"not a fcgrasp result: missing {', '.join(missing)}")
@@ -169,7 +175,7 @@ class ResultRecord:
                 fields[key] = None if value is None else np.array(value, dtype=float)
             elif key in _INF_WHEN_NONE and value is None:
                 fields[key] = math.inf
-            elif value is None and key not in ("seed", "settings", "focus", "name"):
+            elif value is None and key not in ("seed", "settings", "focus", "name", "error"):
                 fields[key] = math.nan
             else:
                 fields[key] = value
@@ -193,6 +199,9 @@ class ResultRecord:
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("ResultRecord is immutable")
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (ResultRecord, (self.to_dict(),))
 
     def __dir__(self) -> list[str]:
         return sorted(set(object.__dir__(self)) | set(self._fields))
@@ -329,6 +338,11 @@ def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarra
     objects with ``vertices`` (optionally a ``name``), a GeoJSON Polygon/Feature, or a
     gallery ``name`` alone. Used by ``fcgrasp batch``.
 
+    Raises
+    ------
+    FcgraspError
+        At the first line that is not a shape (the message names the file and line).
+
     Examples
     --------
     >>> import fcgrasp.io, tempfile, pathlib
@@ -338,17 +352,32 @@ def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarra
     [(1, 'square', (4, 2)), (2, None, (3, 2))]
     """
     out = []
+    for number, name, vertices, error in _shape_lines(path):
+        if error is not None:
+            raise FcgraspError(error)
+        assert vertices is not None
+        out.append((number, name, vertices))
+    return out
+
+
+def _shape_lines(path: PathLike) -> Iterator[tuple[int, Optional[str], Optional[np.ndarray], Optional[str]]]:
+    """``(line number, name, vertices, None)`` for each shape line of a JSONL file, read
+    lazily; a line that is not a shape gives ``(line number, name or None, None,
+    message)`` instead, the message naming the file and line. Blank lines are skipped."""
     for number, line in _lines(path):
         where = f"{os.fspath(path)}, line {number}"
         try:
             data = json.loads(line)
         except json.JSONDecodeError as exc:
-            raise FcgraspError(f"{where}: not valid JSON ({exc})") from None
+            yield number, None, None, f"{where}: not valid JSON ({exc})"
+            continue
         if not isinstance(data, dict):
-            raise FcgraspError(f'{where}: expected a JSON object with "vertices" or a gallery "name"')
+            yield number, None, None, f'{where}: expected a JSON object with "vertices" or a gallery "name"'
+            continue
         name = data.get("name")
         if name is not None and not isinstance(name, str):
-            raise FcgraspError(f"{where}: name must be a string")
+            yield number, None, None, f"{where}: name must be a string"
+            continue
         try:
             if "vertices" in data or data.get("type") in ("Polygon", "Feature"):
                 vertices = _vertices_from_json(data, where)
@@ -361,7 +390,10 @@ def read_shape_lines(path: PathLike) -> list[tuple[int, Optional[str], np.ndarra
                 vertices = shapes.get(name)
             else:
                 raise FcgraspError(f'{where}: expected "vertices" or a gallery "name"')
+        except FcgraspError as err:
+            yield number, name, None, str(err)
+            continue
         except (ValueError, TypeError) as err:
-            raise FcgraspError(f"{where}: vertices must be [[x, y], ...] numbers ({err})") from None
-        out.append((number, name, vertices))
-    return out
+            yield number, name, None, f"{where}: vertices must be [[x, y], ...] numbers ({err})"
+            continue
+        yield number, name, vertices, None
