@@ -503,6 +503,16 @@ pub fn is_equilibrium(w: &[Vector3<f64>]) -> bool {
 /// the planes through triples of wrenches that leave all others on one side.
 /// Only meaningful when the origin is interior.
 fn inradius_by_triples(w: &[Vector3<f64>], scale: f64) -> f64 {
+    if w.len() <= SMALL_FACET_SET {
+        inradius_by_nearest_planes(w, scale)
+    } else {
+        inradius_by_every_triple(w, scale)
+    }
+}
+
+/// [`inradius_by_triples`] testing the planes in enumeration order, skipping those no
+/// nearer than the best facet so far.
+fn inradius_by_every_triple(w: &[Vector3<f64>], scale: f64) -> f64 {
     let m = w.len();
     let mut best = f64::INFINITY;
     let scale2 = scale * scale;
@@ -539,6 +549,77 @@ fn inradius_by_triples(w: &[Vector3<f64>], scale: f64) -> f64 {
         }
     }
     best
+}
+
+/// Up to this many wrenches (4 fingers with friction) [`inradius_by_nearest_planes`]
+/// is used.
+const SMALL_FACET_SET: usize = 8;
+
+/// [`inradius_by_triples`] for at most [`SMALL_FACET_SET`] wrenches, nearest plane first.
+///
+/// The planes through triples are ranked by their distance from the origin; the
+/// first of them that is a facet (every wrench on one side) is the nearest facet, so
+/// only the planes nearer than it are tested. The wrenches are first scaled to a
+/// largest norm of 1, which keeps every product in range.
+fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
+    const MOST: usize = SMALL_FACET_SET * (SMALL_FACET_SET - 1) * (SMALL_FACET_SET - 2) / 6;
+    let m = w.len();
+    let inverse = 1.0 / scale;
+    let mut unit = [Vector3::zeros(); SMALL_FACET_SET];
+    for (slot, x) in unit.iter_mut().zip(w) {
+        *slot = x * inverse;
+    }
+    let unit = &unit[..m];
+    let mut normals = [Vector3::zeros(); MOST];
+    let mut heights = [0.0f64; MOST];
+    // Squared distance of each plane from the origin; infinite once tested.
+    let mut keys = [f64::INFINITY; MOST];
+    let mut count = 0;
+    for i in 0..m {
+        for j in (i + 1)..m {
+            let eij = unit[j] - unit[i];
+            for k in (j + 1)..m {
+                let normal = eij.cross(&(unit[k] - unit[i]));
+                let nn2 = normal.norm_squared();
+                // As in the general enumeration: |normal| <= 1e-13 (relative) is no plane.
+                if !(nn2 > 1e-26) {
+                    continue;
+                }
+                let h = normal.dot(&unit[i]);
+                normals[count] = normal;
+                heights[count] = h;
+                keys[count] = h * h / nn2;
+                count += 1;
+            }
+        }
+    }
+    for _ in 0..count {
+        let (mut best, mut best_key) = (0, keys[0]);
+        for (c, &key) in keys.iter().enumerate().take(count).skip(1) {
+            let nearer = key < best_key;
+            best = if nearer { c } else { best };
+            best_key = if nearer { key } else { best_key };
+        }
+        if !best_key.is_finite() {
+            break;
+        }
+        keys[best] = f64::INFINITY;
+        let (normal, h) = (normals[best], heights[best]);
+        let nn = normal.norm();
+        // The tolerance of the general enumeration, 1e-13 max(1, 1 / |normal|) in
+        // units of the unit normal, times |normal|.
+        let tol = 1e-13 * nn.max(1.0);
+        let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
+        for x in unit {
+            let side = normal.dot(x);
+            highest = if side > highest { side } else { highest };
+            lowest = if side < lowest { side } else { lowest };
+        }
+        if !(highest - h > tol && lowest - h < -tol) {
+            return best_key.sqrt() * scale;
+        }
+    }
+    f64::INFINITY
 }
 
 /// Distance from the origin to the nearest facet plane of parry's hull of `W`.
@@ -839,6 +920,39 @@ mod tests {
         }
         // The shortcut must actually be taken on clouds clearly off the origin.
         assert!(certified > 1000, "only {certified} certified");
+    }
+
+    #[test]
+    fn nearest_plane_first_agrees_with_every_triple() {
+        // Random clouds around the origin (force closure or not, some squashed flat
+        // and some at large scales): both enumerations give the same inradius.
+        let mut state = 11u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        };
+        let mut closed = 0;
+        for case in 0..4000 {
+            let m = 4 + case % 5;
+            let scale = [1.0, 1e-6, 1e6][case % 3];
+            let flat = if case % 7 == 0 { 1e-9 } else { 1.0 };
+            let pts: Vec<_> = (0..m)
+                .map(|_| v(next(), next(), next() * flat) * scale)
+                .collect();
+            if !is_force_closure(&pts) {
+                continue;
+            }
+            closed += 1;
+            let s = max_norm(&pts);
+            let (a, b) = (
+                inradius_by_nearest_planes(&pts, s),
+                inradius_by_every_triple(&pts, s),
+            );
+            assert!((a - b).abs() <= 1e-12 * s, "case {case}: {a} vs {b}");
+        }
+        assert!(closed > 500, "only {closed} force-closure clouds");
     }
 
     #[test]
