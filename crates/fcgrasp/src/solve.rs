@@ -253,16 +253,25 @@ pub fn contact_for_gene(polygon: &Polygon, s: f64) -> Contact {
     }
 }
 
-/// Evaluates an objective on genes, reusing buffers between calls.
+/// Evaluates an objective on genes (shared by the threads of a parallel evaluation).
 struct Evaluator<'a> {
     polygon: &'a Polygon,
     frame: WrenchFrame,
     options: SolveOptions,
-    contacts: Vec<Contact>,
-    wrenches: Vec<nalgebra::Vector3<f64>>,
     /// Penalty per blocked finger, 0 without the approach check.
     blocked_penalty: f64,
 }
+
+/// One thread's buffers for [`Evaluator::fitness`].
+#[derive(Default)]
+struct Scratch {
+    contacts: Vec<Contact>,
+    wrenches: Vec<nalgebra::Vector3<f64>>,
+}
+
+/// Below this many new individuals a generation is evaluated on one thread: fanning
+/// out costs more than it saves.
+const PARALLEL_EVALUATION_MIN: usize = 32;
 
 impl<'a> Evaluator<'a> {
     fn new(polygon: &'a Polygon, options: SolveOptions) -> Self {
@@ -270,8 +279,6 @@ impl<'a> Evaluator<'a> {
             polygon,
             frame: WrenchFrame::of(polygon),
             options,
-            contacts: Vec::with_capacity(options.fingers),
-            wrenches: Vec::with_capacity(2 * options.fingers),
             blocked_penalty: match options.approach.resolve(polygon) {
                 Approach::Normal => options.blocked_finger_penalty(),
                 _ => 0.0,
@@ -279,13 +286,14 @@ impl<'a> Evaluator<'a> {
         }
     }
 
-    fn fitness(&mut self, genes: &[f64]) -> f64 {
+    fn fitness(&self, genes: &[f64], scratch: &mut Scratch) -> f64 {
         // The same wrenches as `push_primitive_wrenches` of `contact_for_gene`, without
         // building the contacts.
         let polygon = self.polygon;
         let mu = self.options.mu;
         let margin_min = 1e3 * VERTEX_TOLERANCE;
-        self.wrenches.clear();
+        let wrenches = &mut scratch.wrenches;
+        wrenches.clear();
         let mut margin = 0.0;
         for &s in genes {
             let (edge, t) = polygon.locate(s);
@@ -295,17 +303,15 @@ impl<'a> Evaluator<'a> {
             let normal = polygon.inward_normal(edge);
             if mu > 0.0 {
                 let tangent = polygon.edge_direction(edge);
-                self.wrenches
-                    .push(self.frame.wrench(point, normal + tangent * mu));
-                self.wrenches
-                    .push(self.frame.wrench(point, normal - tangent * mu));
+                wrenches.push(self.frame.wrench(point, normal + tangent * mu));
+                wrenches.push(self.frame.wrench(point, normal - tangent * mu));
             } else {
-                self.wrenches.push(self.frame.wrench(point, normal));
+                wrenches.push(self.frame.wrench(point, normal));
             }
         }
         let value = match self.options.objective {
             Objective::Paper => {
-                let (force_closure, equilibrium) = closure_and_equilibrium(&self.wrenches);
+                let (force_closure, equilibrium) = closure_and_equilibrium(wrenches);
                 let mean_margin = margin / genes.len() as f64;
                 fitness_from_tests(
                     equilibrium,
@@ -314,16 +320,41 @@ impl<'a> Evaluator<'a> {
                     &self.options.quality,
                 )
             }
-            Objective::Epsilon => -signed_epsilon(&self.wrenches),
+            Objective::Epsilon => -signed_epsilon(wrenches),
         };
         if self.blocked_penalty > 0.0 {
-            self.contacts.clear();
-            self.contacts
+            scratch.contacts.clear();
+            scratch
+                .contacts
                 .extend(genes.iter().map(|&s| contact_for_gene(polygon, s)));
-            let blocked = blocked_count(polygon, &self.contacts, &self.options.quality.finger);
+            let blocked = blocked_count(polygon, &scratch.contacts, &self.options.quality.finger);
             value + self.blocked_penalty * blocked as f64
         } else {
             value
+        }
+    }
+
+    /// The fitness of each individual of `population` into `fitness`, on rayon's
+    /// threads when `parallel` and there are enough of them.
+    fn evaluate(
+        &self,
+        population: &[f64],
+        fitness: &mut [f64],
+        parallel: bool,
+        scratch: &mut Scratch,
+    ) {
+        let genes = self.options.fingers;
+        if parallel && fitness.len() >= PARALLEL_EVALUATION_MIN {
+            fitness
+                .par_iter_mut()
+                .zip(population.par_chunks(genes))
+                .for_each_init(Scratch::default, |scratch, (value, individual)| {
+                    *value = self.fitness(individual, scratch);
+                });
+        } else {
+            for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
+                *value = self.fitness(individual, scratch);
+            }
         }
     }
 }
@@ -368,6 +399,45 @@ pub fn solve_cancellable(
     options: &SolveOptions,
     cancel: &AtomicBool,
 ) -> Result<Solution> {
+    solve_with(polygon, options, cancel, Evaluation::Parallel)
+}
+
+/// How a generation's fitness values are computed. The result is the same either
+/// way (the search depends only on the values).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Evaluation {
+    /// On the calling thread.
+    Sequential,
+    /// On rayon's current pool (a generation of at least 32 new individuals is split
+    /// between its threads): the default of [`solve`], which a single synthesis on a
+    /// multi-core machine finishes sooner.
+    Parallel,
+}
+
+/// [`solve_cancellable`] with the choice of [`Evaluation`] ([`solve_many`] solves its
+/// shapes in parallel, each with [`Evaluation::Sequential`]).
+///
+/// # Errors
+/// As [`solve_cancellable`].
+///
+/// # Example
+/// ```
+/// use fcgrasp::solve::{solve_with, Evaluation, SolveOptions};
+/// use fcgrasp::Polygon;
+/// use std::sync::atomic::AtomicBool;
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let (options, go) = (SolveOptions::default(), AtomicBool::new(false));
+/// let one = solve_with(&square, &options, &go, Evaluation::Sequential).unwrap();
+/// let two = solve_with(&square, &options, &go, Evaluation::Parallel).unwrap();
+/// assert_eq!((one.fitness, one.history), (two.fitness, two.history));
+/// ```
+pub fn solve_with(
+    polygon: &Polygon,
+    options: &SolveOptions,
+    cancel: &AtomicBool,
+    evaluation: Evaluation,
+) -> Result<Solution> {
+    let parallel = evaluation == Evaluation::Parallel;
     options.validate()?;
     let started = Instant::now();
     let mut options = *options;
@@ -378,17 +448,20 @@ pub fn solve_cancellable(
             .unwrap_or(options.objective.default_immigrant_rate()),
     );
     let options = &options;
-    let mut evaluator = Evaluator::new(polygon, *options);
+    let evaluator = Evaluator::new(polygon, *options);
     let knots: Vec<f64> = (0..polygon.n_edges())
         .map(|i| polygon.perimeter_coordinate(i, 0.0))
         .chain(std::iter::once(1.0))
         .collect();
-    let outcome = ga::run_on_boundary(
+    let mut scratch = Scratch::default();
+    let outcome = ga::run_on_boundary_batched(
         options.fingers,
         &options.ga,
         &knots,
         Some(cancel),
-        |genes| evaluator.fitness(genes),
+        |population, fitness| {
+            evaluator.evaluate(population, fitness, parallel, &mut scratch);
+        },
     )?;
     let contacts: Vec<Contact> = outcome
         .best
@@ -475,7 +548,7 @@ pub fn solve_many_cancellable(
         .map(|(polygon, &seed)| {
             let mut one = *options;
             one.ga.seed = seed;
-            solve_cancellable(polygon, &one, cancel)
+            solve_with(polygon, &one, cancel, Evaluation::Sequential)
         })
         .collect()
 }
@@ -594,6 +667,49 @@ mod tests {
                 .contacts
                 .iter()
                 .all(|c| c.edge != 3 && c.edge != 5));
+        }
+    }
+
+    #[test]
+    fn parallel_evaluation_gives_the_sequential_result() {
+        // Three threads really split each generation (98 new individuals); the search
+        // must not notice, for either objective and with the approach penalty.
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(3)
+            .build()
+            .unwrap();
+        let go = AtomicBool::new(false);
+        let u_part = Polygon::new(&[
+            [0.0, 0.0],
+            [3.0, 0.0],
+            [3.0, 2.0],
+            [2.0, 2.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ])
+        .unwrap();
+        for polygon in [regular(7), u_part] {
+            for objective in [Objective::Paper, Objective::Epsilon] {
+                for approach in [Approach::Off, Approach::Normal] {
+                    let mut options = SolveOptions {
+                        objective,
+                        approach,
+                        ..SolveOptions::default()
+                    };
+                    options.ga.seed = 5;
+                    options.ga.generations = 30;
+                    let one = solve_with(&polygon, &options, &go, Evaluation::Sequential).unwrap();
+                    let many = pool
+                        .install(|| solve_with(&polygon, &options, &go, Evaluation::Parallel))
+                        .unwrap();
+                    assert_eq!(one.history, many.history, "{objective:?} {approach:?}");
+                    assert_eq!(one.fitness, many.fitness);
+                    assert_eq!(one.analysis.contacts, many.analysis.contacts);
+                    assert_eq!(one.evaluations, many.evaluations);
+                }
+            }
         }
     }
 

@@ -207,6 +207,44 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
     cancel: Option<&AtomicBool>,
     mut fitness: F,
 ) -> Result<GaOutcome> {
+    run_on_boundary_batched(genes, config, knots, cancel, |population, scores| {
+        for (individual, value) in population.chunks(genes).zip(scores.iter_mut()) {
+            *value = fitness(individual);
+        }
+    })
+}
+
+/// [`run_on_boundary`] with the fitness taken a generation at a time:
+/// `evaluate(population, fitness)` fills `fitness[i]` with the fitness of
+/// `population[i * genes..(i + 1) * genes]`.
+///
+/// The run depends only on the values, not on the order or the thread in which
+/// they are computed, so `evaluate` may compute them in parallel: a generation is
+/// bred first (all of its random draws, in the same order as one individual at a
+/// time) and evaluated after.
+///
+/// # Errors
+/// As [`run_on_boundary`].
+///
+/// # Example
+/// ```
+/// use fcgrasp::ga::{run_on_boundary_batched, GaConfig};
+/// let cfg = GaConfig { seed: 7, ..GaConfig::default() };
+/// let out = run_on_boundary_batched(1, &cfg, &[], None, |genes, fitness| {
+///     for (g, f) in genes.iter().zip(fitness.iter_mut()) {
+///         *f = (g - 0.25).abs();
+///     }
+/// })
+/// .unwrap();
+/// assert!(out.best_fitness < 1e-3);
+/// ```
+pub fn run_on_boundary_batched<E: FnMut(&[f64], &mut [f64])>(
+    genes: usize,
+    config: &GaConfig,
+    knots: &[f64],
+    cancel: Option<&AtomicBool>,
+    mut evaluate: E,
+) -> Result<GaOutcome> {
     config.validate()?;
     if genes == 0 {
         return Err(Error::argument("fingers", "must be at least 1"));
@@ -218,10 +256,9 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
     for individual in population.chunks_mut(genes) {
         individual.sort_by(f64::total_cmp);
     }
-    let mut scores: Vec<f64> = population
-        .chunks(genes)
-        .map(|g| score(fitness(g)))
-        .collect();
+    let mut scores = vec![0.0; size];
+    evaluate(&population, &mut scores);
+    scores.iter_mut().for_each(|value| *value = score(*value));
     let mut evaluations = size;
     let mut history = vec![summary(&scores)];
     let mut best_so_far = history[0][0];
@@ -255,12 +292,9 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
         let immigrants =
             ((size - config.elite) as f64 * config.immigrant_rate.unwrap_or(0.1)).round() as usize;
         for _ in 0..immigrants {
-            let child = &mut child_a;
+            let child = &mut next[filled * genes..(filled + 1) * genes];
             child.iter_mut().for_each(|g| *g = rng.random::<f64>());
             child.sort_by(f64::total_cmp);
-            next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
-            next_scores[filled] = score(fitness(child));
-            evaluations += 1;
             filled += 1;
         }
         while filled < size {
@@ -290,11 +324,14 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
                 );
                 child.sort_by(f64::total_cmp);
                 next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
-                next_scores[filled] = score(fitness(child));
-                evaluations += 1;
                 filled += 1;
             }
         }
+        // The elites keep their fitness; the new individuals are evaluated together.
+        let fresh = &mut next_scores[config.elite..];
+        evaluate(&next[config.elite * genes..], fresh);
+        fresh.iter_mut().for_each(|value| *value = score(*value));
+        evaluations += size - config.elite;
         std::mem::swap(&mut population, &mut next);
         std::mem::swap(&mut scores, &mut next_scores);
         let row = summary(&scores);
