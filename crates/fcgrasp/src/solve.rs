@@ -273,6 +273,13 @@ struct Scratch {
 /// out costs more than it saves.
 const PARALLEL_EVALUATION_MIN: usize = 32;
 
+/// A generation is split between threads only if evaluating the initial population
+/// took at least this long. Handing work to another thread and waiting for it costs
+/// of the order of 10 µs on the 2-core development VM: as much as a split saves on a
+/// default run (3 fingers, about 25 µs a generation), little at 6 fingers (120 µs),
+/// a third of the time at 8 fingers (280 µs; see `benches/README.md`).
+const PARALLEL_GENERATION_TIME: std::time::Duration = std::time::Duration::from_micros(150);
+
 impl<'a> Evaluator<'a> {
     fn new(polygon: &'a Polygon, options: SolveOptions) -> Self {
         Evaluator {
@@ -344,17 +351,25 @@ impl<'a> Evaluator<'a> {
         scratch: &mut Scratch,
     ) {
         let genes = self.options.fingers;
-        if parallel && fitness.len() >= PARALLEL_EVALUATION_MIN {
+        let threads = rayon::current_num_threads();
+        if parallel && threads > 1 && fitness.len() >= PARALLEL_EVALUATION_MIN {
+            // One contiguous share per thread: the fewest splits and buffers.
+            let share = fitness.len().div_ceil(threads);
             fitness
-                .par_iter_mut()
-                .zip(population.par_chunks(genes))
-                .for_each_init(Scratch::default, |scratch, (value, individual)| {
-                    *value = self.fitness(individual, scratch);
+                .par_chunks_mut(share)
+                .zip(population.par_chunks(share * genes))
+                .for_each(|(values, individuals)| {
+                    self.evaluate_here(individuals, values, &mut Scratch::default());
                 });
         } else {
-            for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
-                *value = self.fitness(individual, scratch);
-            }
+            self.evaluate_here(population, fitness, scratch);
+        }
+    }
+
+    fn evaluate_here(&self, population: &[f64], fitness: &mut [f64], scratch: &mut Scratch) {
+        let genes = self.options.fingers;
+        for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
+            *value = self.fitness(individual, scratch);
         }
     }
 }
@@ -437,7 +452,21 @@ pub fn solve_with(
     cancel: &AtomicBool,
     evaluation: Evaluation,
 ) -> Result<Solution> {
-    let parallel = evaluation == Evaluation::Parallel;
+    match evaluation {
+        Evaluation::Sequential => synthesize(polygon, options, cancel, false),
+        // The whole run on one of the pool's threads (where it already is, when called
+        // from one): each generation's split then costs a steal, not a wake-up of
+        // the caller's thread.
+        Evaluation::Parallel => rayon::scope(|_| synthesize(polygon, options, cancel, true)),
+    }
+}
+
+fn synthesize(
+    polygon: &Polygon,
+    options: &SolveOptions,
+    cancel: &AtomicBool,
+    parallel: bool,
+) -> Result<Solution> {
     options.validate()?;
     let started = Instant::now();
     let mut options = *options;
@@ -454,13 +483,22 @@ pub fn solve_with(
         .chain(std::iter::once(1.0))
         .collect();
     let mut scratch = Scratch::default();
+    // Whether to split the generations between threads is decided on the initial
+    // population, evaluated here: only if a generation takes long enough to pay for
+    // the split (it does not change the result either way).
+    let mut split: Option<bool> = (!parallel).then_some(false);
     let outcome = ga::run_on_boundary_batched(
         options.fingers,
         &options.ga,
         &knots,
         Some(cancel),
-        |population, fitness| {
-            evaluator.evaluate(population, fitness, parallel, &mut scratch);
+        |population, fitness| match split {
+            Some(parallel) => evaluator.evaluate(population, fitness, parallel, &mut scratch),
+            None => {
+                let started = Instant::now();
+                evaluator.evaluate(population, fitness, false, &mut scratch);
+                split = Some(started.elapsed() >= PARALLEL_GENERATION_TIME);
+            }
         },
     )?;
     let contacts: Vec<Contact> = outcome
@@ -672,8 +710,9 @@ mod tests {
 
     #[test]
     fn parallel_evaluation_gives_the_sequential_result() {
-        // Three threads really split each generation (98 new individuals); the search
-        // must not notice, for either objective and with the approach penalty.
+        // Ten fingers and 150 individuals: a generation takes well over the split
+        // threshold, so three threads really share each one; the search must not
+        // notice, for either objective and with the approach penalty.
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(3)
             .build()
@@ -696,10 +735,12 @@ mod tests {
                     let mut options = SolveOptions {
                         objective,
                         approach,
+                        fingers: 10,
                         ..SolveOptions::default()
                     };
                     options.ga.seed = 5;
-                    options.ga.generations = 30;
+                    options.ga.population = 150;
+                    options.ga.generations = 10;
                     let one = solve_with(&polygon, &options, &go, Evaluation::Sequential).unwrap();
                     let many = pool
                         .install(|| solve_with(&polygon, &options, &go, Evaluation::Parallel))
