@@ -273,8 +273,8 @@ struct Scratch {
 /// out costs more than it saves.
 const PARALLEL_EVALUATION_MIN: usize = 32;
 
-/// A generation is split between threads only if evaluating the initial population
-/// took at least this long. Handing work to another thread and waiting for it costs
+/// [`Evaluation::Parallel`] splits the generations between threads only if one is
+/// estimated to take at least this long. Handing work to another thread and waiting for it costs
 /// of the order of 10 µs on the 2-core development VM: as much as a split saves on a
 /// default run (3 fingers, about 25 µs a generation), little at 6 fingers (120 µs),
 /// a third of the time at 8 fingers (280 µs; see `benches/README.md`).
@@ -423,9 +423,9 @@ pub fn solve_cancellable(
 pub enum Evaluation {
     /// On the calling thread.
     Sequential,
-    /// On rayon's current pool (a generation of at least 32 new individuals is split
-    /// between its threads): the default of [`solve`], which a single synthesis on a
-    /// multi-core machine finishes sooner.
+    /// On rayon's current pool when a generation is estimated to take long enough to
+    /// gain from it (many fingers or a large population; a default 3-finger run stays
+    /// on the calling thread): the default of [`solve`].
     Parallel,
 }
 
@@ -452,13 +452,41 @@ pub fn solve_with(
     cancel: &AtomicBool,
     evaluation: Evaluation,
 ) -> Result<Solution> {
-    match evaluation {
-        Evaluation::Sequential => synthesize(polygon, options, cancel, false),
-        // The whole run on one of the pool's threads (where it already is, when called
-        // from one): each generation's split then costs a steal, not a wake-up of
-        // the caller's thread.
-        Evaluation::Parallel => rayon::scope(|_| synthesize(polygon, options, cancel, true)),
+    if evaluation == Evaluation::Parallel && rayon::current_num_threads() > 1 {
+        options.validate()?;
+        if generation_time(polygon, options) >= PARALLEL_GENERATION_TIME {
+            // The whole run on one of the pool's threads (where it already is, when
+            // called from one): each generation's split then costs a steal, not a
+            // wake-up of the caller's thread.
+            return rayon::scope(|_| synthesize(polygon, options, cancel, true));
+        }
     }
+    synthesize(polygon, options, cancel, false)
+}
+
+/// The time one generation's evaluation is likely to take, from a few individuals
+/// with their fingers spread evenly over the boundary, like the grasps a run settles
+/// on (a measurement: it does not touch the search).
+fn generation_time(polygon: &Polygon, options: &SolveOptions) -> std::time::Duration {
+    const SAMPLE: usize = 8;
+    let evaluator = Evaluator::new(polygon, *options);
+    let genes = options.fingers;
+    let population: Vec<f64> = (0..SAMPLE)
+        .flat_map(|j| {
+            (0..genes).map(move |i| (i as f64 + (j as f64 + 0.5) / SAMPLE as f64) / genes as f64)
+        })
+        .collect();
+    let (mut fitness, mut scratch) = ([0.0; SAMPLE], Scratch::default());
+    // The faster of two timings: the first also warms the caches and the buffers.
+    let sample = (0..2)
+        .map(|_| {
+            let started = Instant::now();
+            evaluator.evaluate_here(&population, &mut fitness, &mut scratch);
+            started.elapsed()
+        })
+        .min()
+        .unwrap_or_default();
+    sample * (options.ga.population as u32).div_ceil(SAMPLE as u32)
 }
 
 fn synthesize(
@@ -483,23 +511,12 @@ fn synthesize(
         .chain(std::iter::once(1.0))
         .collect();
     let mut scratch = Scratch::default();
-    // Whether to split the generations between threads is decided on the initial
-    // population, evaluated here: only if a generation takes long enough to pay for
-    // the split (it does not change the result either way).
-    let mut split: Option<bool> = (!parallel).then_some(false);
     let outcome = ga::run_on_boundary_batched(
         options.fingers,
         &options.ga,
         &knots,
         Some(cancel),
-        |population, fitness| match split {
-            Some(parallel) => evaluator.evaluate(population, fitness, parallel, &mut scratch),
-            None => {
-                let started = Instant::now();
-                evaluator.evaluate(population, fitness, false, &mut scratch);
-                split = Some(started.elapsed() >= PARALLEL_GENERATION_TIME);
-            }
-        },
+        |population, fitness| evaluator.evaluate(population, fitness, parallel, &mut scratch),
     )?;
     let contacts: Vec<Contact> = outcome
         .best
