@@ -116,6 +116,8 @@ CASES = [
     ("solve_many bad polygon", lambda: fcgrasp.solve_many([SQUARE, [[0, 0], [1, 0]]]), Poly, "polygon 1"),
     ("solve_many strings", lambda: fcgrasp.solve_many([SQUARE, [["a", "b"], ["c", "d"], ["e", "f"]]]), TypeError, "polygon 1"),
     ("solve_many threads", lambda: fcgrasp.solve_many([SQUARE], threads=0), Arg, "threads"),
+    ("solve threads 0", lambda: fcgrasp.solve(SQUARE, threads=0), Arg, "threads"),
+    ("solve threads text", lambda: fcgrasp.solve(SQUARE, threads="two"), TypeError, "threads"),
     # --- classic constructions and approachability
     ("nguyen 3 edges", lambda: fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2]), Arg, "edges"),
     ("nguyen edge out of range", lambda: fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 9]), Arg, "edges"),

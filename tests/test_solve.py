@@ -118,6 +118,19 @@ def test_solve_many_equals_solve_with_the_reported_seeds():
         np.testing.assert_array_equal(r.contacts, r1.contacts)
 
 
+@pytest.mark.parametrize("name", ["irregular", "l_shape"])
+@pytest.mark.parametrize("fingers", [3, 8])
+def test_one_thread_and_a_partner_thread_give_the_same_result(name, fingers):
+    # The default shares each generation with a second thread when it pays (3 and 8
+    # fingers both do); with threads=1 everything runs on the calling thread.
+    v = GALLERY[name]
+    shared = fcgrasp.solve(v, fingers=fingers, seed=5, generations=25)
+    alone = fcgrasp.solve(v, fingers=fingers, seed=5, generations=25, threads=1)
+    np.testing.assert_array_equal(shared.history, alone.history)
+    np.testing.assert_array_equal(shared.contacts, alone.contacts)
+    assert shared.fitness == alone.fitness and shared.evaluations == alone.evaluations
+
+
 def test_threads_at_once_give_the_same_results():
     v = GALLERY["hexagon"]
     expected = [fcgrasp.solve(v, seed=s, generations=40).contacts for s in range(8)]

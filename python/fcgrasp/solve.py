@@ -246,6 +246,7 @@ def solve(
     population: int = 100,
     generations: int = 100,
     seed: Optional[int] = None,
+    threads: Optional[int] = None,
     **options: Any,
 ) -> GraspResult:
     """Find where to put ``fingers`` fingers on a polygon with the paper's GA.
@@ -267,6 +268,11 @@ def solve(
     seed : int in [0, 2**64), optional
         Same seed, same result on every machine; ``None`` draws one (reported in
         ``result.seed``).
+    threads : int, optional
+        ``None`` (default): when a generation is long enough to gain from it (the
+        default run is) and a core is spare, a second thread evaluates half of every
+        generation, and both cores are busy while the call lasts. ``1``: one thread.
+        The result is the same either way.
     **options
         ``crossover_rate`` (0.9), ``mutation_rate`` (0.3 per gene), ``mutation_scale``
         (0.1 of the perimeter), ``elite`` (2, or population - 1 if smaller), ``tournament`` (3), ``immigrant_rate``
@@ -301,7 +307,9 @@ def solve(
     """
     polygon = core_polygon(vertices)
     core_settings, settings = _settings(fingers, mu, objective, population, generations, options)
-    solution = _core.solve(polygon, core_settings, _seed(seed))
+    if threads is not None:
+        threads = _integer(threads, "threads", 1)
+    solution = _core.solve(polygon, core_settings, _seed(seed), threads)
     return GraspResult(solution, settings)
 
 

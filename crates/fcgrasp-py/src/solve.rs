@@ -4,10 +4,12 @@ use crate::analysis::{quality_options, PyGraspAnalysis};
 use crate::error::{run_interruptible, IntoPyResult};
 use crate::polygon::PyPolygon;
 use fcgrasp::ga::GaConfig;
+use fcgrasp::solve::Evaluation;
 use fcgrasp::{Approach, Objective, Polygon, Solution, SolveOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
+use std::sync::atomic::AtomicBool;
 
 /// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
 #[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
@@ -170,16 +172,23 @@ impl PySolveSettings {
     }
 }
 
-/// Runs the GA on one polygon.
+/// Runs the GA on one polygon; `threads = 1` keeps it on one thread (otherwise a
+/// partner thread shares the generations when that pays).
 #[pyfunction]
+#[pyo3(signature = (polygon, settings, seed, threads=None))]
 pub fn solve(
     py: Python<'_>,
     polygon: &PyPolygon,
     settings: &PySolveSettings,
     seed: u64,
+    threads: Option<usize>,
 ) -> PyResult<PySolution> {
     let mut options = settings.options;
     options.ga.seed = seed;
+    let evaluation = match threads {
+        Some(1) => Evaluation::Sequential,
+        _ => Evaluation::Parallel,
+    };
     let inner = &polygon.inner;
     let work = options
         .ga
@@ -187,10 +196,12 @@ pub fn solve(
         .saturating_mul(options.ga.generations + 1);
     let solution = if work > 200_000 {
         run_interruptible(py, |cancel| {
-            fcgrasp::solve::solve_cancellable(inner, &options, cancel)
+            fcgrasp::solve::solve_with(inner, &options, cancel, evaluation)
         })?
     } else {
-        py.detach(|| fcgrasp::solve(inner, &options)).py(py)?
+        let go = AtomicBool::new(false);
+        py.detach(|| fcgrasp::solve::solve_with(inner, &options, &go, evaluation))
+            .py(py)?
     };
     Ok(PySolution {
         inner: solution,

@@ -38,6 +38,7 @@ pub mod ga;
 pub mod nguyen;
 #[cfg(feature = "image")]
 pub mod outline;
+mod partner;
 pub mod polygon;
 pub mod quality;
 pub mod solve;

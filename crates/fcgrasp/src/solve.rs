@@ -5,6 +5,7 @@ use crate::closure::{closure_and_equilibrium, signed_epsilon};
 use crate::contact::{Contact, VERTEX_TOLERANCE};
 use crate::error::{check_mu, Error, Result};
 use crate::ga::{self, GaConfig};
+use crate::partner;
 use crate::polygon::Polygon;
 use crate::quality::{analyze, fitness_from_tests, Analysis, QualityOptions, MAX_FINGERS};
 use crate::wrench::WrenchFrame;
@@ -269,16 +270,13 @@ struct Scratch {
     wrenches: Vec<nalgebra::Vector3<f64>>,
 }
 
-/// Below this many new individuals a generation is evaluated on one thread: fanning
-/// out costs more than it saves.
-const PARALLEL_EVALUATION_MIN: usize = 32;
+/// Below this many new individuals a generation is evaluated on one thread.
+const PARALLEL_EVALUATION_MIN: usize = 16;
 
-/// [`Evaluation::Parallel`] splits the generations between threads only if one is
-/// estimated to take at least this long. Handing work to another thread and waiting for it costs
-/// of the order of 10 µs on the 2-core development VM: as much as a split saves on a
-/// default run (3 fingers, about 25 µs a generation), little at 6 fingers (120 µs),
-/// a third of the time at 8 fingers (280 µs; see `benches/README.md`).
-const PARALLEL_GENERATION_TIME: std::time::Duration = std::time::Duration::from_micros(150);
+/// [`Evaluation::Parallel`] takes a partner thread only if a generation is estimated
+/// to take at least this long: starting the thread costs about as much (tens of µs on
+/// the 2-core development VM), and handing it half a generation about 1 µs.
+const PARALLEL_GENERATION_TIME: std::time::Duration = std::time::Duration::from_micros(10);
 
 impl<'a> Evaluator<'a> {
     fn new(polygon: &'a Polygon, options: SolveOptions) -> Self {
@@ -341,31 +339,7 @@ impl<'a> Evaluator<'a> {
         }
     }
 
-    /// The fitness of each individual of `population` into `fitness`, on rayon's
-    /// threads when `parallel` and there are enough of them.
-    fn evaluate(
-        &self,
-        population: &[f64],
-        fitness: &mut [f64],
-        parallel: bool,
-        scratch: &mut Scratch,
-    ) {
-        let genes = self.options.fingers;
-        let threads = rayon::current_num_threads();
-        if parallel && threads > 1 && fitness.len() >= PARALLEL_EVALUATION_MIN {
-            // One contiguous share per thread: the fewest splits and buffers.
-            let share = fitness.len().div_ceil(threads);
-            fitness
-                .par_chunks_mut(share)
-                .zip(population.par_chunks(share * genes))
-                .for_each(|(values, individuals)| {
-                    self.evaluate_here(individuals, values, &mut Scratch::default());
-                });
-        } else {
-            self.evaluate_here(population, fitness, scratch);
-        }
-    }
-
+    /// The fitness of each individual of `population` into `fitness`.
     fn evaluate_here(&self, population: &[f64], fitness: &mut [f64], scratch: &mut Scratch) {
         let genes = self.options.fingers;
         for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
@@ -423,14 +397,22 @@ pub fn solve_cancellable(
 pub enum Evaluation {
     /// On the calling thread.
     Sequential,
-    /// On rayon's current pool when a generation is estimated to take long enough to
-    /// gain from it (many fingers or a large population; a default 3-finger run stays
-    /// on the calling thread): the default of [`solve`].
+    /// Each generation shared with a partner thread (see [`solve_with`]) when it is
+    /// estimated to take long enough to gain from it and a core is spare: the
+    /// default of [`solve`].
     Parallel,
 }
 
 /// [`solve_cancellable`] with the choice of [`Evaluation`] ([`solve_many`] solves its
 /// shapes in parallel, each with [`Evaluation::Sequential`]).
+///
+/// With [`Evaluation::Parallel`], a few spread grasps are timed first; if a
+/// generation would take at least 10 µs and the process has a core without a
+/// partner, a partner thread evaluates the second half of every generation while this
+/// one evaluates the first. The two wait for each other by spinning (a sleeping
+/// thread takes tens of µs to wake on a virtual machine, a default generation is
+/// 25 µs), so for the run's duration both cores are busy. The search is the same:
+/// the GA breeds each generation before evaluating it and depends only on the values.
 ///
 /// # Errors
 /// As [`solve_cancellable`].
@@ -452,16 +434,10 @@ pub fn solve_with(
     cancel: &AtomicBool,
     evaluation: Evaluation,
 ) -> Result<Solution> {
-    if evaluation == Evaluation::Parallel && rayon::current_num_threads() > 1 {
-        options.validate()?;
-        if generation_time(polygon, options) >= PARALLEL_GENERATION_TIME {
-            // The whole run on one of the pool's threads (where it already is, when
-            // called from one): each generation's split then costs a steal, not a
-            // wake-up of the caller's thread.
-            return rayon::scope(|_| synthesize(polygon, options, cancel, true));
-        }
-    }
-    synthesize(polygon, options, cancel, false)
+    let parallel = evaluation == Evaluation::Parallel
+        && options.validate().is_ok()
+        && generation_time(polygon, options) >= PARALLEL_GENERATION_TIME;
+    synthesize(polygon, options, cancel, parallel)
 }
 
 /// The time one generation's evaluation is likely to take, from a few individuals
@@ -510,14 +486,19 @@ fn synthesize(
         .map(|i| polygon.perimeter_coordinate(i, 0.0))
         .chain(std::iter::once(1.0))
         .collect();
-    let mut scratch = Scratch::default();
-    let outcome = ga::run_on_boundary_batched(
-        options.fingers,
-        &options.ga,
-        &knots,
-        Some(cancel),
-        |population, fitness| evaluator.evaluate(population, fitness, parallel, &mut scratch),
-    )?;
+    let run = |evaluate: &mut dyn FnMut(&[f64], &mut [f64])| {
+        ga::run_on_boundary_batched(options.fingers, &options.ga, &knots, Some(cancel), evaluate)
+    };
+    // Fresh buffers per half generation: two small allocations against ~10 µs of work.
+    let fitness_of = |population: &[f64], fitness: &mut [f64]| {
+        evaluator.evaluate_here(population, fitness, &mut Scratch::default());
+    };
+    let outcome = if parallel {
+        partner::with_partner(options.fingers, PARALLEL_EVALUATION_MIN, &fitness_of, run)?
+    } else {
+        let mut scratch = Scratch::default();
+        run(&mut |population, fitness| evaluator.evaluate_here(population, fitness, &mut scratch))?
+    };
     let contacts: Vec<Contact> = outcome
         .best
         .iter()
@@ -728,12 +709,9 @@ mod tests {
     #[test]
     fn parallel_evaluation_gives_the_sequential_result() {
         // Ten fingers and 150 individuals: a generation takes well over the split
-        // threshold, so three threads really share each one; the search must not
-        // notice, for either objective and with the approach penalty.
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(3)
-            .build()
-            .unwrap();
+        // threshold, so (when a core is spare) a partner thread evaluates half of each
+        // one; the search must not notice, for either objective and with the approach
+        // penalty. (`partner`'s own tests check the split itself.)
         let go = AtomicBool::new(false);
         let u_part = Polygon::new(&[
             [0.0, 0.0],
@@ -759,9 +737,7 @@ mod tests {
                     options.ga.population = 150;
                     options.ga.generations = 10;
                     let one = solve_with(&polygon, &options, &go, Evaluation::Sequential).unwrap();
-                    let many = pool
-                        .install(|| solve_with(&polygon, &options, &go, Evaluation::Parallel))
-                        .unwrap();
+                    let many = solve_with(&polygon, &options, &go, Evaluation::Parallel).unwrap();
                     assert_eq!(one.history, many.history, "{objective:?} {approach:?}");
                     assert_eq!(one.fitness, many.fitness);
                     assert_eq!(one.analysis.contacts, many.analysis.contacts);
