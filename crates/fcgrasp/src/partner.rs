@@ -133,41 +133,66 @@ pub(crate) fn with_partner<R>(
         let stop = StopOnDrop(shared);
         let mut epoch = 0;
         let mut alone = false;
+        let (mut own_genes, mut own_fitness) = (Vec::new(), Vec::new());
         let outcome = body(&mut |genes: &[f64], fitness: &mut [f64]| {
             let count = fitness.len();
             if count < min_split || alone || shared.failed.load(Ordering::Acquire) {
                 fitness_of(genes, fitness);
                 return;
             }
-            let half = count / 2;
+            // Alternate individuals: the immigrants (cheap to reject, or a long
+            // equilibrium search) sit together at the front of a generation, so
+            // halves would be uneven.
+            let (mine, theirs) = (count.div_ceil(2), count / 2);
             if let Ok(mut job) = shared.job.lock() {
                 job.genes.clear();
-                job.genes
-                    .extend_from_slice(&genes[half * width..count * width]);
+                for individual in genes.chunks(width).skip(1).step_by(2) {
+                    job.genes.extend_from_slice(individual);
+                }
                 job.fitness.clear();
-                job.fitness.resize(count - half, 0.0);
+                job.fitness.resize(theirs, 0.0);
             }
             epoch = shared.posted.fetch_add(1, Ordering::AcqRel) + 1;
             let started = Instant::now();
-            fitness_of(&genes[..half * width], &mut fitness[..half]);
+            own_genes.clear();
+            for individual in genes.chunks(width).step_by(2) {
+                own_genes.extend_from_slice(individual);
+            }
+            own_fitness.resize(mine, 0.0);
+            fitness_of(&own_genes, &mut own_fitness[..mine]);
+            for (value, &own) in fitness.iter_mut().step_by(2).zip(&own_fitness[..mine]) {
+                *value = own;
+            }
             let limit = started.elapsed() + HANDOFF_SLACK;
-            if !wait_until(Some(limit), || {
+            let done = wait_until(Some(limit), || {
                 shared.finished.load(Ordering::Acquire) == epoch
-            }) {
+            });
+            if !done {
                 // Let the partner go (it stops after its current job) and carry on alone.
                 alone = true;
                 shared.stop.store(true, Ordering::Release);
                 shared.posted.fetch_add(1, Ordering::Release);
-                fitness_of(&genes[half * width..count * width], &mut fitness[half..]);
-                return;
             }
-            let copied = !shared.failed.load(Ordering::Acquire)
+            let copied = done
+                && !shared.failed.load(Ordering::Acquire)
                 && shared.job.lock().is_ok_and(|job| {
-                    fitness[half..].copy_from_slice(&job.fitness);
+                    for (value, &theirs) in fitness.iter_mut().skip(1).step_by(2).zip(&job.fitness)
+                    {
+                        *value = theirs;
+                    }
                     true
                 });
             if !copied {
-                fitness_of(&genes[half * width..count * width], &mut fitness[half..]);
+                for (value, individual) in fitness
+                    .iter_mut()
+                    .zip(genes.chunks(width))
+                    .skip(1)
+                    .step_by(2)
+                {
+                    let mut one = [0.0];
+                    fitness_of(individual, &mut one);
+                    *value = one[0];
+                }
             }
         });
         drop(stop);
