@@ -273,16 +273,18 @@ def random_convex_polygons(rng: np.random.Generator, count: int) -> list[np.ndar
 # -------------------------------------------------------------------------- timing
 
 
-Config = tuple[int, int, int, int]  # (edges, fingers, population, generations)
-DEFAULT: Config = (10, FINGERS, POPULATION, GENERATIONS)
+Config = tuple[int, int, int, int, "int | None"]  # (edges, fingers, population, generations, threads)
+DEFAULT: Config = (10, FINGERS, POPULATION, GENERATIONS, None)
+#: The default run on one thread (``threads=1``): no partner thread.
+ONE_THREAD: Config = (10, FINGERS, POPULATION, GENERATIONS, 1)
 
 
 def growth_configs() -> list[Config]:
     """Every setting the tables need: edges at the defaults, then one setting varied on the 10-gon."""
-    configs: list[Config] = [(n, FINGERS, POPULATION, GENERATIONS) for n in EDGES]
-    configs += [(10, f, POPULATION, GENERATIONS) for f in (2, 3, 4, 6, 8)]
-    configs += [(10, FINGERS, p, GENERATIONS) for p in (50, 100, 200)]
-    configs += [(10, FINGERS, POPULATION, g) for g in (50, 100, 200)]
+    configs: list[Config] = [(n, FINGERS, POPULATION, GENERATIONS, None) for n in EDGES] + [ONE_THREAD]
+    configs += [(10, f, POPULATION, GENERATIONS, None) for f in (2, 3, 4, 6, 8)]
+    configs += [(10, FINGERS, p, GENERATIONS, None) for p in (50, 100, 200)]
+    configs += [(10, FINGERS, POPULATION, g, None) for g in (50, 100, 200)]
     return list(dict.fromkeys(configs))
 
 
@@ -298,12 +300,12 @@ def time_solves(configs: list[Config], repeat: int, seed0: int) -> dict[Config, 
     raw: dict[Config, dict[str, list]] = {c: dict(wall=[], cpu=[], inner=[], results=[]) for c in configs}
     for i in range(repeat):
         for c in configs:
-            edges, fingers, population, generations = c
+            edges, fingers, population, generations, threads = c
             rec = raw[c]
             c0, t0 = time.process_time(), time.perf_counter()
             r = fcgrasp.solve(
                 polygons[edges], fingers=fingers, mu=MU, objective="paper", population=population,
-                generations=generations, seed=seed0 + i,
+                generations=generations, seed=seed0 + i, threads=threads,
             )
             rec["wall"].append(time.perf_counter() - t0)
             rec["cpu"].append(time.process_time() - c0)
@@ -396,9 +398,14 @@ def main() -> int:
     numpy_ga(polygons[10], seed=0, generations=2)
 
     # 1. fcgrasp.solve vs edges --------------------------------------------------
-    configs = growth_configs() if not args.no_growth else [(n, FINGERS, POPULATION, GENERATIONS) for n in EDGES]
+    configs = (
+        growth_configs()
+        if not args.no_growth
+        else [(n, FINGERS, POPULATION, GENERATIONS, None) for n in EDGES] + [ONE_THREAD]
+    )
     timed = time_solves(configs, args.repeat, args.seed)
-    by_edges = {n: timed[(n, FINGERS, POPULATION, GENERATIONS)] for n in EDGES}
+    by_edges: dict = {n: timed[(n, FINGERS, POPULATION, GENERATIONS, None)] for n in EDGES}
+    by_edges["10, threads=1"] = timed[ONE_THREAD]
     print(f"### fcgrasp.solve vs edges ({args.repeat} seeds each)")
     print()
     print(
@@ -415,8 +422,10 @@ def main() -> int:
     print()
     print(
         "Wall ms: one `fcgrasp.solve` call from Python; CPU ms: the process's CPU time for it (median); "
-        "\"in Rust\": median `result.elapsed_s`. All configurations of this table and of the growth table "
-        "are timed round-robin over the seeds."
+        "\"in Rust\": median `result.elapsed_s`. By default a partner thread evaluates half of each generation "
+        "once a generation is long enough (here: 6 and 8 fingers; CPU above wall); the `threads=1` row keeps "
+        "one thread. All configurations of this table and of the "
+        "growth table are timed round-robin over the seeds."
     )
     print()
     print(
@@ -444,8 +453,8 @@ def main() -> int:
             runs.append(numpy_ga(vertices, seed=args.seed + i))
             wall.append(time.perf_counter() - t0)
             cpu_s.append(time.process_time() - c0)
-        ours = by_edges.get(n) or time_solves([(n, FINGERS, POPULATION, GENERATIONS)], args.repeat, args.seed)[
-            (n, FINGERS, POPULATION, GENERATIONS)
+        ours = by_edges.get(n) or time_solves([(n, FINGERS, POPULATION, GENERATIONS, None)], args.repeat, args.seed)[
+            (n, FINGERS, POPULATION, GENERATIONS, None)
         ]
         # fcgrasp on the same seeds as the NumPy runs, for the quality column.
         same = [fcgrasp.solve(vertices, fingers=FINGERS, mu=MU, seed=args.seed + i) for i in range(args.numpy_runs)]
@@ -518,7 +527,7 @@ def main() -> int:
         base = timed[DEFAULT]
         rows = []
         for name, axis in (("fingers", 1), ("population", 2), ("generations", 3), ("edges", 0)):
-            varied = [c for c in configs if all(c[j] == DEFAULT[j] for j in range(4) if j != axis)]
+            varied = [c for c in configs if all(c[j] == DEFAULT[j] for j in range(5) if j != axis)]
             rows += [(name, c[axis], timed[c]) for c in sorted(varied, key=lambda c: c[axis])]
         print(f"### Growth: fcgrasp.solve, one setting varied from the default (10-gon, {args.repeat} seeds each)")
         print()

@@ -121,8 +121,8 @@ def test_solve_many_equals_solve_with_the_reported_seeds():
 @pytest.mark.parametrize("name", ["irregular", "l_shape"])
 @pytest.mark.parametrize("fingers", [3, 8])
 def test_one_thread_and_a_partner_thread_give_the_same_result(name, fingers):
-    # The default shares each generation with a second thread when it pays (3 and 8
-    # fingers both do); with threads=1 everything runs on the calling thread.
+    # The default shares each generation with a second thread when it pays (8
+    # fingers does, 3 does not); with threads=1 everything runs on the calling thread.
     v = GALLERY[name]
     shared = fcgrasp.solve(v, fingers=fingers, seed=5, generations=25)
     alone = fcgrasp.solve(v, fingers=fingers, seed=5, generations=25, threads=1)

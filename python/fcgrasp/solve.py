@@ -269,8 +269,9 @@ def solve(
         Same seed, same result on every machine; ``None`` draws one (reported in
         ``result.seed``).
     threads : int, optional
-        ``None`` (default): when a generation is long enough to gain from it (the
-        default run is) and a core is spare, a second thread evaluates half of every
+        ``None`` (default): when a generation is long enough to gain from it (about
+        5 fingers or more at the default population; the default 3-finger run is
+        not) and a core is spare, a second thread evaluates half of every
         generation, and both cores are busy while the call lasts. ``1``: one thread.
         The result is the same either way.
     **options

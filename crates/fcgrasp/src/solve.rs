@@ -274,9 +274,11 @@ struct Scratch {
 const PARALLEL_EVALUATION_MIN: usize = 16;
 
 /// [`Evaluation::Parallel`] takes a partner thread only if a generation is estimated
-/// to take at least this long: starting the thread costs about as much (tens of µs on
-/// the 2-core development VM), and handing it half a generation about 1 µs.
-const PARALLEL_GENERATION_TIME: std::time::Duration = std::time::Duration::from_micros(10);
+/// to take at least this long. On the 2-core development VM a partner made the
+/// default run (3 fingers, about 25 µs a generation) between 3 % slower and 15 %
+/// faster for twice the CPU time, 4 fingers 13 % faster, 6 and 8 fingers (120 and
+/// 280 µs) about 1.3x faster (`benches/README.md`).
+const PARALLEL_GENERATION_TIME: std::time::Duration = std::time::Duration::from_micros(60);
 
 impl<'a> Evaluator<'a> {
     fn new(polygon: &'a Polygon, options: SolveOptions) -> Self {
@@ -398,8 +400,8 @@ pub enum Evaluation {
     /// On the calling thread.
     Sequential,
     /// Each generation shared with a partner thread (see [`solve_with`]) when it is
-    /// estimated to take long enough to gain from it and a core is spare: the
-    /// default of [`solve`].
+    /// estimated to take long enough to gain from it (many fingers or a large
+    /// population) and a core is spare: the default of [`solve`].
     Parallel,
 }
 
@@ -407,12 +409,13 @@ pub enum Evaluation {
 /// shapes in parallel, each with [`Evaluation::Sequential`]).
 ///
 /// With [`Evaluation::Parallel`], a few spread grasps are timed first; if a
-/// generation would take at least 10 µs and the process has a core without a
-/// partner, a partner thread evaluates the second half of every generation while this
-/// one evaluates the first. The two wait for each other by spinning (a sleeping
-/// thread takes tens of µs to wake on a virtual machine, a default generation is
-/// 25 µs), so for the run's duration both cores are busy. The search is the same:
-/// the GA breeds each generation before evaluating it and depends only on the values.
+/// generation would take at least 60 µs (about 5 fingers or more at the default
+/// population) and the process has a core without a partner, a partner thread
+/// evaluates every other individual of each generation while this one evaluates the
+/// rest. The two wait for each other by spinning (a sleeping thread takes tens of µs
+/// to wake on a virtual machine), so for the run's duration both cores are busy. The
+/// search is the same: the GA breeds each generation before evaluating it and
+/// depends only on the values.
 ///
 /// # Errors
 /// As [`solve_cancellable`].
