@@ -273,7 +273,8 @@ def solve(
         5 fingers or more at the default population; the default 3-finger run is
         not) and a core is spare, a second thread evaluates half of every
         generation, and both cores are busy while the call lasts. ``1``: one thread.
-        The result is the same either way.
+        Any larger number: as ``None`` (at most one partner thread is used). The
+        result is the same either way.
     **options
         ``crossover_rate`` (0.9), ``mutation_rate`` (0.3 per gene), ``mutation_scale``
         (0.1 of the perimeter), ``elite`` (2, or population - 1 if smaller), ``tournament`` (3), ``immigrant_rate``

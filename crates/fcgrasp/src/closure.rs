@@ -161,11 +161,21 @@ fn separation_bound(w: &[Vector3<f64>], (i, j): (usize, usize), side: f64) -> f6
     if !(tilt > 0.0) {
         return 0.0;
     }
+    // A NaN (from a non-finite wrench) proves nothing: `min` would skip it.
     let lowest = w
         .iter()
         .map(|x| normal.dot(x) + tilt * bisector.dot(x))
-        .fold(f64::INFINITY, f64::min);
-    lowest.max(0.0) / (1.0 + tilt * tilt).sqrt()
+        .fold(f64::INFINITY, |low, side| {
+            if side < low || side.is_nan() {
+                side
+            } else {
+                low
+            }
+        });
+    if !(lowest > 0.0) {
+        return 0.0;
+    }
+    lowest / (1.0 + tilt * tilt).sqrt()
 }
 
 /// Equilibrium of wrenches that the pair-plane test found not force closure.
@@ -520,7 +530,8 @@ fn inradius_by_every_triple(w: &[Vector3<f64>], scale: f64) -> f64 {
         for j in (i + 1)..m {
             let eij = w[j] - w[i];
             for k in (j + 1)..m {
-                let normal = eij.cross(&(w[k] - w[i]));
+                let eik = w[k] - w[i];
+                let normal = eij.cross(&eik);
                 let nn = normal.norm();
                 if nn <= 1e-13 * scale2 {
                     continue;
@@ -532,8 +543,11 @@ fn inradius_by_every_triple(w: &[Vector3<f64>], scale: f64) -> f64 {
                     // overflowed to NaN).
                     continue;
                 }
-                // Rounding in u grows as the triple gets thinner.
-                let tol = 1e-13 * scale * (scale2 / nn).max(1.0);
+                // Rounding in u grows as the triple gets thinner: its direction is
+                // off by about eps |e_ij| |e_ik| / |normal| (not scale^2 / |normal|,
+                // which for a small triple beside one huge wrench would put every
+                // wrench "on" the plane).
+                let tol = 1e-13 * scale * (eij.norm() * eik.norm() / nn).max(1.0);
                 // Branch-free: whether a plane is a facet is unpredictable, and the
                 // sides of a few points cost less than a mispredicted early exit.
                 let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
@@ -572,6 +586,7 @@ fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
     let unit = &unit[..m];
     let mut normals = [Vector3::zeros(); MOST];
     let mut heights = [0.0f64; MOST];
+    let mut spans = [0.0f64; MOST];
     // Squared distance of each plane from the origin; infinite once tested.
     let mut keys = [f64::INFINITY; MOST];
     let mut count = 0;
@@ -579,7 +594,8 @@ fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
         for j in (i + 1)..m {
             let eij = unit[j] - unit[i];
             for k in (j + 1)..m {
-                let normal = eij.cross(&(unit[k] - unit[i]));
+                let eik = unit[k] - unit[i];
+                let normal = eij.cross(&eik);
                 let nn2 = normal.norm_squared();
                 // As in the general enumeration: |normal| <= 1e-13 (relative) is no plane.
                 if !(nn2 > 1e-26) {
@@ -588,6 +604,7 @@ fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
                 let h = normal.dot(&unit[i]);
                 normals[count] = normal;
                 heights[count] = h;
+                spans[count] = eij.norm() * eik.norm();
                 keys[count] = h * h / nn2;
                 count += 1;
             }
@@ -606,9 +623,9 @@ fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
         keys[best] = f64::INFINITY;
         let (normal, h) = (normals[best], heights[best]);
         let nn = normal.norm();
-        // The tolerance of the general enumeration, 1e-13 max(1, 1 / |normal|) in
-        // units of the unit normal, times |normal|.
-        let tol = 1e-13 * nn.max(1.0);
+        // The tolerance of the general enumeration, 1e-13 max(1, |e_ij| |e_ik| /
+        // |normal|) in units of the unit normal, times |normal|.
+        let tol = 1e-13 * nn.max(spans[best]);
         let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
         for x in unit {
             let side = normal.dot(x);
@@ -640,7 +657,9 @@ fn inradius_by_hull(w: &[Vector3<f64>], scale: f64) -> Option<f64> {
 }
 
 /// Ferrari–Canny epsilon (L1): radius of the largest origin-centred ball in `conv(W)`,
-/// 0 when the grasp is not force closure.
+/// 0 when the grasp is not force closure. Positive exactly when [`is_force_closure`]:
+/// a force-closure set whose inradius the facet search cannot resolve (wrenches of
+/// wildly different sizes) gets `f64::MIN_POSITIVE`.
 ///
 /// # Example
 /// ```
@@ -659,10 +678,20 @@ pub fn epsilon(w: &[Vector3<f64>]) -> f64 {
     let scale = max_norm(w);
     if w.len() > DIRECT_FACET_LIMIT {
         if let Some(r) = inradius_by_hull(w, scale) {
-            return r;
+            if r > 0.0 {
+                return r;
+            }
         }
     }
-    inradius_by_triples(w, scale)
+    let r = inradius_by_triples(w, scale);
+    if r > 0.0 && r.is_finite() {
+        return r;
+    }
+    // Force closure, but the facet search cannot resolve the inradius: wrenches of
+    // wildly different sizes (say 1 and 1e100), where the facet tolerance, relative
+    // to the largest, swallows the small ones. Report the clearly marginal answer
+    // that keeps `epsilon > 0` exactly when the grasp is force closure.
+    f64::MIN_POSITIVE
 }
 
 /// Signed epsilon: [`epsilon`] when force closure, else minus the distance from the
@@ -953,6 +982,27 @@ mod tests {
             assert!((a - b).abs() <= 1e-12 * s, "case {case}: {a} vs {b}");
         }
         assert!(closed > 500, "only {closed} force-closure clouds");
+    }
+
+    #[test]
+    fn small_wrenches_beside_a_huge_one_keep_epsilon_positive_found_by_fuzzing() {
+        // Force closure by the pair-plane test; a small triple beside a wrench 2e6
+        // times larger used to be taken for a facet through the origin (epsilon 0).
+        let w: Vec<_> = [
+            [0.0, -1.0676880082475604, 0.0],
+            [0.311139485510348, 0.0, 3.11139485510348e-14],
+            [0.0, 0.0, -2451151.007690664],
+            [0.0, 1.1516484402595586, 0.8604437861868874],
+            [-0.8410158461069502, 0.0, -8.410158461069502e-14],
+        ]
+        .iter()
+        .map(|x| Vector3::from(*x))
+        .collect();
+        assert!(is_force_closure(&w));
+        let eps = epsilon(&w);
+        // Positive, and at most the hull's extent along +x (the largest x is w1's
+        // 0.311...: a ball of radius r around the origin reaches x = r).
+        assert!(eps > 0.0 && eps <= 0.311139485510348, "{eps}");
     }
 
     #[test]

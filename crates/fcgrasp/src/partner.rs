@@ -57,6 +57,9 @@ fn wait_until(limit: Option<Duration>, mut ready: impl FnMut() -> bool) -> bool 
 /// with other work), and the rest of the run stays on the caller's thread.
 const HANDOFF_SLACK: Duration = Duration::from_micros(50);
 
+/// How long the caller waits for a new partner thread to start before its first job.
+const STARTUP_LIMIT: Duration = Duration::from_millis(2);
+
 /// One half of a generation: the genes in, the fitness values out.
 #[derive(Default)]
 struct Job {
@@ -65,6 +68,8 @@ struct Job {
 }
 
 struct Shared {
+    /// Set by the partner thread once it runs.
+    started: AtomicBool,
     /// Bumped by the caller when it posts a job, or when the run ends.
     posted: AtomicU64,
     /// The last epoch whose job the partner finished.
@@ -89,20 +94,38 @@ impl Drop for StopOnDrop<'_> {
 /// fitness of `genes[i * width..(i + 1) * width]` using `fitness_of`, handing the
 /// second half of every call of at least `min_split` individuals to a partner thread.
 ///
-/// Without a spare core (all are taken by other partners, or there is one core) the
-/// evaluation stays on the calling thread. A panic of the partner's evaluation is not
-/// lost: the caller then evaluates every half itself, and panics in the same way.
+/// Without a spare core (all are taken by other partners, or there is one core), or
+/// when no thread can be started, the evaluation stays on the calling thread. If the
+/// partner's evaluation panics, the partner stops and the caller evaluates that half
+/// and every later one itself (so a panic that does not depend on the thread happens
+/// again there, and reaches the caller).
 pub(crate) fn with_partner<R>(
     width: usize,
     min_split: usize,
     fitness_of: &(impl Fn(&[f64], &mut [f64]) + Sync),
     body: impl FnOnce(&mut dyn FnMut(&[f64], &mut [f64])) -> R,
 ) -> R {
-    let slot = Slot::take();
-    if slot.is_none() || width == 0 {
+    let Some(slot) = Slot::take() else {
+        return body(&mut |genes, fitness| fitness_of(genes, fitness));
+    };
+    let outcome = with_partner_thread(width, min_split, fitness_of, body);
+    drop(slot);
+    outcome
+}
+
+/// [`with_partner`] without the spare-core check (a failed thread spawn still falls
+/// back to the calling thread).
+fn with_partner_thread<R>(
+    width: usize,
+    min_split: usize,
+    fitness_of: &(impl Fn(&[f64], &mut [f64]) + Sync),
+    body: impl FnOnce(&mut dyn FnMut(&[f64], &mut [f64])) -> R,
+) -> R {
+    if width == 0 {
         return body(&mut |genes, fitness| fitness_of(genes, fitness));
     }
     let shared = Shared {
+        started: AtomicBool::new(false),
         posted: AtomicU64::new(0),
         finished: AtomicU64::new(0),
         stop: AtomicBool::new(false),
@@ -111,7 +134,8 @@ pub(crate) fn with_partner<R>(
     };
     let outcome = std::thread::scope(|scope| {
         let shared = &shared;
-        scope.spawn(move || {
+        let spawned = std::thread::Builder::new().spawn_scoped(scope, move || {
+            shared.started.store(true, Ordering::Release);
             let mut seen = 0;
             loop {
                 wait_until(None, || shared.posted.load(Ordering::Acquire) != seen);
@@ -119,18 +143,30 @@ pub(crate) fn with_partner<R>(
                 if shared.stop.load(Ordering::Acquire) {
                     return;
                 }
-                if let Ok(mut job) = shared.job.lock() {
+                let evaluated = shared.job.lock().is_ok_and(|mut job| {
                     let Job { genes, fitness } = &mut *job;
-                    if catch_unwind(AssertUnwindSafe(|| fitness_of(genes, fitness))).is_err() {
-                        shared.failed.store(true, Ordering::Release);
-                    }
-                } else {
+                    catch_unwind(AssertUnwindSafe(|| fitness_of(genes, fitness))).is_ok()
+                });
+                if !evaluated {
+                    // The caller evaluates this half and the rest itself.
                     shared.failed.store(true, Ordering::Release);
                 }
                 shared.finished.store(seen, Ordering::Release);
+                if !evaluated {
+                    return;
+                }
             }
         });
+        if spawned.is_err() {
+            // No thread to be had: evaluate everything here.
+            return body(&mut |genes, fitness| fitness_of(genes, fitness));
+        }
         let stop = StopOnDrop(shared);
+        // Give the new thread a moment to start (bounded), so that the first
+        // hand-over does not count its start-up against it.
+        wait_until(Some(STARTUP_LIMIT), || {
+            shared.started.load(Ordering::Acquire)
+        });
         let mut epoch = 0;
         let mut alone = false;
         let (mut own_genes, mut own_fitness) = (Vec::new(), Vec::new());
@@ -198,7 +234,6 @@ pub(crate) fn with_partner<R>(
         drop(stop);
         outcome
     });
-    drop(slot);
     outcome
 }
 
@@ -233,12 +268,24 @@ mod tests {
         }
     }
 
+    // The tests call `with_partner_thread`, which always starts a partner thread (the
+    // spare-core check would leave them on one thread whenever another test holds
+    // the slot), and make the partner's behaviour depend on the thread, not on time.
+
     #[test]
     fn split_evaluation_fills_every_value_in_order() {
+        let caller = std::thread::current().id();
+        let on_partner = AtomicUsize::new(0);
+        let counted = |genes: &[f64], fitness: &mut [f64]| {
+            if std::thread::current().id() != caller {
+                on_partner.fetch_add(1, Ordering::Relaxed);
+            }
+            square_all(genes, fitness);
+        };
         let genes: Vec<f64> = (0..2 * 101).map(|i| i as f64).collect();
         let mut expected = vec![0.0; 101];
         square_all(&genes, &mut expected);
-        let got = with_partner(2, 4, &square_all, |evaluate| {
+        let got = with_partner_thread(2, 4, &counted, |evaluate| {
             let mut all = Vec::new();
             for round in 0..50 {
                 let count = [101, 3, 100, 57][round % 4];
@@ -251,27 +298,57 @@ mod tests {
         for fitness in got {
             assert_eq!(fitness, expected[..fitness.len()]);
         }
+        // Calls of 3 individuals stay on the caller; the others are shared (unless
+        // the partner fell behind once and was let go, which a loaded machine may do).
+        assert!(on_partner.load(Ordering::Relaxed) <= 37);
     }
 
     #[test]
     fn a_slow_partner_is_left_behind() {
-        // On the partner's thread every evaluation stalls for 5 ms, far beyond the
-        // caller's own half: the caller takes that half back, lets the partner go and
-        // evaluates alone from then on, so the partner evaluates at most once.
+        // The partner's first evaluation blocks until the caller has finished all its
+        // rounds: the caller must take that half back after the slack, let the
+        // partner go and evaluate alone, so the partner evaluates at most once.
         let caller = std::thread::current().id();
-        let on_partner = AtomicUsize::new(0);
-        let stalls = |genes: &[f64], fitness: &mut [f64]| {
+        let (on_partner, release) = (AtomicUsize::new(0), AtomicBool::new(false));
+        let blocks = |genes: &[f64], fitness: &mut [f64]| {
             if std::thread::current().id() != caller {
                 on_partner.fetch_add(1, Ordering::Relaxed);
-                std::thread::sleep(Duration::from_millis(5));
+                wait_until(None, || release.load(Ordering::Acquire));
             }
             square_all(genes, fitness);
         };
         let genes: Vec<f64> = (0..200).map(|i| i as f64).collect();
         let mut expected = vec![0.0; 100];
         square_all(&genes, &mut expected);
-        let rounds = with_partner(2, 4, &stalls, |evaluate| {
-            (0..20)
+        let rounds = with_partner_thread(2, 4, &blocks, |evaluate| {
+            let rounds: Vec<Vec<f64>> = (0..20)
+                .map(|_| {
+                    let mut fitness = vec![0.0; 100];
+                    evaluate(&genes, &mut fitness);
+                    fitness
+                })
+                .collect();
+            release.store(true, Ordering::Release);
+            rounds
+        });
+        assert!(rounds.iter().all(|fitness| *fitness == expected));
+        assert!(on_partner.load(Ordering::Relaxed) <= 1);
+    }
+
+    #[test]
+    fn a_panicking_partner_does_not_hang_the_caller() {
+        // Every evaluation on the partner's thread panics: the partner stops, the
+        // caller evaluates everything itself and gets every value right.
+        let caller = std::thread::current().id();
+        let fails = |genes: &[f64], fitness: &mut [f64]| {
+            assert!(std::thread::current().id() == caller, "boom");
+            square_all(genes, fitness);
+        };
+        let genes: Vec<f64> = (0..200).map(|i| i as f64).collect();
+        let mut expected = vec![0.0; 100];
+        square_all(&genes, &mut expected);
+        let rounds = with_partner_thread(2, 4, &fails, |evaluate| {
+            (0..10)
                 .map(|_| {
                     let mut fitness = vec![0.0; 100];
                     evaluate(&genes, &mut fitness);
@@ -280,20 +357,17 @@ mod tests {
                 .collect::<Vec<_>>()
         });
         assert!(rounds.iter().all(|fitness| *fitness == expected));
-        assert!(on_partner.load(Ordering::Relaxed) <= 1);
     }
 
     #[test]
-    fn a_panicking_partner_does_not_hang_the_caller() {
-        // The evaluation panics on the partner's half (its first gene is 50 or more):
-        // the caller must get the panic, not wait forever.
+    fn a_panic_that_does_not_depend_on_the_thread_reaches_the_caller() {
         let fails = |genes: &[f64], fitness: &mut [f64]| {
-            assert!(genes[0] < 50.0, "boom");
+            assert!(genes.iter().all(|&g| g != 7.0), "boom");
             square_all(genes, fitness);
         };
         let genes: Vec<f64> = (0..200).map(|i| i as f64).collect();
         let outcome = std::panic::catch_unwind(|| {
-            with_partner(2, 4, &fails, |evaluate| {
+            with_partner_thread(2, 4, &fails, |evaluate| {
                 let mut fitness = vec![0.0; 100];
                 evaluate(&genes, &mut fitness);
             })

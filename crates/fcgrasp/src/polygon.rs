@@ -166,8 +166,9 @@ fn length(v: Vector2<f64>) -> f64 {
     let big = v.x.abs().max(v.y.abs());
     if big < 1e150 && big > 1e-150 {
         v.norm()
-    } else if big == 0.0 {
-        // A point exactly on the boundary: common, and hypot is slow.
+    } else if v.x == 0.0 && v.y == 0.0 {
+        // A point exactly on the boundary: common, and hypot is slow. (Not `big`,
+        // which `max` makes 0 for a NaN component.)
         0.0
     } else {
         v.x.hypot(v.y)

@@ -426,7 +426,10 @@ pub enum Evaluation {
 /// use fcgrasp::Polygon;
 /// use std::sync::atomic::AtomicBool;
 /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-/// let (options, go) = (SolveOptions::default(), AtomicBool::new(false));
+/// // 8 fingers: long enough generations for a partner thread (when a core is spare).
+/// let mut options = SolveOptions { fingers: 8, ..SolveOptions::default() };
+/// options.ga.generations = 20;
+/// let go = AtomicBool::new(false);
 /// let one = solve_with(&square, &options, &go, Evaluation::Sequential).unwrap();
 /// let two = solve_with(&square, &options, &go, Evaluation::Parallel).unwrap();
 /// assert_eq!((one.fitness, one.history), (two.fitness, two.history));
@@ -439,6 +442,7 @@ pub fn solve_with(
 ) -> Result<Solution> {
     let parallel = evaluation == Evaluation::Parallel
         && options.validate().is_ok()
+        && options.ga.population - options.ga.elite >= PARALLEL_EVALUATION_MIN
         && generation_time(polygon, options) >= PARALLEL_GENERATION_TIME;
     synthesize(polygon, options, cancel, parallel)
 }
