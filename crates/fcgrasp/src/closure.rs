@@ -586,7 +586,8 @@ fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
     let unit = &unit[..m];
     let mut normals = [Vector3::zeros(); MOST];
     let mut heights = [0.0f64; MOST];
-    let mut spans = [0.0f64; MOST];
+    // |e_ij|^2 |e_ik|^2 of each plane (square-rooted only for the planes tested).
+    let mut spans2 = [0.0f64; MOST];
     // Squared distance of each plane from the origin; infinite once tested.
     let mut keys = [f64::INFINITY; MOST];
     let mut count = 0;
@@ -604,7 +605,7 @@ fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
                 let h = normal.dot(&unit[i]);
                 normals[count] = normal;
                 heights[count] = h;
-                spans[count] = eij.norm() * eik.norm();
+                spans2[count] = eij.norm_squared() * eik.norm_squared();
                 keys[count] = h * h / nn2;
                 count += 1;
             }
@@ -625,7 +626,7 @@ fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
         let nn = normal.norm();
         // The tolerance of the general enumeration, 1e-13 max(1, |e_ij| |e_ik| /
         // |normal|) in units of the unit normal, times |normal|.
-        let tol = 1e-13 * nn.max(spans[best]);
+        let tol = 1e-13 * nn.max(spans2[best].sqrt());
         let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
         for x in unit {
             let side = normal.dot(x);
