@@ -37,20 +37,9 @@ import numpy as np
 import fcgrasp
 from fcgrasp.batch import DEFAULT_CHUNK_SIZE, solve_dataset
 
-
-def random_convex_polygons(rng: np.random.Generator, count: int) -> list[np.ndarray]:
-    """Convex polygons with 5 to 12 vertices: jittered sorted angles on random ellipses
-    (as in ``compare_ga.py``)."""
-    shapes = []
-    for _ in range(count):
-        n = int(rng.integers(5, 13))
-        angles = 2 * np.pi * (np.arange(n) + rng.uniform(0.15, 0.85, n)) / n
-        ax, ay = rng.uniform(0.5, 2.0, 2)
-        rot = rng.uniform(0, 2 * np.pi)
-        x, y = ax * np.cos(angles), ay * np.sin(angles)
-        c, s = np.cos(rot), np.sin(rot)
-        shapes.append(np.column_stack([c * x - s * y, s * x + c * y]) + rng.uniform(-3, 3, 2))
-    return shapes
+# The same random convex polygons as the GA benchmark (this script's folder is on
+# sys.path when it runs).
+from compare_ga import random_convex_polygons
 
 
 def parse_args() -> argparse.Namespace:
