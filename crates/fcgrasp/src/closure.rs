@@ -729,6 +729,17 @@ mod tests {
         Vector3::new(x, y, z)
     }
 
+    /// A deterministic stream of numbers in [-1, 1) (a 64-bit LCG).
+    fn signed_uniform(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
+        }
+    }
+
     fn octahedron() -> Vec<Vector3<f64>> {
         vec![
             v(1., 0., 0.),
@@ -800,13 +811,7 @@ mod tests {
     fn hull_path_agrees_with_triples() {
         // A deterministic cloud of 20 points around the origin.
         let mut pts = octahedron();
-        let mut state = 12345u64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut next = signed_uniform(12345u64);
         for _ in 0..14 {
             pts.push(v(next(), next(), next()));
         }
@@ -884,13 +889,7 @@ mod tests {
 
     #[test]
     fn wolfe_matches_brute_force_on_clouds_off_the_origin() {
-        let mut state = 99u64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut next = signed_uniform(99u64);
         for case in 0..2000 {
             let m = 1 + case % 9;
             let shift = v(next(), next(), next()) * 1.5;
@@ -917,13 +916,7 @@ mod tests {
         // Clouds on one side of the origin, some touching it: whenever the plane
         // test has a witness, its bound never exceeds the true distance, and the
         // shortcut gives the same equilibrium answer as the distance alone.
-        let mut state = 7u64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut next = signed_uniform(7u64);
         let mut certified = 0;
         for case in 0..3000 {
             let m = 4 + case % 9;
@@ -956,13 +949,7 @@ mod tests {
     fn nearest_plane_first_agrees_with_every_triple() {
         // Random clouds around the origin (force closure or not, some squashed flat
         // and some at large scales): both enumerations give the same inradius.
-        let mut state = 11u64;
-        let mut next = || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-        };
+        let mut next = signed_uniform(11u64);
         let mut closed = 0;
         for case in 0..4000 {
             let m = 4 + case % 5;

@@ -155,7 +155,6 @@ struct EdgeFrame {
     delta: Vector2<f64>,
     inverse_length: f64,
     length2: f64,
-    inverse_length2: f64,
     direction: Vector2<f64>,
     normal: Vector2<f64>,
 }
@@ -411,17 +410,15 @@ impl Polygon {
                     delta,
                     inverse_length: 1.0 / delta.x.hypot(delta.y),
                     length2: delta.norm_squared(),
-                    inverse_length2: 1.0 / delta.norm_squared(),
                     direction,
                     normal,
                 }
             })
             .collect();
         let inverse_perimeter = 1.0 / cumulative[n];
-        let direct_scan = edges.len() <= DIRECT_PROJECTION_LIMIT
-            && edges
-                .iter()
-                .all(|f: &EdgeFrame| f.length2 > 1e-290 && f.inverse_length2.is_finite());
+        // The scan needs edges whose squares do not underflow (`EdgeScan::of` checks
+        // their number).
+        let scannable = edges.iter().all(|f: &EdgeFrame| f.length2 > 1e-290);
         Ok(Polygon {
             vertices: pts,
             cumulative,
@@ -430,7 +427,7 @@ impl Polygon {
             rho,
             convex,
             boundary,
-            scan: if direct_scan {
+            scan: if scannable {
                 EdgeScan::of(&edges, centroid)
             } else {
                 None

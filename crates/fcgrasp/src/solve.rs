@@ -601,6 +601,21 @@ pub fn solve_many_cancellable(
 mod tests {
     use super::*;
 
+    /// A U: a 3 x 3 square with a 1-wide slot cut down to y = 1.
+    fn u_shape() -> Polygon {
+        Polygon::new(&[
+            [0., 0.],
+            [3., 0.],
+            [3., 3.],
+            [2., 3.],
+            [2., 1.],
+            [1., 1.],
+            [1., 3.],
+            [0., 3.],
+        ])
+        .unwrap()
+    }
+
     fn regular(n: usize) -> Polygon {
         let v: Vec<[f64; 2]> = (0..n)
             .map(|i| {
@@ -680,17 +695,7 @@ mod tests {
     #[test]
     fn approach_check_keeps_fingers_out_of_the_u_slot_walls() {
         // The inner walls of the slot (edges 3 and 5) face each other: blocked.
-        let u = Polygon::new(&[
-            [0., 0.],
-            [3., 0.],
-            [3., 3.],
-            [2., 3.],
-            [2., 1.],
-            [1., 1.],
-            [1., 3.],
-            [0., 3.],
-        ])
-        .unwrap();
+        let u = u_shape();
         for seed in 0..5 {
             let options = SolveOptions {
                 ga: GaConfig {
@@ -720,18 +725,8 @@ mod tests {
         // one; the search must not notice, for either objective and with the approach
         // penalty. (`partner`'s own tests check the split itself.)
         let go = AtomicBool::new(false);
-        let u_part = Polygon::new(&[
-            [0.0, 0.0],
-            [3.0, 0.0],
-            [3.0, 2.0],
-            [2.0, 2.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ])
-        .unwrap();
-        for polygon in [regular(7), u_part] {
+
+        for polygon in [regular(7), u_shape()] {
             for objective in [Objective::Paper, Objective::Epsilon] {
                 for approach in [Approach::Off, Approach::Normal] {
                     let mut options = SolveOptions {
