@@ -173,10 +173,12 @@ pub fn blocked_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
-    fn u_shape() -> Polygon {
+    /// A U: a 3 x 3 square with a 1-wide slot cut down to y = 1 (also used by the
+    /// GA's tests).
+    pub(crate) fn u_shape() -> Polygon {
         Polygon::new(&[
             [0., 0.],
             [3., 0.],

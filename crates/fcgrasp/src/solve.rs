@@ -600,21 +600,7 @@ pub fn solve_many_cancellable(
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-
-    /// A U: a 3 x 3 square with a 1-wide slot cut down to y = 1.
-    fn u_shape() -> Polygon {
-        Polygon::new(&[
-            [0., 0.],
-            [3., 0.],
-            [3., 3.],
-            [2., 3.],
-            [2., 1.],
-            [1., 1.],
-            [1., 3.],
-            [0., 3.],
-        ])
-        .unwrap()
-    }
+    use crate::approach::tests::u_shape;
 
     fn regular(n: usize) -> Polygon {
         let v: Vec<[f64; 2]> = (0..n)
