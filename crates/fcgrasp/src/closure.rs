@@ -14,6 +14,8 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+mod signs;
+
 /// Relative tolerance under which a wrench counts as lying on a plane through the
 /// origin. A grasp is force closure only if the origin is interior by more than this.
 pub const PLANE_TOLERANCE: f64 = 1e-12;
@@ -67,6 +69,12 @@ fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
     if m < 4 {
         return PlaneTest::Flat;
     }
+    signs::plane_test_by_signs(w).unwrap_or_else(|| plane_test_by_pairs(w))
+}
+
+/// [`plane_test`] by trying the plane of each pair in turn, with the tolerances.
+fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
+    let m = w.len();
     let mut stack = [0.0f64; 32];
     let heap: Vec<f64>;
     let norms: &[f64] = if m <= stack.len() {
@@ -513,8 +521,8 @@ pub fn is_equilibrium(w: &[Vector3<f64>]) -> bool {
 /// the planes through triples of wrenches that leave all others on one side.
 /// Only meaningful when the origin is interior.
 fn inradius_by_triples(w: &[Vector3<f64>], scale: f64) -> f64 {
-    if w.len() <= SMALL_FACET_SET {
-        inradius_by_nearest_planes(w, scale)
+    if w.len() <= signs::SMALL_SET {
+        inradius_by_orientations(w, scale)
     } else {
         inradius_by_every_triple(w, scale)
     }
@@ -565,79 +573,50 @@ fn inradius_by_every_triple(w: &[Vector3<f64>], scale: f64) -> f64 {
     best
 }
 
-/// Up to this many wrenches (4 fingers with friction) [`inradius_by_nearest_planes`]
-/// is used.
-const SMALL_FACET_SET: usize = 8;
+/// Whether the plane `normal . x = h` through `w_i` (with edges `eij`, `eik` to
+/// `w_j`, `w_k`) has every wrench of `unit` on one side, wrenches within rounding of
+/// it counting as on it: the facet test of the plane searches.
+fn is_facet_within_tolerance(
+    unit: &[Vector3<f64>],
+    normal: Vector3<f64>,
+    h: f64,
+    eij: Vector3<f64>,
+    eik: Vector3<f64>,
+) -> bool {
+    let nn2 = normal.norm_squared();
+    // |normal| <= 1e-13 (relative) is no plane.
+    if !(nn2 > 1e-26) {
+        return false;
+    }
+    // Rounding in the normal's direction grows as the triple gets thinner: about
+    // eps |e_ij| |e_ik| / |normal| (in units of the unit normal), times |normal|.
+    let tol = 1e-13
+        * nn2
+            .sqrt()
+            .max((eij.norm_squared() * eik.norm_squared()).sqrt());
+    let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
+    for x in unit {
+        let side = normal.dot(x);
+        highest = if side > highest { side } else { highest };
+        lowest = if side < lowest { side } else { lowest };
+    }
+    !(highest - h > tol && lowest - h < -tol)
+}
 
-/// [`inradius_by_triples`] for at most [`SMALL_FACET_SET`] wrenches, nearest plane first.
-///
-/// The planes through triples are ranked by their distance from the origin; the
-/// first of them that is a facet (every wrench on one side) is the nearest facet, so
-/// only the planes nearer than it are tested. The wrenches are first scaled to a
+/// [`inradius_by_triples`] for 4 to 8 wrenches, from the signs of the orientations of
+/// every 4 of them (see [`signs::nearest_facet`]). The wrenches are first scaled to a
 /// largest norm of 1, which keeps every product in range.
-fn inradius_by_nearest_planes(w: &[Vector3<f64>], scale: f64) -> f64 {
-    const MOST: usize = SMALL_FACET_SET * (SMALL_FACET_SET - 1) * (SMALL_FACET_SET - 2) / 6;
-    let m = w.len();
+fn inradius_by_orientations(w: &[Vector3<f64>], scale: f64) -> f64 {
     let inverse = 1.0 / scale;
-    let mut unit = [Vector3::zeros(); SMALL_FACET_SET];
+    let mut unit = [Vector3::zeros(); signs::SMALL_SET];
     for (slot, x) in unit.iter_mut().zip(w) {
         *slot = x * inverse;
     }
-    let unit = &unit[..m];
-    let mut normals = [Vector3::zeros(); MOST];
-    let mut heights = [0.0f64; MOST];
-    // |e_ij|^2 |e_ik|^2 of each plane (square-rooted only for the planes tested).
-    let mut spans2 = [0.0f64; MOST];
-    // Squared distance of each plane from the origin; infinite once tested.
-    let mut keys = [f64::INFINITY; MOST];
-    let mut count = 0;
-    for i in 0..m {
-        for j in (i + 1)..m {
-            let eij = unit[j] - unit[i];
-            for k in (j + 1)..m {
-                let eik = unit[k] - unit[i];
-                let normal = eij.cross(&eik);
-                let nn2 = normal.norm_squared();
-                // As in the general enumeration: |normal| <= 1e-13 (relative) is no plane.
-                if !(nn2 > 1e-26) {
-                    continue;
-                }
-                let h = normal.dot(&unit[i]);
-                normals[count] = normal;
-                heights[count] = h;
-                spans2[count] = eij.norm_squared() * eik.norm_squared();
-                keys[count] = h * h / nn2;
-                count += 1;
-            }
-        }
-    }
-    for _ in 0..count {
-        let (mut best, mut best_key) = (0, keys[0]);
-        for (c, &key) in keys.iter().enumerate().take(count).skip(1) {
-            let nearer = key < best_key;
-            best = if nearer { c } else { best };
-            best_key = if nearer { key } else { best_key };
-        }
-        if !best_key.is_finite() {
-            break;
-        }
-        keys[best] = f64::INFINITY;
-        let (normal, h) = (normals[best], heights[best]);
-        let nn = normal.norm();
-        // The tolerance of the general enumeration, 1e-13 max(1, |e_ij| |e_ik| /
-        // |normal|) in units of the unit normal, times |normal|.
-        let tol = 1e-13 * nn.max(spans2[best].sqrt());
-        let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
-        for x in unit {
-            let side = normal.dot(x);
-            highest = if side > highest { side } else { highest };
-            lowest = if side < lowest { side } else { lowest };
-        }
-        if !(highest - h > tol && lowest - h < -tol) {
-            return best_key.sqrt() * scale;
-        }
-    }
-    f64::INFINITY
+    let unit = &unit[..w.len()];
+    let nearest2 = signs::nearest_facet(unit, |normal, h, eij, eik| {
+        is_facet_within_tolerance(unit, normal, h, eij, eik)
+    });
+    nearest2.sqrt() * scale
 }
 
 /// Distance from the origin to the nearest facet plane of parry's hull of `W`.
@@ -946,30 +925,83 @@ mod tests {
     }
 
     #[test]
-    fn nearest_plane_first_agrees_with_every_triple() {
-        // Random clouds around the origin (force closure or not, some squashed flat
-        // and some at large scales): both enumerations give the same inradius.
+    fn orientation_signs_agree_with_every_triple() {
+        // Random clouds around the origin (force closure or not, some squashed flat,
+        // some with 4 exactly coplanar wrenches, some at large scales): both
+        // enumerations give the same inradius.
         let mut next = signed_uniform(11u64);
-        let mut closed = 0;
-        for case in 0..4000 {
-            let m = 4 + case % 5;
-            let scale = [1.0, 1e-6, 1e6][case % 3];
-            let flat = if case % 7 == 0 { 1e-9 } else { 1.0 };
-            let pts: Vec<_> = (0..m)
-                .map(|_| v(next(), next(), next() * flat) * scale)
-                .collect();
+        let (mut closed, mut coplanar_closed) = (0, 0);
+        for case in 0..6000 {
+            let pts = test_cloud(case, &mut next);
             if !is_force_closure(&pts) {
                 continue;
             }
             closed += 1;
+            coplanar_closed += usize::from(case % 4 == 1);
             let s = max_norm(&pts);
             let (a, b) = (
-                inradius_by_nearest_planes(&pts, s),
+                inradius_by_orientations(&pts, s),
                 inradius_by_every_triple(&pts, s),
             );
             assert!((a - b).abs() <= 1e-12 * s, "case {case}: {a} vs {b}");
         }
-        assert!(closed > 500, "only {closed} force-closure clouds");
+        assert!(closed > 800, "only {closed} force-closure clouds");
+        assert!(
+            coplanar_closed > 100,
+            "only {coplanar_closed} with a coplanar four"
+        );
+    }
+
+    /// Cloud `case` of the sign tests' checks: 4 to 8 wrenches around the origin;
+    /// every 4th has two pairs differing in their third coordinate only (4 wrenches
+    /// exactly on one plane, like the cone edges of two fingers on one edge), every
+    /// 7th is squashed flat, and the scale cycles through 1, 1e-6 and 1e6.
+    fn test_cloud(case: usize, next: &mut impl FnMut() -> f64) -> Vec<Vector3<f64>> {
+        let m = 4 + case % 5;
+        let scale = [1.0, 1e-6, 1e6][case % 3];
+        let flat = if case % 7 == 0 { 1e-9 } else { 1.0 };
+        let mut pts: Vec<_> = (0..m)
+            .map(|_| v(next(), next(), next() * flat) * scale)
+            .collect();
+        if case % 4 == 1 {
+            pts[2] = v(pts[0].x, pts[0].y, next() * scale);
+            pts[3] = v(pts[1].x, pts[1].y, next() * scale);
+        }
+        pts
+    }
+
+    #[test]
+    fn sign_test_agrees_with_the_pair_planes() {
+        // The branch-free sign test (or its fallback) decides as the tolerant
+        // pair-plane loop does, and its witness plane has every wrench on its side.
+        let mut next = signed_uniform(12u64);
+        let (mut closed, mut separated) = (0, 0);
+        for case in 0..6000 {
+            let pts = test_cloud(case, &mut next);
+            let (fast, by_pairs) = (plane_test(&pts), plane_test_by_pairs(&pts));
+            assert_eq!(
+                fast == PlaneTest::ForceClosure,
+                by_pairs == PlaneTest::ForceClosure,
+                "case {case}"
+            );
+            match fast {
+                PlaneTest::ForceClosure => closed += 1,
+                PlaneTest::Separated { pair: (i, j), side } => {
+                    separated += 1;
+                    assert!(i < j && j < pts.len(), "case {case}");
+                    let normal = pts[i].cross(&pts[j]) * side;
+                    let s = max_norm(&pts);
+                    let tol = 1e-12 * s * s * s;
+                    assert!(pts.iter().all(|x| normal.dot(x) >= -tol), "case {case}");
+                    assert!(pts.iter().any(|x| normal.dot(x) > tol), "case {case}");
+                }
+                PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
+            }
+        }
+        assert!(
+            closed > 800 && separated > 2000,
+            "{closed} closed, {separated} separated"
+        );
     }
 
     #[test]
