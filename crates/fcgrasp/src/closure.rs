@@ -959,7 +959,7 @@ mod tests {
     fn test_cloud(case: usize, next: &mut impl FnMut() -> f64) -> Vec<Vector3<f64>> {
         let m = 4 + case % 5;
         let scale = [1.0, 1e-6, 1e6][case % 3];
-        let flat = if case % 7 == 0 { 1e-9 } else { 1.0 };
+        let flat = if case.is_multiple_of(7) { 1e-9 } else { 1.0 };
         let mut pts: Vec<_> = (0..m)
             .map(|_| v(next(), next(), next() * flat) * scale)
             .collect();
