@@ -574,28 +574,29 @@ fn inradius_by_every_triple(w: &[Vector3<f64>], scale: f64) -> f64 {
 }
 
 /// Whether the plane `normal . x = h` through `w_i` (with edges `eij`, `eik` to
-/// `w_j`, `w_k`) has every wrench of `unit` on one side, wrenches within rounding of
-/// it counting as on it: the facet test of the plane searches.
+/// `w_j`, `w_k`) has every wrench of `w` on one side, wrenches within rounding of it
+/// counting as on it: the facet test of the plane searches, for wrenches whose
+/// largest norm is `scale`.
 fn is_facet_within_tolerance(
-    unit: &[Vector3<f64>],
+    w: &[Vector3<f64>],
     normal: Vector3<f64>,
     h: f64,
     eij: Vector3<f64>,
     eik: Vector3<f64>,
+    scale: f64,
 ) -> bool {
     let nn2 = normal.norm_squared();
-    // |normal| <= 1e-13 (relative) is no plane.
-    if !(nn2 > 1e-26) {
+    let scale2 = scale * scale;
+    // |normal| <= 1e-13 scale^2 is no plane.
+    if !(nn2 > 1e-26 * (scale2 * scale2)) {
         return false;
     }
     // Rounding in the normal's direction grows as the triple gets thinner: about
-    // eps |e_ij| |e_ik| / |normal| (in units of the unit normal), times |normal|.
-    let tol = 1e-13
-        * nn2
-            .sqrt()
-            .max((eij.norm_squared() * eik.norm_squared()).sqrt());
+    // eps |e_ij| |e_ik| / |normal| (relative to the unit normal), times |normal|.
+    let span = (eij.norm_squared() * eik.norm_squared()).sqrt();
+    let tol = 1e-13 * scale * nn2.sqrt().max(span);
     let (mut highest, mut lowest) = (f64::NEG_INFINITY, f64::INFINITY);
-    for x in unit {
+    for x in w {
         let side = normal.dot(x);
         highest = if side > highest { side } else { highest };
         lowest = if side < lowest { side } else { lowest };
@@ -614,7 +615,7 @@ fn inradius_by_orientations(w: &[Vector3<f64>], scale: f64) -> f64 {
     }
     let unit = &unit[..w.len()];
     let nearest2 = signs::nearest_facet(unit, |normal, h, eij, eik| {
-        is_facet_within_tolerance(unit, normal, h, eij, eik)
+        is_facet_within_tolerance(unit, normal, h, eij, eik, 1.0)
     });
     nearest2.sqrt() * scale
 }
@@ -652,6 +653,11 @@ fn inradius_by_hull(w: &[Vector3<f64>], scale: f64) -> Option<f64> {
 /// assert!((epsilon(&octahedron) - 1.0 / 3f64.sqrt()).abs() < 1e-12);
 /// ```
 pub fn epsilon(w: &[Vector3<f64>]) -> f64 {
+    let tolerant_facet =
+        |normal, h, eij, eik, scale| is_facet_within_tolerance(w, normal, h, eij, eik, scale);
+    if let Some(r) = signs::epsilon_by_signs(w, tolerant_facet) {
+        return r;
+    }
     if !is_force_closure(w) {
         return 0.0;
     }
@@ -944,6 +950,9 @@ mod tests {
                 inradius_by_every_triple(&pts, s),
             );
             assert!((a - b).abs() <= 1e-12 * s, "case {case}: {a} vs {b}");
+            // epsilon's one-pass path, on the wrenches as they are.
+            let e = epsilon(&pts);
+            assert!((e - b).abs() <= 1e-12 * s, "case {case}: {e} vs {b}");
         }
         assert!(closed > 800, "only {closed} force-closure clouds");
         assert!(

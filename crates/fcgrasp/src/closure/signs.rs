@@ -186,7 +186,7 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
 
 /// The pair-plane test (see [`super::plane_test`]) of 4 to [`SMALL_SET`] wrenches from
 /// the signs of their triple products; `None` when some product is within 2e-12
-/// `|w_a| |w_b| |w_c|` of 0, where the tolerant test decides.
+/// `max|w|^3` of 0, where the tolerant test decides.
 ///
 /// The tolerant test compares each product with 1e-12 `|w_a| |w_b| |w_c|`; beyond
 /// twice that, rounding (about 1e-15 of it) cannot change its decision, which is then
@@ -194,32 +194,90 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
 /// is the witness.
 pub(super) fn plane_test_by_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
     match w.len() {
-        4 => signs_of_pairs::<4>(w),
-        5 => signs_of_pairs::<5>(w),
-        6 => signs_of_pairs::<6>(w),
-        7 => signs_of_pairs::<7>(w),
-        8 => signs_of_pairs::<8>(w),
+        4 => signs_of_pairs::<4>(w).map(|signs| signs.test),
+        5 => signs_of_pairs::<5>(w).map(|signs| signs.test),
+        6 => signs_of_pairs::<6>(w).map(|signs| signs.test),
+        7 => signs_of_pairs::<7>(w).map(|signs| signs.test),
+        8 => signs_of_pairs::<8>(w).map(|signs| signs.test),
+        _ => None,
+    }
+}
+
+/// Epsilon (see [`super::epsilon`]) of 4 to [`SMALL_SET`] wrenches from one set of
+/// triple products: force closure as [`plane_test_by_signs`] decides it, then the
+/// nearest facet as [`nearest_facet`] finds it, on the wrenches as they are (for
+/// largest norms between 1e-20 and 1e20, where no product over- or underflows).
+/// `None` where those two would give up.
+///
+/// `tolerant_facet` is as for [`nearest_facet`], with the wrenches' largest norm as
+/// a fifth argument (the scale of its tolerances).
+pub(super) fn epsilon_by_signs(
+    w: &[Vector3<f64>],
+    tolerant_facet: impl Fn(Vector3<f64>, f64, Vector3<f64>, Vector3<f64>, f64) -> bool,
+) -> Option<f64> {
+    match w.len() {
+        4 => epsilon_of::<4, u64>(w, tolerant_facet),
+        5 => epsilon_of::<5, u64>(w, tolerant_facet),
+        6 => epsilon_of::<6, u64>(w, tolerant_facet),
+        7 => epsilon_of::<7, u64>(w, tolerant_facet),
+        8 => epsilon_of::<8, u128>(w, tolerant_facet),
         _ => None,
     }
 }
 
 #[inline(always)]
-fn signs_of_pairs<const M: usize>(w: &[Vector3<f64>]) -> Option<PlaneTest> {
+fn epsilon_of<const M: usize, Bits: QuadBits>(
+    w: &[Vector3<f64>],
+    tolerant_facet: impl Fn(Vector3<f64>, f64, Vector3<f64>, Vector3<f64>, f64) -> bool,
+) -> Option<f64> {
+    let signs = signs_of_pairs::<M>(w)?;
+    if signs.test != PlaneTest::ForceClosure {
+        return Some(0.0);
+    }
+    if !(signs.largest > 1e-20 && signs.largest < 1e20) {
+        return None;
+    }
+    // The orientation guard is relative to wrenches of norm at most 1.
+    let cube = signs.largest * signs.largest * signs.largest;
+    let nearest2 = facets_from_products::<M, Bits>(
+        w,
+        &signs.products,
+        ORIENTATION_GUARD * cube,
+        |normal, h, eij, eik| tolerant_facet(normal, h, eij, eik, signs.largest),
+    );
+    let r = nearest2.sqrt();
+    (r > 0.0 && r.is_finite()).then_some(r)
+}
+
+/// What [`signs_of_pairs`] found.
+struct PairSigns {
+    test: PlaneTest,
+    /// The triple products, by triple rank.
+    products: [f64; TRIPLES],
+    /// The largest norm of the wrenches.
+    largest: f64,
+}
+
+#[inline(always)]
+fn signs_of_pairs<const M: usize>(w: &[Vector3<f64>]) -> Option<PairSigns> {
     let tables = &SUBSETS;
-    let mut norms2 = [0.0f64; SMALL_SET];
+    let mut largest2 = 0.0f64;
     seq!(I in 0..8 {
         if I < M {
-            norms2[I] = w[I].norm_squared();
+            let norm2 = w[I].norm_squared();
+            largest2 = if norm2 > largest2 { norm2 } else { largest2 };
         }
     });
+    let largest = largest2.sqrt();
+    // 2e-12 |w_a| |w_b| |w_c| <= 2e-12 max|w|^3. A NaN or infinite wrench leaves
+    // no product clear of the bound.
+    let bound = 2e-12 * (largest2 * largest);
     let products = triple_products::<M>(w);
     let (mut positive, mut clear) = (0u64, true);
     seq!(T in 0..56 {
         if T < choose(M, 3) {
-            let [a, b, c] = tables.triples[T];
             let d = products[T];
-            // (2e-12)^2 |w_a|^2 |w_b|^2 |w_c|^2, false for NaN.
-            clear &= d * d > 4e-24 * (norms2[a] * norms2[b] * norms2[c]);
+            clear &= d.abs() > bound;
             positive |= u64::from(d > 0.0) << T;
         }
     });
@@ -237,13 +295,19 @@ fn signs_of_pairs<const M: usize>(w: &[Vector3<f64>]) -> Option<PlaneTest> {
             all_above |= u64::from(above == mask) << P;
         }
     });
-    if separated == 0 {
-        return Some(PlaneTest::ForceClosure);
-    }
-    let p = separated.trailing_zeros() as usize;
-    let [a, b] = tables.pairs[p];
-    let side = if all_above >> p & 1 == 1 { 1.0 } else { -1.0 };
-    Some(PlaneTest::Separated { pair: (a, b), side })
+    let test = if separated == 0 {
+        PlaneTest::ForceClosure
+    } else {
+        let p = separated.trailing_zeros() as usize;
+        let [a, b] = tables.pairs[p];
+        let side = if all_above >> p & 1 == 1 { 1.0 } else { -1.0 };
+        PlaneTest::Separated { pair: (a, b), side }
+    };
+    Some(PairSigns {
+        test,
+        products,
+        largest,
+    })
 }
 
 /// Orientations of 4 wrenches (of norm at most 1) smaller than this are too close to
@@ -260,7 +324,7 @@ const ORIENTATION_GUARD: f64 = 1e-12;
 /// products of 6 wrenches give all 15 orientations, instead of 20 planes each tested
 /// against every wrench. A triple with an orientation within [`ORIENTATION_GUARD`]
 /// of 0 (4 wrenches nearly on one plane, as the 4 of two fingers on one edge are)
-/// gets `tolerant_facet`, the test of the general enumeration.
+/// gets `tolerant_facet(normal, h, e_ij, e_ik)`, the test of the general enumeration.
 pub(super) fn nearest_facet(
     unit: &[Vector3<f64>],
     tolerant_facet: impl Fn(Vector3<f64>, f64, Vector3<f64>, Vector3<f64>) -> bool,
@@ -309,16 +373,28 @@ fn orientation_facets<const M: usize, Bits: QuadBits>(
     unit: &[Vector3<f64>],
     tolerant_facet: impl Fn(Vector3<f64>, f64, Vector3<f64>, Vector3<f64>) -> bool,
 ) -> f64 {
-    let tables = &SUBSETS;
     let products = triple_products::<M>(unit);
+    facets_from_products::<M, Bits>(unit, &products, ORIENTATION_GUARD, tolerant_facet)
+}
+
+/// [`nearest_facet`] of `M` wrenches from their triple products, with the
+/// orientation guard `guard` (in the wrenches' own units).
+#[inline(always)]
+fn facets_from_products<const M: usize, Bits: QuadBits>(
+    w: &[Vector3<f64>],
+    products: &[f64; TRIPLES],
+    guard: f64,
+    tolerant_facet: impl Fn(Vector3<f64>, f64, Vector3<f64>, Vector3<f64>) -> bool,
+) -> f64 {
+    let tables = &SUBSETS;
     // Bit q: the orientation of quadruple q is positive / too close to 0 to tell.
     let (mut positive, mut unclear) = (Bits::default(), Bits::default());
     seq!(Q in 0..70 {
         if Q < choose(M, 4) {
-            let [bcd, acd, abd, abc] = tables.quad_faces[Q].map(|f| products[f]);
-            let orientation = (bcd - acd) + (abd - abc);
+            let [bcd, acd, abd, abc] = tables.quad_faces[Q];
+            let orientation = (products[bcd] - products[acd]) + (products[abd] - products[abc]);
             positive = positive | Bits::from(orientation > 0.0) << Q;
-            unclear = unclear | Bits::from(!(orientation.abs() > ORIENTATION_GUARD)) << Q;
+            unclear = unclear | Bits::from(!(orientation.abs() > guard)) << Q;
         }
     });
     let within = Bits::narrow((1u128 << choose(M, 4)) - 1);
@@ -338,9 +414,9 @@ fn orientation_facets<const M: usize, Bits: QuadBits>(
         let t = candidates.trailing_zeros() as usize;
         candidates &= candidates - 1;
         let [i, j, k] = tables.triples[t];
-        let (eij, eik) = (unit[j] - unit[i], unit[k] - unit[i]);
+        let (eij, eik) = (w[j] - w[i], w[k] - w[i]);
         let normal = eij.cross(&eik);
-        let h = normal.dot(&unit[i]);
+        let h = normal.dot(&w[i]);
         if unsure >> t & 1 == 1 && !tolerant_facet(normal, h, eij, eik) {
             continue;
         }
