@@ -69,10 +69,21 @@ fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
     if m < 4 {
         return PlaneTest::Flat;
     }
-    signs::plane_test_by_signs(w).unwrap_or_else(|| plane_test_by_pairs(w))
+    if let Some(test) = signs::plane_test_by_signs(w) {
+        return test;
+    }
+    let scale = max_norm(w);
+    if !(scale > 1e-20 && scale < 1e20) && scale > 0.0 && scale.is_finite() {
+        // Far from 1 the tolerances (products of norms) over- or underflow; the
+        // test is invariant under scaling, so test the wrenches scaled to norm 1.
+        let unit: Vec<_> = w.iter().map(|x| x / scale).collect();
+        return plane_test_by_pairs(&unit);
+    }
+    plane_test_by_pairs(w)
 }
 
-/// [`plane_test`] by trying the plane of each pair in turn, with the tolerances.
+/// [`plane_test`] of at least 4 wrenches by trying the plane of each pair in turn,
+/// with the tolerances.
 fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
     let m = w.len();
     let mut stack = [0.0f64; 32];
@@ -961,10 +972,13 @@ mod tests {
         );
     }
 
-    /// Cloud `case` of the sign tests' checks: 4 to 8 wrenches around the origin;
-    /// every 4th has two pairs differing in their third coordinate only (4 wrenches
-    /// exactly on one plane, like the cone edges of two fingers on one edge), every
-    /// 7th is squashed flat, and the scale cycles through 1, 1e-6 and 1e6.
+    /// Cloud `case` of the sign tests' checks: 4 to 8 wrenches around the origin.
+    /// Every 4th has two pairs differing in their third coordinate only (4 wrenches
+    /// exactly on one plane, like the cone edges of two fingers on one edge); every
+    /// 6th has `w_2` within 1e-13..3e-12 (relative) of the plane of `w_0`, `w_1`
+    /// through the origin, where the signs' certificate must hand over to the
+    /// tolerances; every 5th has `w_2` on the segment `w_0 w_1`; every 7th is squashed
+    /// flat; the scale cycles through 1, 1e-6 and 1e6.
     fn test_cloud(case: usize, next: &mut impl FnMut() -> f64) -> Vec<Vector3<f64>> {
         let m = 4 + case % 5;
         let scale = [1.0, 1e-6, 1e6][case % 3];
@@ -976,7 +990,43 @@ mod tests {
             pts[2] = v(pts[0].x, pts[0].y, next() * scale);
             pts[3] = v(pts[1].x, pts[1].y, next() * scale);
         }
+        if case % 6 == 5 {
+            let normal = pts[0].cross(&pts[1]).normalize();
+            let offset = 1e-13 * (1.0 + 29.0 * next().abs()) * scale;
+            pts[2] = pts[0] * next() + pts[1] * next() + normal * offset;
+        }
+        if case % 5 == 3 {
+            pts[2] = pts[0] + (pts[1] - pts[0]) * next().abs();
+        }
         pts
+    }
+
+    #[test]
+    fn answers_do_not_change_with_extreme_scales() {
+        // Scaling by a power of two is exact (short of subnormals), and every test is
+        // scale invariant: force closure and epsilon at 2^-300 .. 2^300, where the
+        // sign tests hand over to the tolerant searches, are those at scale 1.
+        let mut next = signed_uniform(13u64);
+        let mut closed = 0;
+        for case in 0..3000 {
+            let pts = test_cloud(case, &mut next);
+            let (closure, eps) = (is_force_closure(&pts), epsilon(&pts));
+            closed += usize::from(closure);
+            for power in [-300, -80, 80, 300] {
+                let factor = 2f64.powi(power);
+                let scaled: Vec<_> = pts.iter().map(|x| x * factor).collect();
+                assert_eq!(is_force_closure(&scaled), closure, "case {case}, 2^{power}");
+                let e = epsilon(&scaled) / factor;
+                assert!(
+                    (e - eps).abs() <= 1e-12 * max_norm(&pts),
+                    "case {case}, 2^{power}"
+                );
+            }
+            // Subnormal: no exactness to compare with, but epsilon > 0 iff closure.
+            let tiny: Vec<_> = pts.iter().map(|x| x * 2f64.powi(-1060)).collect();
+            assert_eq!(epsilon(&tiny) > 0.0, is_force_closure(&tiny), "case {case}");
+        }
+        assert!(closed > 400, "only {closed} force-closure clouds");
     }
 
     #[test]

@@ -6,8 +6,10 @@
 //! `det(w_b - w_a, w_c - w_a, w_d - w_a)`, a signed sum of four of them. Here they
 //! are all computed at once, without branches, in loops unrolled for each size, and
 //! the answers are read off bit masks. Where a sign is too close to 0 to be sure of,
-//! the caller's tolerant search decides, so the answers are always those of the
-//! tolerant searches.
+//! or the wrenches' largest norm is outside 1e-20..1e20 (where products of three
+//! norms lose their precision), the caller's tolerant search decides; otherwise a
+//! sign is far enough from 0 that the tolerant search decides by it too, so the
+//! answers are those of the tolerant searches.
 
 // The unrolled loops shift by their index, 0 included.
 #![allow(clippy::identity_op)]
@@ -19,9 +21,14 @@ use seq_macro::seq;
 /// Up to this many wrenches (4 fingers with friction) the sign tests are used.
 pub(super) const SMALL_SET: usize = 8;
 
+/// The pairs, triples and quadruples of [`SMALL_SET`] wrenches.
 const PAIRS: usize = SMALL_SET * (SMALL_SET - 1) / 2;
+/// See [`PAIRS`].
 const TRIPLES: usize = PAIRS * (SMALL_SET - 2) / 3;
+/// See [`PAIRS`].
 const QUADS: usize = TRIPLES * (SMALL_SET - 3) / 4;
+// The unrolled loops below run to these literal counts, and the triple masks are u64.
+const _: () = assert!(PAIRS == 28 && TRIPLES == 56 && QUADS == 70 && TRIPLES <= 64);
 
 /// Index tables of the pairs, triples and quadruples of `0..SMALL_SET`, each in
 /// colexicographic order, in which the subsets of `0..m` come first for every `m`,
@@ -48,6 +55,7 @@ struct SubsetTables {
     quad_faces: [[usize; 4]; QUADS],
 }
 
+/// The binomial coefficient `C(n, k)`.
 const fn choose(n: usize, k: usize) -> usize {
     let mut result = 1;
     let mut i = 0;
@@ -58,14 +66,17 @@ const fn choose(n: usize, k: usize) -> usize {
     result
 }
 
+/// The colexicographic rank of the pair `a < b`.
 const fn pair_rank(a: usize, b: usize) -> usize {
     choose(b, 2) + a
 }
 
+/// The colexicographic rank of the triple `a < b < c`.
 const fn triple_rank(a: usize, b: usize, c: usize) -> usize {
     choose(c, 3) + choose(b, 2) + a
 }
 
+/// The colexicographic rank of the quadruple `a < b < c < d`.
 const fn quad_rank(a: usize, b: usize, c: usize, d: usize) -> usize {
     choose(d, 4) + choose(c, 3) + choose(b, 2) + a
 }
@@ -84,6 +95,7 @@ const fn insert_into_triple(a: usize, b: usize, c: usize, x: usize) -> (usize, b
     (rank, larger % 2 == 1)
 }
 
+/// The tables, built at compile time.
 const SUBSETS: SubsetTables = {
     let n = SMALL_SET;
     let mut tables = SubsetTables {
@@ -186,12 +198,14 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
 
 /// The pair-plane test (see [`super::plane_test`]) of 4 to [`SMALL_SET`] wrenches from
 /// the signs of their triple products; `None` when some product is within 2e-12
-/// `max|w|^3` of 0, where the tolerant test decides.
+/// `max|w|^3` of 0, or the largest norm is outside 1e-20..1e20, where the tolerant
+/// test decides.
 ///
 /// The tolerant test compares each product with 1e-12 `|w_a| |w_b| |w_c|`; beyond
 /// twice that, rounding (about 1e-15 of it) cannot change its decision, which is then
-/// the sign. The first pair (in colexicographic order) with every product on one side
-/// is the witness.
+/// the sign. The first pair in colexicographic order (`(1, 2)` before `(0, 3)`) with
+/// every product on one side is the witness; the tolerant test may name another
+/// separating pair.
 pub(super) fn plane_test_by_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
     match w.len() {
         4 => signs_of_pairs::<4>(w).map(|signs| signs.test),
@@ -205,9 +219,9 @@ pub(super) fn plane_test_by_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
 
 /// Epsilon (see [`super::epsilon`]) of 4 to [`SMALL_SET`] wrenches from one set of
 /// triple products: force closure as [`plane_test_by_signs`] decides it, then the
-/// nearest facet as [`nearest_facet`] finds it, on the wrenches as they are (for
-/// largest norms between 1e-20 and 1e20, where no product over- or underflows).
-/// `None` where those two would give up.
+/// nearest facet as [`nearest_facet`] finds it, on the wrenches as they are (their
+/// largest norm is between 1e-20 and 1e20, so no product over- or underflows).
+/// `None` where the plane test gives up or no facet is found.
 ///
 /// `tolerant_facet` is as for [`nearest_facet`], with the wrenches' largest norm as
 /// a fifth argument (the scale of its tolerances).
@@ -225,6 +239,7 @@ pub(super) fn epsilon_by_signs(
     }
 }
 
+/// [`epsilon_by_signs`] of exactly `M` wrenches.
 #[inline(always)]
 fn epsilon_of<const M: usize, Bits: QuadBits>(
     w: &[Vector3<f64>],
@@ -234,10 +249,9 @@ fn epsilon_of<const M: usize, Bits: QuadBits>(
     if signs.test != PlaneTest::ForceClosure {
         return Some(0.0);
     }
-    if !(signs.largest > 1e-20 && signs.largest < 1e20) {
-        return None;
-    }
-    // The orientation guard is relative to wrenches of norm at most 1.
+    // The orientation guard is relative to wrenches of norm at most 1. For largest
+    // norms s in 1e-20..1e20, a facet's h^2 |normal|^2 stays within about 1e-250 to
+    // 1e201 (h is a certified triple product), so the comparisons cannot overflow.
     let cube = signs.largest * signs.largest * signs.largest;
     let nearest2 = facets_from_products::<M, Bits>(
         w,
@@ -251,6 +265,7 @@ fn epsilon_of<const M: usize, Bits: QuadBits>(
 
 /// What [`signs_of_pairs`] found.
 struct PairSigns {
+    /// The decision, with its witness.
     test: PlaneTest,
     /// The triple products, by triple rank.
     products: [f64; TRIPLES],
@@ -258,6 +273,7 @@ struct PairSigns {
     largest: f64,
 }
 
+/// [`plane_test_by_signs`] of exactly `M` wrenches, with the triple products.
 #[inline(always)]
 fn signs_of_pairs<const M: usize>(w: &[Vector3<f64>]) -> Option<PairSigns> {
     let tables = &SUBSETS;
@@ -269,8 +285,13 @@ fn signs_of_pairs<const M: usize>(w: &[Vector3<f64>]) -> Option<PairSigns> {
         }
     });
     let largest = largest2.sqrt();
-    // 2e-12 |w_a| |w_b| |w_c| <= 2e-12 max|w|^3. A NaN or infinite wrench leaves
-    // no product clear of the bound.
+    // Beyond this range the bound below (and the tolerant test's products of
+    // norms) lose precision or overflow. NaN norms are skipped by the max, but
+    // leave NaN products, which are never clear of the bound.
+    if !(largest > 1e-20 && largest < 1e20) {
+        return None;
+    }
+    // 2e-12 |w_a| |w_b| |w_c| <= 2e-12 max|w|^3.
     let bound = 2e-12 * (largest2 * largest);
     let products = triple_products::<M>(w);
     let (mut positive, mut clear) = (0u64, true);
@@ -494,6 +515,53 @@ mod tests {
                 }
                 assert_eq!(tables.triple_quads[t].count_ones() as usize, SMALL_SET - 3);
             }
+        }
+    }
+
+    #[test]
+    fn a_coplanar_four_goes_to_the_tolerant_test_at_every_scale() {
+        // w0..w3 lie on the plane 0.7 x + 1.5 y = 1 (w2, w3 are w0, w1 moved along
+        // z): a face of the hull, whose 4 triples have an orientation that is 0 up
+        // to rounding. Exactly those 4 must get the tolerant test, on both paths.
+        let base: Vec<_> = [
+            [1.0, 0.2, 0.3],
+            [-0.5, 0.9, 0.1],
+            [1.0, 0.2, -0.8],
+            [-0.5, 0.9, -0.6],
+            [-0.4, -1.0, 0.2],
+            [0.1, -0.2, 1.0],
+        ]
+        .iter()
+        .map(|x| Vector3::from(*x))
+        .collect();
+        for scale in [1.0, 1e-6, 1e6, 1e15] {
+            let w: Vec<_> = base.iter().map(|x| x * scale).collect();
+            let calls = std::cell::RefCell::new(Vec::new());
+            let raw = epsilon_by_signs(&w, |normal, h, eij, eik, largest| {
+                calls.borrow_mut().push(h);
+                super::super::is_facet_within_tolerance(&w, normal, h, eij, eik, largest)
+            });
+            assert_eq!(calls.borrow().len(), 4, "scale {scale}");
+            let largest = w.iter().map(|x| x.norm()).fold(0.0, f64::max);
+            let unit: Vec<_> = w.iter().map(|x| x / largest).collect();
+            calls.borrow_mut().clear();
+            let nearest2 = nearest_facet(&unit, |normal, h, eij, eik| {
+                calls.borrow_mut().push(h);
+                super::super::is_facet_within_tolerance(&unit, normal, h, eij, eik, 1.0)
+            });
+            assert_eq!(calls.borrow().len(), 4, "scale {scale}");
+            // And the answer is the inradius (SciPy's ConvexHull: 0.32723824337).
+            let expected = 0.3272382433732687 * scale;
+            let r = raw.unwrap();
+            assert!(
+                (r - expected).abs() <= 1e-12 * expected,
+                "{r} vs {expected}"
+            );
+            let r = nearest2.sqrt() * largest;
+            assert!(
+                (r - expected).abs() <= 1e-12 * expected,
+                "{r} vs {expected}"
+            );
         }
     }
 
