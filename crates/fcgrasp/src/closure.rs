@@ -705,8 +705,10 @@ pub fn signed_epsilon(w: &[Vector3<f64>]) -> f64 {
     if w.is_empty() {
         return f64::NEG_INFINITY;
     }
-    if is_force_closure(w) {
-        return epsilon(w);
+    // epsilon > 0 exactly when force closure.
+    let inradius = epsilon(w);
+    if inradius > 0.0 {
+        return inradius;
     }
     let distance = hull_distance(w);
     if distance <= EQUILIBRIUM_TOLERANCE * max_norm(w) {
