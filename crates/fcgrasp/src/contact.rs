@@ -1,7 +1,7 @@
 //! Contact points on a polygon's boundary and their frames (edge, parameter, normal, tangent).
 
 use crate::error::{short, Error, Result};
-use crate::polygon::{BoundaryProjection, Polygon};
+use crate::polygon::Polygon;
 use crate::wrench::{push_contact_wrenches, WrenchFrame};
 use nalgebra::{Point2, Vector2, Vector3};
 
@@ -155,22 +155,26 @@ enum Fault {
 /// The one decision of whether a user-given point is a contact: finite, within
 /// `1e-6 rho` of the boundary, and not within `1e-9` of an edge length of a vertex.
 #[inline]
-fn snap(polygon: &Polygon, point: [f64; 2]) -> std::result::Result<BoundaryProjection, Fault> {
+fn snap(polygon: &Polygon, point: [f64; 2]) -> std::result::Result<Snapped, Fault> {
     let [x, y] = point;
     if !x.is_finite() || !y.is_finite() {
         return Err(Fault::NotFinite);
     }
-    let proj = polygon.project(Point2::new(x, y));
-    if proj.distance > BOUNDARY_TOLERANCE * polygon.rho() {
-        return Err(Fault::OffBoundary(proj.distance));
+    let (edge, t, point) = polygon
+        .project_within(Point2::new(x, y), BOUNDARY_TOLERANCE * polygon.rho())
+        .map_err(Fault::OffBoundary)?;
+    if !(VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&t) {
+        return Err(Fault::AtVertex { edge, t });
     }
-    if !(VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&proj.t) {
-        return Err(Fault::AtVertex {
-            edge: proj.edge,
-            t: proj.t,
-        });
-    }
-    Ok(proj)
+    Ok(Snapped { edge, t, point })
+}
+
+/// A point accepted by [`snap`]: the edge, parameter and boundary point it snaps to.
+#[derive(Debug, Clone, Copy)]
+struct Snapped {
+    edge: usize,
+    t: f64,
+    point: Point2<f64>,
 }
 
 /// Appends the primitive wrenches (as [`push_primitive_wrenches`]) of the contacts at

@@ -634,18 +634,55 @@ impl Polygon {
     /// assert_eq!((proj.edge, proj.t, proj.distance), (0, 0.25, 0.5));
     /// ```
     pub fn project(&self, p: Point2<f64>) -> BoundaryProjection {
-        let offset = p - self.centroid;
-        let limit = 1e100 * self.rho;
-        if !(offset.x.abs() <= limit && offset.y.abs() <= limit) {
-            let far = length(offset);
+        match self.nearest_boundary_point(p) {
+            Some((edge, t, point)) => BoundaryProjection {
+                edge,
+                t,
+                point,
+                distance: length(p - point),
+            },
             // So far away (or not finite) that squared distances would overflow inside
             // the projection: every boundary point is at distance far +- rho.
-            return BoundaryProjection {
+            None => BoundaryProjection {
                 edge: 0,
                 t: 0.0,
                 point: self.vertices[0],
-                distance: far,
-            };
+                distance: length(p - self.centroid),
+            },
+        }
+    }
+
+    /// [`Polygon::project`] for a point that must be within `limit` of the boundary:
+    /// the projection, or `Err` with the distance when it is farther. Only a point near
+    /// the limit pays for the square root.
+    pub(crate) fn project_within(
+        &self,
+        p: Point2<f64>,
+        limit: f64,
+    ) -> std::result::Result<(usize, f64, Point2<f64>), f64> {
+        let Some((edge, t, point)) = self.nearest_boundary_point(p) else {
+            return Err(self.project(p).distance);
+        };
+        // false for NaN, and when limit^2 underflows: then the exact comparison.
+        if (p - point).norm_squared() < limit * limit {
+            return Ok((edge, t, point));
+        }
+        let distance = length(p - point);
+        if distance > limit {
+            Err(distance)
+        } else {
+            Ok((edge, t, point))
+        }
+    }
+
+    /// The edge, parameter and point of the boundary nearest `p`; `None` for a point
+    /// more than `1e100 rho` from the centroid (or not finite).
+    #[inline]
+    fn nearest_boundary_point(&self, p: Point2<f64>) -> Option<(usize, f64, Point2<f64>)> {
+        let offset = p - self.centroid;
+        let limit = 1e100 * self.rho;
+        if !(offset.x.abs() <= limit && offset.y.abs() <= limit) {
+            return None;
         }
         let (edge, t) = if let Some(scan) = &self.scan {
             // A few edges: a scan is faster than descending parry's tree.
@@ -669,13 +706,7 @@ impl Polygon {
             (edge, t)
         };
         let f = self.frame(edge);
-        let point = f.start + f.delta * t;
-        BoundaryProjection {
-            edge,
-            t,
-            point,
-            distance: length(p - point),
-        }
+        Some((edge, t, f.start + f.delta * t))
     }
 
     /// Distance along the unit direction `direction` from `origin` to the first point
@@ -912,6 +943,41 @@ mod tests {
                 (c.x / scale - 1.0).abs() < 1e-12 && (c.y / scale - 0.5).abs() < 1e-12,
                 "{scale}: {c}"
             );
+        }
+    }
+
+    #[test]
+    fn project_within_agrees_with_project_at_every_scale() {
+        // Squared distances against the squared limit, also where the square is
+        // subnormal (the smallest polygons, 1e-149 across: limit^2 ~ 1e-311).
+        for scale in [1e-149, 1e-140, 1e-9, 1.0, 1e9, 1e90] {
+            let p = Polygon::new(&[[0., 0.], [scale, 0.], [scale, scale], [0., scale]]).unwrap();
+            let limit = 1e-6 * p.rho();
+            for (x, y) in [
+                (0.3, 0.0),
+                (0.3, -0.4e-6),
+                (0.7, 1.0 + 2e-6),
+                (1.0 + 1e-3, 0.5),
+            ] {
+                let q = Point2::new(x * scale, y * scale);
+                let proj = p.project(q);
+                match p.project_within(q, limit) {
+                    Ok((edge, t, point)) => {
+                        assert!(proj.distance <= limit, "{scale} ({x}, {y})");
+                        assert_eq!((edge, t, point), (proj.edge, proj.t, proj.point));
+                    }
+                    Err(distance) => {
+                        assert!(proj.distance > limit, "{scale} ({x}, {y})");
+                        assert_eq!(distance, proj.distance);
+                    }
+                }
+            }
+            // Which of the four are accepted does not depend on the scale.
+            let accepted = [(0.3, 0.0), (0.3, -0.4e-6)].map(|(x, y)| {
+                p.project_within(Point2::new(x * scale, y * scale), limit)
+                    .is_ok()
+            });
+            assert_eq!(accepted, [true, true], "{scale}");
         }
     }
 
