@@ -37,7 +37,12 @@ def parse_args() -> argparse.Namespace:
     p.add_argument(
         "--scipy-grasps", type=int, default=2_000, help="subsample timed with the SciPy loop (default 2000)"
     )
-    p.add_argument("--repeat", type=int, default=5, help="timings per measurement; medians are reported (default 5)")
+    p.add_argument(
+        "--repeat",
+        type=int,
+        default=7,
+        help="timings of each SciPy loop (3x as many of each fcgrasp call); medians are reported (default 7)",
+    )
     p.add_argument("--threads", type=int, default=None, help="set RAYON_NUM_THREADS before importing fcgrasp")
     p.add_argument("--seed", type=int, default=20240601, help="random seed (default 20240601)")
     p.add_argument("--mu", type=float, default=0.3, help="friction coefficient (default 0.3)")
@@ -162,6 +167,7 @@ def scipy_epsilon(frame: Frame, grasps: np.ndarray, mu: float) -> np.ndarray:
 
 
 def median_time(fn, repeat: int) -> tuple[float, object]:
+    """Median wall time of `repeat` back-to-back calls of `fn`, and its result."""
     times, result = [], None
     for _ in range(repeat):
         t0 = time.perf_counter()
@@ -209,8 +215,12 @@ def main() -> int:
 
     # Timed calls take the raw vertex array, as a user would (the polygon is
     # validated inside each call; that cost is included).
-    t_fc, fc = median_time(lambda: fcgrasp.is_force_closure(vertices, contacts, mu), args.repeat)
-    t_eps, eps = median_time(lambda: fcgrasp.epsilon(vertices, contacts, mu), args.repeat)
+    # Back to back, not interleaved: after a second of the one-threaded SciPy loop the
+    # VM takes a while to give the idle second core back, which would be timed as
+    # fcgrasp's. fcgrasp's calls are short, so they get 3x the repeats: a burst of
+    # other load then spoils fewer of them.
+    t_fc, fc = median_time(lambda: fcgrasp.is_force_closure(vertices, contacts, mu), 3 * args.repeat)
+    t_eps, eps = median_time(lambda: fcgrasp.epsilon(vertices, contacts, mu), 3 * args.repeat)
     t_sfc, sfc = median_time(lambda: scipy_force_closure(frame, sub, mu), args.repeat)
     t_seps, seps = median_time(lambda: scipy_epsilon(frame, sub, mu), args.repeat)
 
@@ -243,7 +253,8 @@ def main() -> int:
     print()
     print(
         f"fcgrasp: one batched call on {args.grasps:,} grasps; SciPy: Python loop on the first "
-        f"{n_sub:,} of them, per-grasp time extrapolated. Medians of {args.repeat} runs."
+        f"{n_sub:,} of them, per-grasp time extrapolated. Medians of {3 * args.repeat} "
+        f"fcgrasp calls and {args.repeat} SciPy loops."
     )
     print()
     print("| measure | fcgrasp batched, per grasp | SciPy loop, per grasp (extrapolated) | SciPy / fcgrasp | target >= 500x |")
