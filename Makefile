@@ -11,7 +11,7 @@ help:  ## list the targets
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install --quiet --upgrade pip
-	$(VPY) -m pip install --quiet "maturin>=1.9,<2" numpy scipy hypothesis pytest shapely mypy matplotlib "distributed>=2024.1" "pyarrow>=14"
+	$(VPY) -m pip install --quiet "maturin>=1.9,<2" numpy scipy hypothesis pytest shapely mypy matplotlib "distributed>=2024.1" "pyarrow>=14" "ruff==0.17.5"
 	touch $@
 
 venv: $(VENV)/.installed  ## create .venv with the build and test tools
@@ -27,7 +27,7 @@ test-python: develop  ## pytest, the package doctests and the stub check
 	$(VPY) -m pytest -q --doctest-modules python/fcgrasp
 	$(VPY) -m mypy.stubtest fcgrasp._core
 
-test: lint test-rust test-python  ## every test, with clippy and rustfmt (what CI runs)
+test: lint test-rust test-python  ## every test, with clippy, rustfmt and ruff (what CI runs)
 
 fuzz: develop  ## longer fuzzing: 100k proptest cases, 5000 Hypothesis examples per test
 	PROPTEST_CASES=100000 cargo test --release -p fcgrasp --test fuzz
@@ -37,9 +37,10 @@ bench: develop  ## criterion benches and the Python comparison
 	cargo bench -p fcgrasp
 	$(VPY) benches/compare_scipy.py
 
-lint:  ## clippy and rustfmt
+lint: venv  ## clippy, rustfmt and ruff
 	cargo clippy -p fcgrasp -p fcgrasp-py --all-targets --all-features -- -D warnings
 	cargo fmt --all --check
+	$(VENV)/bin/ruff check python tests benches
 
 clean:
 	rm -rf $(VENV) target

@@ -6,11 +6,10 @@ import json
 import math
 from pathlib import Path
 
-import numpy as np
-import pytest
-
 import fcgrasp
 import fcgrasp.io as fio
+import numpy as np
+import pytest
 
 
 def test_result_round_trip_keeps_every_field(tmp_path: Path):
@@ -49,7 +48,7 @@ def test_records_are_immutable_and_plot(tmp_path: Path):
     with pytest.raises(AttributeError):
         record.fitness = 0.0
     with pytest.raises(AttributeError, match="no field"):
-        record.nonsense
+        _ = record.nonsense
     assert "ResultRecord(" in repr(record) and "fitness" in dir(record)
     ax = fcgrasp.plot.grasp(record)
     fcgrasp.plot.convergence(record)

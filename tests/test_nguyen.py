@@ -7,12 +7,11 @@ import itertools
 import json
 import math
 
+import fcgrasp
 import numpy as np
 import pytest
 from scipy.optimize import linprog
 from scipy.spatial import ConvexHull
-
-import fcgrasp
 
 GALLERY = fcgrasp.shapes.gallery()
 
@@ -91,7 +90,7 @@ def lp_step4_margin(v, order):
             row[7] = sign * normal[e[3]][k]
             a_eq.append(row)
             b_eq.append(0.0)
-        for idx, (point, edge) in enumerate([(0, e[0]), (0, e[1]), (1, e[2]), (1, e[3])]):
+        for point, edge in [(0, e[0]), (0, e[1]), (1, e[2]), (1, e[3])]:
             # t = (P - a) . tau / l in [s, 1 - s]
             g = np.zeros(nv)
             g[2 * point:2 * point + 2] = tau[edge] / length[edge]

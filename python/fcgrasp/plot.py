@@ -135,7 +135,7 @@ def grasp(
     if np.all(np.isfinite(forces)):
         biggest = max(np.linalg.norm(forces, axis=1).max(), 1e-300)
         scale = 0.4 * rho / biggest
-        for k, (p, f) in enumerate(zip(contacts, forces)):
+        for p, f in zip(contacts, forces):
             if np.linalg.norm(f) > 1e-9 * biggest:
                 ax.annotate("", xy=p + scale * f, xytext=p,
                             arrowprops=dict(arrowstyle="-|>", color="#c0392b", lw=1.8), zorder=4)
