@@ -69,17 +69,7 @@ fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
     if m < 4 {
         return PlaneTest::Flat;
     }
-    if let Some(test) = signs::plane_test_by_signs(w) {
-        return test;
-    }
-    let scale = max_norm(w);
-    if !(scale > 1e-20 && scale < 1e20) && scale > 0.0 && scale.is_finite() {
-        // Far from 1 the tolerances (products of norms) over- or underflow; the
-        // test is invariant under scaling, so test the wrenches scaled to norm 1.
-        let unit: Vec<_> = w.iter().map(|x| x / scale).collect();
-        return plane_test_by_pairs(&unit);
-    }
-    plane_test_by_pairs(w)
+    signs::plane_test_by_signs(w).unwrap_or_else(|| plane_test_by_pairs(w))
 }
 
 /// [`plane_test`] of at least 4 wrenches by trying the plane of each pair in turn,
@@ -97,6 +87,13 @@ fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
         heap = w.iter().map(|x| x.norm()).collect();
         &heap
     };
+    let scale = norms.iter().copied().fold(0.0, f64::max);
+    if !(scale > 1e-20 && scale < 1e20) && scale > 0.0 && scale.is_finite() {
+        // Far from 1 the tolerances (products of norms) over- or underflow; the
+        // test is invariant under scaling, so test the wrenches scaled to norm 1.
+        let unit: Vec<_> = w.iter().map(|x| x / scale).collect();
+        return plane_test_by_pairs(&unit);
+    }
     let mut independent_pair = false;
     for i in 0..m {
         for j in (i + 1)..m {
