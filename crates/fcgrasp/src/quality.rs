@@ -150,11 +150,15 @@ fn cone_wrenches(pairs: &[(Vector3<f64>, Vector3<f64>)], mu: f64, out: &mut Vec<
 /// The least friction coefficient at which the contacts admit an equilibrium, and the
 /// equilibrium forces there (normal components summing to 1).
 ///
-/// Found by bisection on `mu` (equilibrium is monotone in `mu`) to a relative
-/// precision of about 1e-13 of the equilibrium test; `inf` and `None` beyond
-/// [`MAX_REQUIRED_FRICTION`]. Above about 1e3 the cone wrenches become nearly
-/// coplanar and the answer is resolved less finely (a few per cent at 1e5), never
-/// below the true value by more than the equilibrium tolerance.
+/// For two contacts, from the two-finger cone rule (SPEC §3: both forces lie on the
+/// line through the contacts, so each contact needs the friction `tan` of the angle
+/// between its normal and that line), which is exact at any friction. Otherwise
+/// found by bisection on `mu` (equilibrium is monotone in `mu`) to a relative
+/// precision of about 1e-13 of the equilibrium test; above about 1e3 the cone
+/// wrenches become nearly coplanar and the bisection resolves the answer less finely
+/// (about 1e-6 relative at 4e3, a few per cent at 1e5), never below the true value by
+/// more than the equilibrium tolerance. `inf` and `None` beyond
+/// [`MAX_REQUIRED_FRICTION`].
 ///
 /// # Example
 /// ```
@@ -180,31 +184,79 @@ pub fn required_friction(
     if contacts.len() < 2 {
         return (f64::INFINITY, None);
     }
+    let two_finger = if contacts.len() == 2 {
+        two_finger_friction(&contacts[0], &contacts[1], polygon.rho())
+    } else {
+        None
+    };
     let mu_star = if holds(0.0) {
         0.0
+    } else if let Some(rule) = two_finger.filter(|&mu| mu > 0.0) {
+        if !(rule <= MAX_REQUIRED_FRICTION) {
+            return (f64::INFINITY, None);
+        }
+        // The rule is exact; the equilibrium test must agree at it (its tolerance
+        // admits the rounding of the rule, or a hair above it).
+        match [0.0, 1e-15, 1e-13, 1e-11]
+            .iter()
+            .map(|nudge| (rule * (1.0 + nudge)).min(MAX_REQUIRED_FRICTION))
+            .find(|&mu| holds(mu))
+        {
+            Some(mu) => mu,
+            None => bisect_required_friction(&mut holds),
+        }
     } else {
-        let mut hi = 1.0;
-        while !holds(hi) {
-            if hi >= MAX_REQUIRED_FRICTION {
-                return (f64::INFINITY, None);
-            }
-            hi = (hi * 2.0).min(MAX_REQUIRED_FRICTION);
-        }
-        let mut lo = if hi > 1.0 { hi / 2.0 } else { 0.0 };
-        for _ in 0..200 {
-            if hi - lo <= 1e-13 * hi {
-                break;
-            }
-            let mid = 0.5 * (lo + hi);
-            if holds(mid) {
-                hi = mid;
-            } else {
-                lo = mid;
-            }
-        }
-        hi
+        bisect_required_friction(&mut holds)
     };
+    if !mu_star.is_finite() {
+        return (f64::INFINITY, None);
+    }
     (mu_star, Some(equilibrium_forces(&pairs, contacts, mu_star)))
+}
+
+/// The two-finger cone rule: the least friction at which contacts `a` and `b` hold
+/// each other in equilibrium. The two forces are opposite and on the line through
+/// the contacts (direction `d`); both have a positive normal component, squeezing or
+/// spreading, exactly when `d . n_a` and `d . n_b` have opposite signs, and then each
+/// contact needs `|d x n| / |d . n|`, the `tan` of the angle between its normal and
+/// the line; otherwise no friction suffices (infinite). `None` for contacts less
+/// than `1e-9 rho` apart, whose line is not determined.
+fn two_finger_friction(a: &Contact, b: &Contact, rho: f64) -> Option<f64> {
+    let d = b.point - a.point;
+    if !(d.norm() > 1e-9 * rho) {
+        return None;
+    }
+    let (along_a, along_b) = (d.dot(&a.normal), d.dot(&b.normal));
+    if !(along_a * along_b < 0.0) {
+        return Some(f64::INFINITY);
+    }
+    let need = |normal: Vector2<f64>, along: f64| d.perp(&normal).abs() / along.abs();
+    Some(need(a.normal, along_a).max(need(b.normal, along_b)))
+}
+
+/// [`required_friction`]'s bisection: the least `mu` at which `holds`, to about 1e-13
+/// relative, or infinity beyond [`MAX_REQUIRED_FRICTION`] (`holds(0)` is false).
+fn bisect_required_friction(holds: &mut impl FnMut(f64) -> bool) -> f64 {
+    let mut hi = 1.0;
+    while !holds(hi) {
+        if hi >= MAX_REQUIRED_FRICTION {
+            return f64::INFINITY;
+        }
+        hi = (hi * 2.0).min(MAX_REQUIRED_FRICTION);
+    }
+    let mut lo = if hi > 1.0 { hi / 2.0 } else { 0.0 };
+    for _ in 0..200 {
+        if hi - lo <= 1e-13 * hi {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        if holds(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
 }
 
 /// Forces of the convex combination of primitive wrenches nearest the origin at `mu`.
@@ -590,5 +642,38 @@ mod tests {
         // the true value by more than its tolerance, and it must not give up at 2^19.
         let (mu, _) = required_friction(&p, &cs);
         assert!((5.3e5 * (1.0 - 1e-6)..1e6).contains(&mu), "{mu}");
+    }
+
+    #[test]
+    fn two_fingers_at_high_friction_are_exact_wherever_the_polygon_is() {
+        // A 1 x 1e-4 strip, contacts at x = 0.1 (bottom) and 0.9 (top): the segment
+        // leans by 0.8 over 1e-4, so mu* = 8000 by hand. The bisection resolved such
+        // grazing lines only to ~1e-6, and differently after a translation (found by
+        // the Hypothesis invariance test); the two-finger rule is exact.
+        let h = 1e-4;
+        for (dx, dy) in [(0.0, 0.0), (0.0, 1.0), (3.0, -2.0), (-1e3, 7.0)] {
+            let v = [[0.0, 0.0], [1.0, 0.0], [1.0, h], [0.0, h]].map(|[x, y]| [x + dx, y + dy]);
+            let p = Polygon::new(&v).unwrap();
+            let cs = contacts_at_points(&p, &[[0.1 + dx, dy], [0.9 + dx, h + dy]]).unwrap();
+            let (mu, forces) = required_friction(&p, &cs);
+            assert!(
+                (mu / (0.8 / h) - 1.0).abs() < 1e-9,
+                "shift ({dx}, {dy}): {mu}"
+            );
+            // And the equilibrium holds there: opposite forces along the segment.
+            let f = forces.unwrap();
+            assert!((f[0] + f[1]).norm() < 1e-9 * f[0].norm(), "{f:?}");
+            let w = crate::primitive_wrenches(&p, &cs, mu);
+            assert!(crate::closure::is_equilibrium(&w));
+        }
+    }
+
+    #[test]
+    fn two_fingers_whose_line_leaves_a_contact_never_balance() {
+        // Both contacts on the bottom edge of a square: the line between them is
+        // tangent to both, so no friction below 90 degrees holds them.
+        let sq = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let cs = contacts_at_points(&sq, &[[0.2, 0.0], [0.7, 0.0]]).unwrap();
+        assert_eq!(required_friction(&sq, &cs), (f64::INFINITY, None));
     }
 }
