@@ -9,14 +9,11 @@ import numpy as np
 import pytest
 
 import fcgrasp
-
-SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
-H = math.sqrt(3) / 2
-TRIANGLE = [[0.0, 0.0], [1.0, 0.0], [0.5, H]]
-TRIANGLE_MIDS = [[0.5, 0.0], [0.75, H / 2], [0.25, H / 2]]
+from reference import BOWTIE, SQUARE, TRIANGLE, TRIANGLE_MIDS, hull_epsilon, wrenches_at
+from reference import TRIANGLE_HEIGHT as H
 
 
-def test_polygon_properties_by_hand():
+def test_l_shape_area_perimeter_centroid_and_rho_by_hand():
     # L-shape of three unit squares: centroid is the mean of their centres.
     p = fcgrasp.Polygon([[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]])
     assert p.area == 3.0
@@ -47,7 +44,7 @@ def test_polygon_is_immutable():
         p.area = 2.0  # type: ignore[misc]
 
 
-def test_equilateral_triangle_midpoints():
+def test_equilateral_triangle_midpoints_close_with_friction_and_balance_without():
     for mu in (0.01, 0.3, 1.0):
         assert fcgrasp.is_force_closure(TRIANGLE, TRIANGLE_MIDS, mu=mu)
     assert not fcgrasp.is_force_closure(TRIANGLE, TRIANGLE_MIDS, mu=0.0)
@@ -55,7 +52,7 @@ def test_equilateral_triangle_midpoints():
     assert fcgrasp.required_friction(TRIANGLE, TRIANGLE_MIDS) == 0.0
 
 
-def test_two_finger_cone_rule():
+def test_two_fingers_across_the_square_follow_the_cone_rule():
     # Bottom contact at x = a, top at x = b: the segment leans by |b - a| (tan).
     mu = 0.3
     a = np.linspace(0.05, 0.95, 13)
@@ -67,14 +64,14 @@ def test_two_finger_cone_rule():
     np.testing.assert_allclose(fcgrasp.required_friction(SQUARE, batch), np.abs(b - a), atol=1e-9)
 
 
-def test_epsilon_of_opposite_midpoints_by_hand():
+def test_epsilon_of_opposite_square_midpoints_by_hand():
     # Derived in crates/fcgrasp/src/quality.rs: mu / sqrt(3 + mu^2) on a square.
     for mu in (0.1, 0.5, 1.0):
         eps = fcgrasp.epsilon(SQUARE, [[0.5, 0], [0.5, 1]], mu=mu)
         assert eps == pytest.approx(mu / math.sqrt(3 + mu * mu), rel=1e-12)
 
 
-def test_signed_epsilon_outside_is_minus_distance():
+def test_signed_epsilon_of_one_finger_is_minus_its_distance():
     # One finger: the wrench hull is the segment between (+-mu, 1, +-k), k = mu * 0.5 / rho;
     # its nearest point to the origin is (0, 1, 0).
     eps = fcgrasp.epsilon(SQUARE, [[0.5, 0.0]], mu=0.3, signed=True)
@@ -82,7 +79,7 @@ def test_signed_epsilon_outside_is_minus_distance():
     assert fcgrasp.epsilon(SQUARE, [[0.5, 0.0]], mu=0.3) == 0.0
 
 
-def test_analysis_fields():
+def test_analysis_fields_of_the_triangle_midpoint_grasp():
     a = fcgrasp.analyze(TRIANGLE, TRIANGLE_MIDS, mu=0.3)
     assert a.n_fingers == 3 and a.mu == 0.3
     np.testing.assert_allclose(a.contacts, TRIANGLE_MIDS, atol=1e-15)
@@ -100,7 +97,7 @@ def test_analysis_fields():
     assert "force_closure=True" in repr(a)
 
 
-def test_fitness_penalties_and_margins():
+def test_fitness_penalties_margins_and_q1_of_a_leaning_square_grasp():
     # Fingers at t = 0.25 on two opposite edges leaning too much for mu = 0.1.
     a = fcgrasp.analyze(SQUARE, [[0.25, 0.0], [0.75, 1.0]], mu=0.1, static_penalty=2.0, dynamic_penalty=0.5)
     assert not a.equilibrium and not a.force_closure
@@ -112,7 +109,7 @@ def test_fitness_penalties_and_margins():
     assert b.q1 == pytest.approx(2 * (0.3 / 0.25 - 1))
 
 
-def test_to_dict_is_strict_json():
+def test_one_finger_analysis_to_dict_is_strict_json():
     a = fcgrasp.analyze(SQUARE, [[0.5, 0.0]], mu=0.3)
     d = a.to_dict()
     text = json.dumps(d, allow_nan=False)
@@ -121,7 +118,7 @@ def test_to_dict_is_strict_json():
     assert back["force_closure"] is False and back["edges"] == [0]
 
 
-def test_batch_equals_single():
+def test_batch_form_equals_single_grasp_calls():
     rng = np.random.default_rng(3)
     s = rng.uniform(0, 1, size=(50, 3))
     batch = np.stack([fcgrasp.contacts_at(TRIANGLE, row) for row in s])
@@ -131,7 +128,7 @@ def test_batch_equals_single():
         np.testing.assert_array_equal(many, one)
 
 
-def test_many_fingers_and_frictionless():
+def test_sixteen_frictionless_fingers_close_only_with_alternating_offsets():
     # 16 frictionless fingers on a regular 16-gon, off the midpoints. With every
     # finger offset the same way all torques share one sign: no closure. Alternating
     # offsets give torques of both signs and close the grasp.
@@ -148,7 +145,7 @@ def test_many_fingers_and_frictionless():
     "vertices, fragment",
     [
         ([[0, 0], [1, 0]], "at least 3"),
-        ([[0, 0], [1, 1], [1, 0], [0, 1]], "edges 0 and 2 intersect"),
+        (BOWTIE, "edges 0 and 2 intersect"),
         ([[0, 0], [1, 1], [2, 2]], "zero area"),
         ([[0, 0], [1, 0], [1, 0], [0, 1]], "edge 1 has zero length"),
         ([[0, 0], [1, np.nan], [0, 1]], "vertex 1"),
@@ -156,14 +153,14 @@ def test_many_fingers_and_frictionless():
         ([[0, 0], [1, 0], [0]], "rectangular"),
     ],
 )
-def test_invalid_polygons(vertices, fragment):
+def test_invalid_polygons_raise_naming_the_problem(vertices, fragment):
     with pytest.raises(fcgrasp.InvalidPolygonError, match=None) as info:
         fcgrasp.Polygon(vertices)
     assert fragment in str(info.value)
     assert isinstance(info.value, ValueError) and isinstance(info.value, fcgrasp.FcgraspError)
 
 
-def test_invalid_contacts_and_arguments():
+def test_invalid_contacts_and_arguments_raise_named_errors():
     with pytest.raises(fcgrasp.InvalidContactError, match="contact 1 at \\(0.5, 0.5\\) is 0.5 from the boundary"):
         fcgrasp.is_force_closure(SQUARE, [[0.5, 0], [0.5, 0.5]])
     with pytest.raises(fcgrasp.InvalidContactError, match="vertex 1"):
@@ -217,18 +214,15 @@ def test_q2_q3_and_focus_on_an_acute_triangle_by_hand():
 
 def test_epsilon_with_many_fingers_matches_scipy_hull():
     # Above 12 wrenches epsilon comes from parry's 3D hull: check it against SciPy's.
-    from scipy.spatial import ConvexHull
-
     rng = np.random.default_rng(21)
     v = fcgrasp.shapes.regular_polygon(9)
     checked = 0
     for k in (7, 8, 12, 16):
         for _ in range(25):
             contacts = fcgrasp.contacts_at(v, rng.uniform(0, 1, k))
-            w = fcgrasp.wrenches(v, contacts, mu=0.3)
-            hull = ConvexHull(w.T)
-            offsets = hull.equations[:, -1]
-            if np.all(offsets < -1e-9):
+            w = wrenches_at(v, contacts, mu=0.3)  # the reference's W, not fcgrasp's
+            eps = hull_epsilon(w)  # the least distance to a facet plane, > 0 when inside
+            if eps > 1e-9:
                 checked += 1
-                assert fcgrasp.epsilon(v, contacts, mu=0.3) == pytest.approx(-offsets.max(), rel=1e-9)
+                assert fcgrasp.epsilon(v, contacts, mu=0.3) == pytest.approx(eps, rel=1e-9)
     assert checked > 50

@@ -15,8 +15,8 @@ from fcgrasp import InvalidArgumentError as Arg
 from fcgrasp import InvalidContactError as Contact
 from fcgrasp import InvalidPolygonError as Poly
 from fcgrasp.batch import shape_seed, solve_dataset, write_parquet, write_records
+from reference import BOWTIE, SQUARE
 
-SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
 GOOD = [[0.5, 0.0], [0.5, 1.0]]
 
 fc = fcgrasp.is_force_closure
@@ -55,7 +55,7 @@ CASES = [
     ("repeated vertex", lambda: fcgrasp.Polygon([[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 1]]), Poly, "vertex 2 and vertex 5"),
     ("zero-length edge", lambda: fcgrasp.Polygon([[0, 0], [1, 0], [1, 0], [0, 1]]), Poly, "edge 1 has zero length"),
     ("collinear", lambda: fcgrasp.Polygon([[0, 0], [1, 1], [2, 2], [3, 3]]), Poly, "zero area"),
-    ("bow-tie", lambda: fcgrasp.Polygon([[0, 0], [1, 1], [1, 0], [0, 1]]), Poly, "edges 0 and 2 intersect"),
+    ("bow-tie", lambda: fcgrasp.Polygon(BOWTIE), Poly, "edges 0 and 2 intersect"),
     ("spike crossing back", lambda: fcgrasp.Polygon([[0, 0], [4, 0], [4, 4], [2, 4], [2, -1], [0, 4]]), Poly, "edges 0 and"),
     ("fold back", lambda: fcgrasp.Polygon([[0, 0], [2, 0], [1, 0], [1, 1]]), Poly, "fold"),
     ("touching vertex", lambda: fcgrasp.Polygon([[0, 0], [2, 0], [2, 2], [1, 0], [0, 2]]), Poly, "intersect"),
@@ -112,7 +112,7 @@ CASES = [
     ("tournament", lambda: fcgrasp.solve(SQUARE, tournament=0), Arg, "tournament"),
     ("stall", lambda: fcgrasp.solve(SQUARE, stall_generations=0), Arg, "stall_generations"),
     ("unknown option", lambda: fcgrasp.solve(SQUARE, colour="red"), TypeError, "colour"),
-    ("bad polygon to solve", lambda: fcgrasp.solve([[0, 0], [1, 1], [1, 0], [0, 1]]), Poly, "intersect"),
+    ("bad polygon to solve", lambda: fcgrasp.solve(BOWTIE), Poly, "intersect"),
     ("solve_many bad polygon", lambda: fcgrasp.solve_many([SQUARE, [[0, 0], [1, 0]]]), Poly, "polygon 1"),
     ("solve_many strings", lambda: fcgrasp.solve_many([SQUARE, [["a", "b"], ["c", "d"], ["e", "f"]]]), TypeError, "polygon 1"),
     ("solve_many threads", lambda: fcgrasp.solve_many([SQUARE], threads=0), Arg, "threads"),
@@ -167,7 +167,7 @@ def test_bad_input_is_named(name, call, error, fragment):
         assert isinstance(info.value, fcgrasp.FcgraspError) and isinstance(info.value, ValueError)
 
 
-def test_catalogue_size():
+def test_catalogue_has_at_least_40_cases():
     assert len(CASES) >= 40
 
 
@@ -183,7 +183,7 @@ def test_catalogue_size():
         (["batch", "missing.jsonl", "--out", "r.jsonl", "--workers", "two"], "invalid int value"),
     ],
 )
-def test_cli_bad_input(args, fragment):
+def test_cli_bad_input_exits_2_without_a_traceback(args, fragment):
     out = subprocess.run([sys.executable, "-m", "fcgrasp", *args], capture_output=True, text=True, timeout=60)
     assert out.returncode == 2, out
     assert fragment in out.stderr and "Traceback" not in out.stderr
@@ -193,7 +193,7 @@ def test_cli_bad_input(args, fragment):
 
 
 @pytest.mark.parametrize("scale", [1e-9, 1e9])
-def test_tiny_and_huge_coordinates(scale):
+def test_solve_at_tiny_and_huge_scales_gives_the_scaled_grasp(scale):
     base = fcgrasp.solve(SQUARE, seed=3)
     scaled = fcgrasp.solve(np.array(SQUARE) * scale, seed=3)
     assert scaled.force_closure == base.force_closure
@@ -201,7 +201,7 @@ def test_tiny_and_huge_coordinates(scale):
     assert scaled.epsilon == pytest.approx(base.epsilon, rel=1e-9)
 
 
-def test_ten_thousand_vertices():
+def test_ten_thousand_vertex_circle_is_valid_and_solves():
     circle = fcgrasp.shapes.regular_polygon(10_000)
     p = fcgrasp.Polygon(circle)
     assert p.n_edges == 10_000 and p.area == pytest.approx(math.pi, rel=1e-6)
@@ -223,7 +223,7 @@ def test_ten_thousand_vertex_star_is_validated():
         fcgrasp.Polygon(bad)
 
 
-def test_sliver_aspect_one_million():
+def test_sliver_of_aspect_one_million_closes_across_its_width():
     sliver = [[0, 0], [1e6, 0], [1e6, 1], [0, 1]]
     p = fcgrasp.Polygon(sliver)
     assert p.area == 1e6
@@ -233,7 +233,7 @@ def test_sliver_aspect_one_million():
     assert r.force_closure == fcgrasp.is_force_closure(sliver, r.contacts, 0.3)
 
 
-def test_collinear_consecutive_edges_and_cw_input():
+def test_collinear_edges_and_cw_order_keep_the_square_verdicts():
     with_collinear = [[0, 0], [0.5, 0], [1, 0], [1, 1], [0, 1], [0, 0.5]]
     assert fcgrasp.Polygon(with_collinear).n_edges == 6
     cw = SQUARE[::-1]

@@ -25,6 +25,7 @@ from fcgrasp.batch import (
     write_parquet,
     write_records,
 )
+from reference import BOWTIE, SQUARE, rotation
 
 
 def needs(module: str):
@@ -34,8 +35,6 @@ def needs(module: str):
 
 #: A small GA keeps the 2,000-shape runs to about a second of work.
 SMALL = dict(population=20, generations=10)
-SQUARE = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]
-BOWTIE = [[0, 0], [1, 1], [1, 0], [0, 1]]
 
 
 def varied_shapes(n: int, seed: int = 20240601) -> list[np.ndarray]:
@@ -59,9 +58,8 @@ def varied_shapes(n: int, seed: int = 20240601) -> list[np.ndarray]:
             vertices = np.column_stack([radii * np.cos(angles), radii * np.sin(angles)])
         else:
             vertices = np.asarray(gallery[i % len(gallery)], dtype=float)
-        theta = rng.uniform(0, 2 * np.pi)
-        rotation = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
-        vertices = rng.uniform(0.1, 10.0) * vertices @ rotation.T + rng.uniform(-5, 5, 2)
+        rot = rotation(rng.uniform(0, 2 * np.pi))
+        vertices = rng.uniform(0.1, 10.0) * vertices @ rot.T + rng.uniform(-5, 5, 2)
         out.append(vertices[::-1].copy() if i % 4 == 3 else vertices)
     return out
 
@@ -357,7 +355,7 @@ def test_an_analysis_without_forces_or_focus_pickles():
     assert copy.to_dict() == analysis.to_dict() and repr(copy) == repr(analysis)
 
 
-def test_inputs_pickle():
+def test_polygons_and_core_settings_pickle():
     polygon = fcgrasp.Polygon([[0, 0], [2, 0], [2, 1], [0, 1], [0, 0]])
     core = _core.Polygon(np.array([[0.0, 0.0], [0.0, 1.0], [3.0, 0.0]]))
     for p in (polygon, core):
@@ -393,7 +391,7 @@ def records_with_errors() -> list[dict]:
     return list(solve_dataset(shapes, seed=21, chunk_size=6, **SMALL))
 
 
-def test_jsonl_round_trip(tmp_path: Path, records_with_errors):
+def test_records_with_errors_round_trip_through_jsonl(tmp_path: Path, records_with_errors):
     path = write_records(iter(records_with_errors), tmp_path / "grasps.jsonl")
     assert len(path.read_text().splitlines()) == len(records_with_errors)
     assert list(read_records(path)) == records_with_errors

@@ -49,7 +49,7 @@ def test_solve_reads_files(tmp_path: Path):
     assert results[0] == results[1] == results[2]
 
 
-def test_plot_is_written(tmp_path: Path):
+def test_solve_plot_writes_a_png(tmp_path: Path):
     target = tmp_path / "grasp.png"
     out = run("solve", "l_shape", "--seed", "1", "--plot", str(target))
     assert out.returncode == 0, out.stderr
@@ -67,7 +67,7 @@ def test_plot_is_written(tmp_path: Path):
         (("solve", "square", "--population", "1"), "population"),
     ],
 )
-def test_bad_input_exits_2_with_one_line(args, fragment):
+def test_bad_solve_arguments_exit_2_with_one_line(args, fragment):
     out = run(*args)
     assert out.returncode == 2
     lines = out.stderr.strip().splitlines()
@@ -75,7 +75,7 @@ def test_bad_input_exits_2_with_one_line(args, fragment):
     assert "Traceback" not in out.stderr
 
 
-def test_bad_files_exit_2(tmp_path: Path):
+def test_bad_shape_files_exit_2_naming_the_problem(tmp_path: Path):
     bowtie = tmp_path / "bowtie.txt"
     bowtie.write_text("0 0\n1 1\n1 0\n0 1\n")
     broken = tmp_path / "broken.json"
@@ -87,7 +87,7 @@ def test_bad_files_exit_2(tmp_path: Path):
         assert out.returncode == 2 and fragment in out.stderr and "Traceback" not in out.stderr
 
 
-def test_help_has_examples():
+def test_solve_help_has_an_example():
     out = run("solve", "--help")
     assert out.returncode == 0 and "example" in out.stdout
 

@@ -1,7 +1,8 @@
 """Cross-checks of fcgrasp against an independent NumPy/SciPy reference.
 
-Everything "expected" in this file is computed here, from SPEC.md's conventions,
-with numpy and scipy only; fcgrasp is only ever the thing under test.
+Everything "expected" in this file is computed from docs/conventions.md with numpy
+and scipy only, by the functions of tests/reference.py; fcgrasp is only ever the thing
+under test.
 
 Reference
 ---------
@@ -42,7 +43,7 @@ polygons (sorted random angles, random radii), 3-12 vertices, half of them rever
 to CW, under a random similarity transform; 1-6 fingers at random ``(edge, t)`` with
 ``t`` uniform in (0.02, 0.98); ``mu`` in {0, 0.1, 0.3, 1.0}. Contacts closer than
 ``1e-5 rho`` to another edge are redrawn so that the point -> edge assignment is
-unambiguous under SPEC's ``1e-6 rho`` boundary tolerance.
+unambiguous under the ``1e-6 rho`` boundary tolerance (docs/conventions.md §2).
 """
 
 from __future__ import annotations
@@ -53,10 +54,31 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pytest
-from scipy.optimize import linprog
-from scipy.spatial import ConvexHull, QhullError
 
 import fcgrasp
+from reference import (
+    SQUARE,
+    centroid,
+    contact_frames,
+    distance_outside,
+    hull_epsilon,
+    is_convex,
+    lp_equilibrium,
+    lp_interior_margin,
+    perimeter,
+    primitive_wrenches,
+    random_contacts,
+    random_convex,
+    random_similarity,
+    random_star,
+    relative_rank3_gap,
+    rho,
+    rotation,
+    separation_margin,
+    signed_area,
+    two_finger_required_friction,
+    unit_columns,
+)
 
 SEED = 0x5EED_F00D
 MUS = (0.0, 0.1, 0.3, 1.0)
@@ -70,191 +92,10 @@ RF_PER_BATCH = 2  # grasps per batch in the required-friction check
 EQ_TOL = 1e-12  # fcgrasp's equilibrium tolerance: distance / largest wrench norm
 MAX_REQUIRED_FRICTION = 1e6  # documented: required_friction is inf beyond this
 
-_TIGHT = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
-
 
 # --------------------------------------------------------------------------------------
-# Reference geometry
+# The reference answer of one grasp
 # --------------------------------------------------------------------------------------
-
-
-def ref_polygon(v):
-    """Signed area, area centroid, rho and perimeter of a simple polygon."""
-    v = np.asarray(v, dtype=float)
-    o = v[0]
-    q = v - o
-    qn = np.roll(q, -1, axis=0)
-    cr = q[:, 0] * qn[:, 1] - qn[:, 0] * q[:, 1]
-    a2 = cr.sum()
-    c = o + ((q + qn) * cr[:, None]).sum(axis=0) / (3.0 * a2)
-    rho = float(np.max(np.hypot(*(v - c).T)))
-    perimeter = float(np.hypot(*(np.roll(v, -1, axis=0) - v).T).sum())
-    return 0.5 * a2, c, rho, perimeter
-
-
-def ref_contacts(v, edges, t):
-    """Points, unit tangents and unit inward normals of contacts given as (edge, t)."""
-    v = np.asarray(v, dtype=float)
-    edges = np.asarray(edges)
-    t = np.asarray(t, dtype=float)
-    n_v = len(v)
-    a = v[edges]
-    d = v[(edges + 1) % n_v] - a
-    tau = d / np.hypot(d[..., 0], d[..., 1])[..., None]
-    p = a + t[..., None] * d
-    area, _, _, _ = ref_polygon(v)
-    left = np.stack([-tau[..., 1], tau[..., 0]], axis=-1)
-    normal = left if area > 0 else -left
-    return p, tau, normal
-
-
-def ref_wrenches(v, edges, t, mu):
-    """The 3 x m primitive wrench matrix, columns in contact order."""
-    _, c, rho, _ = ref_polygon(v)
-    p, tau, n = ref_contacts(v, edges, t)
-    if mu > 0:
-        forces = np.stack([n + mu * tau, n - mu * tau], axis=1).reshape(-1, 2)
-        points = np.repeat(p, 2, axis=0)
-    else:
-        forces, points = n, p
-    r = points - c
-    torque = (r[:, 0] * forces[:, 1] - r[:, 1] * forces[:, 0]) / rho
-    return np.vstack([forces[:, 0], forces[:, 1], torque])
-
-
-def ref_is_convex(v):
-    """Whether all turns have the same sign; None when a turn is too flat to tell."""
-    v = np.asarray(v, dtype=float)
-    d = np.roll(v, -1, axis=0) - v
-    dn = np.roll(d, -1, axis=0)
-    cr = d[:, 0] * dn[:, 1] - d[:, 1] * dn[:, 0]
-    scale = np.hypot(*d.T) * np.hypot(*dn.T)
-    if np.any(np.abs(cr) < 1e-9 * scale):
-        return None
-    return bool(np.all(cr > 0) or np.all(cr < 0))
-
-
-def point_segment_distances(points, a, b):
-    """Distances (P, E) from points (P, 2) to segments a[j] b[j] (E, 2)."""
-    d = b - a
-    w = points[:, None, :] - a[None, :, :]
-    u = np.clip((w * d).sum(-1) / (d * d).sum(-1), 0.0, 1.0)
-    return np.hypot(*(w - u[..., None] * d).transpose(2, 0, 1))
-
-
-# --------------------------------------------------------------------------------------
-# Reference LPs and hulls
-# --------------------------------------------------------------------------------------
-
-
-def _unit_columns(w):
-    return w / np.linalg.norm(w, axis=0)
-
-
-def _linprog(*args, tight=False, **kwargs):
-    """linprog with HiGHS; None when HiGHS gives up (status 4, numerical trouble),
-    which only happens with the tight tolerances on near-degenerate problems."""
-    res = linprog(*args, method="highs", options=_TIGHT if tight else None, **kwargs)
-    if res.status == 4 and tight:
-        res = linprog(*args, method="highs", **kwargs)
-    if res.status == 4:
-        return None
-    assert res.status in (0, 2), f"linprog failed: {res.message}"
-    return res
-
-
-def lp_equilibrium(w, tight=False):
-    """Feasibility of lambda >= 0, sum lambda = 1, W lambda = 0 (None: HiGHS failed)."""
-    u = _unit_columns(w)
-    m = u.shape[1]
-    a_eq = np.vstack([u, np.ones((1, m))])
-    b_eq = np.array([0.0, 0.0, 0.0, 1.0])
-    res = _linprog(np.zeros(m), A_eq=a_eq, b_eq=b_eq, bounds=(0, None), tight=tight)
-    return None if res is None else res.status == 0
-
-
-def lp_fc_margin(w, tight=False):
-    """max t s.t. W lambda = 0, sum lambda = 1, lambda_i >= t >= 0 (None: infeasible;
-    t is capped at 1)."""
-    u = _unit_columns(w)
-    m = u.shape[1]
-    c = np.zeros(m + 1)
-    c[-1] = -1.0
-    a_ub = np.hstack([-np.eye(m), np.ones((m, 1))])
-    a_eq = np.vstack([np.hstack([u, np.zeros((3, 1))]), np.r_[np.ones(m), 0.0]])
-    b_eq = np.array([0.0, 0.0, 0.0, 1.0])
-    res = _linprog(
-        c,
-        A_ub=a_ub,
-        b_ub=np.zeros(m),
-        A_eq=a_eq,
-        b_eq=b_eq,
-        bounds=[(0, None)] * m + [(0, 1)],
-        tight=tight,
-    )
-    return float(res.x[-1]) if res is not None and res.status == 0 else None
-
-
-def separation_margin(w, tight=False):
-    """Verified margin of the best separating plane: min_j a.u_j / |a| for the plane a
-    the LP returns (u_j the unit columns). > 0 proves the origin is outside conv(W),
-    at distance at least that times min_j |w_j| (>= 1 here)."""
-    u = _unit_columns(w)
-    m = u.shape[1]
-    c = np.array([0.0, 0.0, 0.0, -1.0])
-    a_ub = np.hstack([-u.T, np.ones((m, 1))])
-    res = _linprog(
-        c, A_ub=a_ub, b_ub=np.zeros(m), bounds=[(-1, 1)] * 3 + [(0, None)], tight=tight
-    )
-    if res is None:
-        return 0.0
-    a = res.x[:3]
-    na = np.linalg.norm(a)
-    if na == 0.0:
-        return 0.0
-    return float(np.min(a @ u) / na)
-
-
-def relative_rank3_gap(w):
-    """Smallest / largest singular value of the unit-column W (0 when m < 3)."""
-    s = np.linalg.svd(_unit_columns(w), compute_uv=False)
-    return float(s[2] / s[0]) if len(s) == 3 else 0.0
-
-
-def hull_epsilon(w):
-    """Least distance from the origin to a facet plane of conv(W) (origin inside)."""
-    hull = ConvexHull(w.T)
-    return float(np.min(-hull.equations[:, 3]))
-
-
-def distance_outside(w):
-    """Distance from the origin to conv(W), assuming the origin is outside conv(W):
-    the least distance to a vertex, an edge or a triangle of the columns of W."""
-    pts = w.T
-    m = len(pts)
-    best = float(np.min(np.linalg.norm(pts, axis=1)))
-    if m >= 2:
-        i, j = np.array(list(itertools.combinations(range(m), 2))).T
-        a, e = pts[i], pts[j] - pts[i]
-        ee = (e * e).sum(1)
-        s = np.clip(-(a * e).sum(1) / np.where(ee > 0, ee, 1.0), 0.0, 1.0)
-        best = min(best, float(np.min(np.linalg.norm(a + s[:, None] * e, axis=1))))
-    if m >= 3:
-        i, j, k = np.array(list(itertools.combinations(range(m), 3))).T
-        a, e1, e2 = pts[i], pts[j] - pts[i], pts[k] - pts[i]
-        g11, g12, g22 = (e1 * e1).sum(1), (e1 * e2).sum(1), (e2 * e2).sum(1)
-        r1, r2 = -(a * e1).sum(1), -(a * e2).sum(1)
-        det = g11 * g22 - g12 * g12
-        ok = det > 1e-12 * g11 * g22
-        det = np.where(ok, det, 1.0)
-        x = (r1 * g22 - r2 * g12) / det
-        y = (g11 * r2 - g12 * r1) / det
-        inside = ok & (x >= 0) & (y >= 0) & (x + y <= 1)
-        if inside.any():
-            nrm = np.cross(e1[inside], e2[inside])
-            dist = np.abs((nrm * a[inside]).sum(1)) / np.linalg.norm(nrm, axis=1)
-            best = min(best, float(np.min(dist)))
-    return best
 
 
 @dataclass
@@ -269,11 +110,21 @@ class Ref:
     note: str = ""
 
 
+def lp_equilibrium_unit(w, tight=False):
+    """lp_equilibrium on the unit-column W (the same answer, comparable margins)."""
+    return lp_equilibrium(unit_columns(w), tight=tight)
+
+
+def lp_fc_margin_unit(w, tight=False):
+    """lp_interior_margin on the unit-column W."""
+    return lp_interior_margin(unit_columns(w), tight=tight)
+
+
 def classify(w):
     """Reference equilibrium / force closure / epsilon of a wrench matrix."""
-    eq = lp_equilibrium(w)
+    eq = lp_equilibrium_unit(w)
     if eq:
-        t = lp_fc_margin(w)
+        t = lp_fc_margin_unit(w)
         if t is not None and t > MARGIN:
             gap = relative_rank3_gap(w)
             if gap > MARGIN:
@@ -291,77 +142,9 @@ def classify(w):
     return Ref(False, note=f"eq_lp={eq}, sep={sep:.3g}")
 
 
-def two_finger_required_friction(p, tau, n):
-    """Closed form for 2 fingers. Zero net force and torque make the two forces
-    opposite and directed along the line p0 p1 (d its direction). Both can have a
-    positive normal component iff d.n_0 and d.n_1 have opposite signs, and then
-    mu* = max_i |d.tau_i| / |d.n_i|; otherwise no friction suffices (inf)."""
-    d = p[1] - p[0]
-    if not np.any(d):
-        return math.inf  # one point: the forces share a normal and cannot cancel
-    d = d / np.linalg.norm(d)
-    dn = n @ d
-    if not dn[0] * dn[1] < 0:
-        return math.inf
-    return float(np.max(np.abs(tau @ d) / np.abs(dn)))
-
-
 # --------------------------------------------------------------------------------------
 # Random grasps
 # --------------------------------------------------------------------------------------
-
-
-def random_convex(rng):
-    n = int(rng.integers(3, 13))
-    while True:
-        ang = rng.uniform(0, 2 * np.pi, n)
-        r = rng.uniform(rng.uniform(0.2, 0.95), 1.0, n)
-        pts = np.c_[r * np.cos(ang), r * np.sin(ang)]
-        try:
-            hull = ConvexHull(pts)
-        except QhullError:  # degenerate draw: redraw
-            continue
-        if hull.volume > 0.05:
-            return pts[hull.vertices]  # CCW
-
-
-def random_star(rng):
-    n = int(rng.integers(3, 13))
-    while True:
-        ang = np.sort(rng.uniform(0, 2 * np.pi, n))
-        gaps = np.diff(np.r_[ang, ang[0] + 2 * np.pi])
-        if gaps.max() < 0.9 * np.pi and gaps.min() > 0.05:
-            break
-    r = rng.uniform(0.2, 1.0, n)
-    return np.c_[r * np.cos(ang), r * np.sin(ang)]  # CCW, star-shaped about 0
-
-
-def random_similarity(rng, v):
-    th = rng.uniform(0, 2 * np.pi)
-    rot = np.array([[np.cos(th), -np.sin(th)], [np.sin(th), np.cos(th)]])
-    scale = 10.0 ** rng.uniform(-1, 1)
-    shift = rng.uniform(-5, 5, 2)
-    return scale * v @ rot.T + shift
-
-
-def random_contacts(rng, v, k):
-    """k contacts (edge, t), each at least 1e-5 rho away from every other edge."""
-    n_v = len(v)
-    _, _, rho, _ = ref_polygon(v)
-    a, b = v, np.roll(v, -1, axis=0)
-    edges = np.empty(k, dtype=np.int64)
-    ts = np.empty(k)
-    for f in range(k):
-        while True:
-            e = int(rng.integers(0, n_v))
-            t = float(rng.uniform(0.02, 0.98))
-            p = v[e] + t * (v[(e + 1) % n_v] - v[e])
-            dist = point_segment_distances(p[None], a, b)[0]
-            dist[e] = np.inf
-            if dist.min() > 1e-5 * rho:
-                break
-        edges[f], ts[f] = e, t
-    return edges, ts
 
 
 @dataclass
@@ -401,10 +184,10 @@ def make_batches():
             e_t = [random_contacts(rng, v, k) for _ in range(BATCH)]
             edges = np.array([e for e, _ in e_t])
             ts = np.array([t for _, t in e_t])
-            points = ref_contacts(v, edges, ts)[0]
+            points = contact_frames(v, edges, ts)[0]
             batch = Batch(v, star, mu, edges, ts, points)
             for b in range(BATCH):
-                w = ref_wrenches(v, edges[b], ts[b], mu)
+                w = primitive_wrenches(v, edges[b], ts[b], mu)
                 batch.w.append(w)
                 batch.ref.append(classify(w))
             out.append(batch)
@@ -439,8 +222,8 @@ def test_random_grasps_cover_the_intended_cases(batches):
     neq = sum(bool(r.definite and not r.equilibrium) for r in refs)
     assert fc > 1000 and neq > 1000, (fc, eq_only, neq)
     polygons = [bt.vertices for bt in batches[:: len(MUS)]]
-    assert sum(ref_is_convex(v) is False for v in polygons) > N_POLYGONS // 4
-    cw = sum(ref_polygon(v)[0] < 0 for v in polygons)
+    assert sum(is_convex(v) is False for v in polygons) > N_POLYGONS // 4
+    cw = sum(signed_area(v) < 0 for v in polygons)
     assert N_POLYGONS // 4 < cw < 3 * N_POLYGONS // 4
     per_case = {}
     for bt in batches:
@@ -461,7 +244,7 @@ def test_reference_matches_planar_facts(batches):
             if bt.mu == 0 and bt.k < 4 and r.force_closure:
                 problems.append(bt.reproducer(b, " (mu = 0, < 4 fingers, ref FC)"))
             if bt.k == 2 and bt.mu > 0:
-                p, tau, n = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
+                p, tau, n = contact_frames(bt.vertices, bt.edges[b], bt.t[b])
                 mu_star = two_finger_required_friction(p, tau, n)
                 if abs(bt.mu - mu_star) < 1e-6:
                     continue
@@ -480,17 +263,18 @@ def test_reference_matches_planar_facts(batches):
 def test_polygon_attributes_match_reference(batches):
     for bt in batches[:: len(MUS)]:
         v = bt.vertices
-        area, c, rho, perimeter = ref_polygon(v)
+        area, length = signed_area(v), perimeter(v)
+        c, r_max = centroid(v), rho(v)
         for given in (v, v.tolist(), tuple(map(tuple, v)), np.vstack([v, v[:1]])):
             poly = fcgrasp.Polygon(given)
             np.testing.assert_array_equal(poly.vertices, v)
             assert poly.n_edges == len(v)
             np.testing.assert_allclose(poly.area, abs(area), rtol=1e-12)
-            np.testing.assert_allclose(poly.perimeter, perimeter, rtol=1e-12)
-            np.testing.assert_allclose(poly.rho, rho, rtol=1e-12)
-            np.testing.assert_allclose(poly.centroid, c, rtol=0, atol=1e-12 * rho)
+            np.testing.assert_allclose(poly.perimeter, length, rtol=1e-12)
+            np.testing.assert_allclose(poly.rho, r_max, rtol=1e-12)
+            np.testing.assert_allclose(poly.centroid, c, rtol=0, atol=1e-12 * r_max)
             assert poly.is_ccw == (area > 0)
-            convex = ref_is_convex(v)
+            convex = is_convex(v)
             if convex is not None:
                 assert poly.is_convex == convex
 
@@ -586,7 +370,7 @@ def test_two_finger_required_friction_closed_form(batches):
         got = fcgrasp.required_friction(bt.vertices, bt.points, mu=bt.mu)
         assert got.shape == (BATCH,)
         for b, mu_star in enumerate(got):
-            p, tau, nrm = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
+            p, tau, nrm = contact_frames(bt.vertices, bt.edges[b], bt.t[b])
             want = two_finger_required_friction(p, tau, nrm)
             n += 1
             if want > MAX_REQUIRED_FRICTION:
@@ -594,7 +378,7 @@ def test_two_finger_required_friction_closed_form(batches):
             elif mu_star >= want:
                 ok = mu_star <= want * (1 + 1e-10)
             else:
-                w = ref_wrenches(bt.vertices, bt.edges[b], bt.t[b], mu_star)
+                w = primitive_wrenches(bt.vertices, bt.edges[b], bt.t[b], mu_star)
                 ok = not _outside_beyond_tolerance(w, distance_outside(w))
             if not ok:
                 problems.append(
@@ -617,11 +401,11 @@ def test_required_friction_is_the_equilibrium_threshold(batches):
     checked = 0
 
     def no_equilibrium_expected(w, b, bt, what):
-        if lp_equilibrium(w, tight=True) is False:
+        if lp_equilibrium_unit(w, tight=True) is False:
             return
         if separation_margin(w, tight=True) > 0:
             return  # proven outside: HiGHS' tolerance accepted a near miss
-        t = lp_fc_margin(w, tight=True)
+        t = lp_fc_margin_unit(w, tight=True)
         if t is not None and t > MARGIN:
             extra = f"\n  {what}: equilibrium (interior margin {t:.3g})"
             problems.append(bt.reproducer(b, extra))
@@ -629,7 +413,7 @@ def test_required_friction_is_the_equilibrium_threshold(batches):
             ambiguous.append(bt.reproducer(b, f" ({what}, t*={t})"))
 
     def equilibrium_expected(w, b, bt, what):
-        if lp_equilibrium(w, tight=True):
+        if lp_equilibrium_unit(w, tight=True):
             return
         sep = separation_margin(w, tight=True)
         # sep * min |w_j| is a lower bound on the distance, min |w_j| >= 1.
@@ -651,12 +435,12 @@ def test_required_friction_is_the_equilibrium_threshold(batches):
                 continue
             checked += 1
             if math.isinf(mu_star):
-                w = ref_wrenches(bt.vertices, e, t, 1e3)
+                w = primitive_wrenches(bt.vertices, e, t, 1e3)
                 no_equilibrium_expected(w, b, bt, "mu*=inf, mu=1e3")
                 continue
-            w_hi = ref_wrenches(bt.vertices, e, t, mu_star * (1 + RF_DELTA))
+            w_hi = primitive_wrenches(bt.vertices, e, t, mu_star * (1 + RF_DELTA))
             equilibrium_expected(w_hi, b, bt, f"mu*={mu_star!r}, at mu*(1+delta)")
-            w_lo = ref_wrenches(bt.vertices, e, t, mu_star * (1 - RF_DELTA))
+            w_lo = primitive_wrenches(bt.vertices, e, t, mu_star * (1 - RF_DELTA))
             no_equilibrium_expected(w_lo, b, bt, f"mu*={mu_star!r}, at mu*(1-delta)")
     assert checked >= 1000
     shown = "\n".join(ambiguous[:10])
@@ -681,18 +465,18 @@ def test_wrenches_match_reference(batches):
 def test_analyze_resolves_contacts_like_the_reference(batches):
     problems = []
     for bt in batches[::11]:
-        _, _, _, perimeter = ref_polygon(bt.vertices)
+        total = perimeter(bt.vertices)
         lengths = np.hypot(*(np.roll(bt.vertices, -1, axis=0) - bt.vertices).T)
         cum = np.r_[0.0, np.cumsum(lengths)]
         for b in range(0, BATCH, 4):
             a = fcgrasp.analyze(bt.vertices, bt.points[b], mu=bt.mu)
-            p, _, n = ref_contacts(bt.vertices, bt.edges[b], bt.t[b])
-            s = (cum[bt.edges[b]] + bt.t[b] * lengths[bt.edges[b]]) / perimeter
+            p, _, n = contact_frames(bt.vertices, bt.edges[b], bt.t[b])
+            s = (cum[bt.edges[b]] + bt.t[b] * lengths[bt.edges[b]]) / total
             checks = {
                 "edges": np.array_equal(np.asarray(a.edges), bt.edges[b]),
                 "t": np.allclose(a.t, bt.t[b], rtol=0, atol=1e-12),
                 "s": np.allclose(a.s, s, rtol=0, atol=1e-12),
-                "contacts": np.allclose(a.contacts, p, rtol=0, atol=1e-12 * perimeter),
+                "contacts": np.allclose(a.contacts, p, rtol=0, atol=1e-12 * total),
                 "normals": np.allclose(a.normals, n, rtol=0, atol=1e-12),
             }
             r = bt.ref[b]
@@ -739,14 +523,14 @@ def test_batch_form_equals_single_form(batches):
 def test_two_fingers_on_one_edge_never_balance(theta, along):
     """Two fingers on one edge share the normal n, so their normal components cannot
     cancel: no equilibrium for any mu, mu* = inf (the closed form gives inf too)."""
-    rot = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
-    square = np.array([[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]) @ rot.T
+    rot = rotation(theta)
+    square = np.array(SQUARE) @ rot.T
     points = np.array([[along[0], 0.0], [along[1], 0.0]]) @ rot.T
-    p, tau, n = ref_contacts(square, np.array([0, 0]), np.array(along))
+    p, tau, n = contact_frames(square, np.array([0, 0]), np.array(along))
     assert two_finger_required_friction(p, tau, n) == math.inf
     assert fcgrasp.required_friction(square, points) == math.inf
     for mu in [1.0, 1e3, 2.0**17, 2.0**18, 524288.0, 1e6]:
-        assert not lp_equilibrium(ref_wrenches(square, [0, 0], along, mu))
+        assert not lp_equilibrium_unit(primitive_wrenches(square, [0, 0], along, mu))
         assert not fcgrasp.is_force_closure(square, points, mu=mu), mu
         assert not fcgrasp.is_equilibrium(square, points, mu=mu), mu
         assert fcgrasp.epsilon(square, points, mu=mu) == 0.0, mu

@@ -7,71 +7,36 @@ import json
 
 import numpy as np
 import pytest
-from scipy.optimize import linprog
 
 import fcgrasp
-
-SQUARE = [[0, 0], [2, 0], [2, 2], [0, 2]]  # centroid (1, 1), rho = sqrt 2
-H = 3 ** 0.5 / 2
-TRIANGLE = [[0, 0], [1, 0], [0.5, H]]
-
-
-def ref_wrench_matrix(v, points, directions):
-    """Columns (u_x, u_y, cross(p - c, u) / rho) for unit u, written without fcgrasp."""
-    v = np.asarray(v, float)
-    nxt = np.roll(v, -1, axis=0)
-    cross = v[:, 0] * nxt[:, 1] - nxt[:, 0] * v[:, 1]
-    a2 = cross.sum()
-    c = np.array([((v[:, 0] + nxt[:, 0]) * cross).sum(), ((v[:, 1] + nxt[:, 1]) * cross).sum()]) / (3 * a2)
-    rho = np.linalg.norm(v - c, axis=1).max()
-    u = np.asarray(directions, float)
-    u = u / np.linalg.norm(u, axis=1)[:, None]
-    r = np.asarray(points, float) - c
-    return np.vstack([u[:, 0], u[:, 1], (r[:, 0] * u[:, 1] - r[:, 1] * u[:, 0]) / rho])
-
-
-def lp_equilibrium(a):
-    """Non-negative f summing to 1 with A f = 0, or None."""
-    res = linprog(np.zeros(3), A_eq=np.vstack([a, np.ones(3)]), b_eq=[0, 0, 0, 1], bounds=[(0, None)] * 3)
-    return res.x if res.status == 0 else None
-
-
-def lp_interior_margin(a):
-    """max t with A f = 0, sum f = 1, f_i >= t (> 0 iff the origin is in relint conv)."""
-    c = np.array([0, 0, 0, -1.0])
-    a_eq = np.zeros((4, 4))
-    a_eq[:3, :3] = a
-    a_eq[3, :3] = 1
-    a_ub = np.hstack([-np.eye(3), np.ones((3, 1))])
-    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(3), A_eq=a_eq, b_eq=[0, 0, 0, 1], bounds=[(0, None)] * 3 + [(None, None)])
-    return -res.fun if res.status == 0 else -np.inf
-
-
-def lp_conv_meets_lin(a):
-    """lambda w1 + (1 - lambda) w2 = s w3 for some lambda in [0, 1], s real."""
-    # Variables lambda, s: lambda (w1 - w2) - s w3 = -w2.
-    a_eq = np.column_stack([a[:, 0] - a[:, 1], -a[:, 2]])
-    res = linprog(np.zeros(2), A_eq=a_eq, b_eq=-a[:, 1], bounds=[(0, 1), (None, None)])
-    return res.status == 0
-
+from reference import (
+    FC_TOL,
+    SQUARE_2X2,
+    TRIANGLE,
+    TRIANGLE_MIDS,
+    equilibrium_weights,
+    lp_conv_meets_lin,
+    lp_interior_margin,
+    unit_force_wrenches,
+)
+from reference import TRIANGLE_HEIGHT as H
 
 # --- hand-derived ------------------------------------------------------------------
 
 
 def test_concurrent_normals_of_the_triangle_balance_equally():
-    mids = [[0.5, 0], [0.75, H / 2], [0.25, H / 2]]
     inward = [[0, 1], [-H, -0.5], [H, -0.5]]  # all through the centroid, 120 degrees apart
-    r = fcgrasp.three_force_equilibrium(TRIANGLE, mids, inward)
+    r = fcgrasp.three_force_equilibrium(TRIANGLE, TRIANGLE_MIDS, inward)
     assert r.rank == 2 and r.conv_meets_lin and r.origin_in_interior and r.equilibrium
     np.testing.assert_allclose(r.magnitudes, [1 / 3] * 3, atol=1e-12)
-    np.testing.assert_allclose(r.wrenches, ref_wrench_matrix(TRIANGLE, mids, inward), atol=1e-15)
+    np.testing.assert_allclose(r.wrenches, unit_force_wrenches(TRIANGLE, TRIANGLE_MIDS, inward), atol=1e-15)
 
 
 def test_concurrent_forces_off_the_centroid():
     # Bottom (1, 0) pushing up; left (0, 1.5) along (1, -0.5); right (2, 1.5) along
     # (-1, -0.5): all three lines pass through (1, 1). Force balance: x gives
     # b = c, y gives a = (b + c) 0.5 / sqrt(1.25) = b / sqrt(1.25); a + 2b = 1.
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[1, 0], [0, 1.5], [2, 1.5]], [[0, 3], [2, -1], [-1, -0.5]])
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[1, 0], [0, 1.5], [2, 1.5]], [[0, 3], [2, -1], [-1, -0.5]])
     k = 1.25 ** 0.5
     b = 1 / (2 + 1 / k)
     assert r.rank == 2 and r.origin_in_interior and r.conv_meets_lin
@@ -84,19 +49,19 @@ def test_concurrent_but_one_force_reversed():
     # so f1 and f2 have opposite signs: no equilibrium, conv(w1, w2) misses lin(w3);
     # reversing F1 again ("changing the direction of F3" in the paper's terms)
     # restores the interior case.
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[1, 0], [0, 1.5], [2, 1.5]], [[0, -1], [1, -0.5], [-1, -0.5]])
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[1, 0], [0, 1.5], [2, 1.5]], [[0, -1], [1, -0.5], [-1, -0.5]])
     assert r.rank == 2
     assert not r.conv_meets_lin and not r.origin_in_interior
     assert r.magnitudes is None and not r.equilibrium
     # Put the reversed force third: w1, w2 (same-signed weights) meet lin(w3).
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[0, 1.5], [2, 1.5], [1, 0]], [[1, -0.5], [-1, -0.5], [0, -1]])
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[0, 1.5], [2, 1.5], [1, 0]], [[1, -0.5], [-1, -0.5], [0, -1]])
     assert r.conv_meets_lin and not r.origin_in_interior and r.magnitudes is None
 
 
 def test_non_concurrent_forces_have_full_rank():
     # Up at x = 0.5, left at y = 1.5, down at x = 1: lines x = 0.5 and y = 1.5 meet
     # at (0.5, 1.5), which is not on x = 1.
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[0.5, 0], [2, 1.5], [1, 2]], [[0, 1], [-1, 0], [0, -1]])
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[0.5, 0], [2, 1.5], [1, 2]], [[0, 1], [-1, 0], [0, -1]])
     assert r.rank == 3
     assert not r.conv_meets_lin and not r.origin_in_interior and r.magnitudes is None
 
@@ -104,29 +69,29 @@ def test_non_concurrent_forces_have_full_rank():
 def test_parallel_forces_have_rank_two():
     # Up at x = 0.5 and x = 1.5, down at x = 1: parallel lines; torques about (1, 1)
     # are -0.5 f1 + 0.5 f2 = 0, and f1 + f2 = f3: f = (1/4, 1/4, 1/2).
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[0.5, 0], [1.5, 0], [1, 2]], [[0, 1], [0, 1], [0, -1]])
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[0.5, 0], [1.5, 0], [1, 2]], [[0, 1], [0, 1], [0, -1]])
     assert r.rank == 2 and r.origin_in_interior
     np.testing.assert_allclose(r.magnitudes, [0.25, 0.25, 0.5], atol=1e-12)
 
 
 def test_two_opposite_forces_and_an_idle_third():
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[1, 0], [1, 2], [0, 1]], [[0, 1], [0, -1], [1, 0]])
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[1, 0], [1, 2], [0, 1]], [[0, 1], [0, -1], [1, 0]])
     assert r.rank == 2 and r.conv_meets_lin and not r.origin_in_interior
     np.testing.assert_allclose(r.magnitudes, [0.5, 0.5, 0.0], atol=1e-12)
 
 
 def test_forces_on_one_line_have_rank_one():
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[1, 0], [1, 2], [1, 0]], [[0, 1], [0, -1], [0, 1]])
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[1, 0], [1, 2], [1, 0]], [[0, 1], [0, -1], [0, 1]])
     assert r.rank == 1 and r.conv_meets_lin and r.origin_in_interior
     np.testing.assert_allclose(r.magnitudes, [0.25, 0.5, 0.25], atol=1e-12)
-    assert ref_wrench_matrix(SQUARE, [[1, 0], [1, 2], [1, 0]], [[0, 1], [0, -1], [0, 1]]) @ r.magnitudes == pytest.approx(0)
+    assert unit_force_wrenches(SQUARE_2X2, [[1, 0], [1, 2], [1, 0]], [[0, 1], [0, -1], [0, 1]]) @ r.magnitudes == pytest.approx(0)
 
 
 # --- random cases against linprog --------------------------------------------------------
 
 
 def random_case(rng, concurrent):
-    v = np.array(SQUARE, float) + rng.normal(0, 0.05, (4, 2)) * [[0, 0], [1, 0], [1, 1], [0, 1]]
+    v = np.array(SQUARE_2X2, float) + rng.normal(0, 0.05, (4, 2)) * [[0, 0], [1, 0], [1, 1], [0, 1]]
     edges = rng.integers(0, 4, 3)
     t = rng.uniform(0.05, 0.95, 3)
     nxt = np.roll(v, -1, axis=0)
@@ -141,22 +106,22 @@ def random_case(rng, concurrent):
 
 
 @pytest.mark.parametrize("concurrent", [True, False])
-def test_random_cases_agree_with_linprog(concurrent):
+def test_random_three_force_cases_agree_with_linprog(concurrent):
     rng = np.random.default_rng(11 if concurrent else 12)
     kinds = set()
     for _ in range(150):
         v, points, directions = random_case(rng, concurrent)
         r = fcgrasp.three_force_equilibrium(v, points, directions)
-        a = ref_wrench_matrix(v, r.contacts, directions)
+        a = unit_force_wrenches(v, r.contacts, directions)
         np.testing.assert_allclose(r.wrenches, a, atol=1e-9)
         assert r.rank == np.linalg.matrix_rank(a, tol=1e-8)
-        f = lp_equilibrium(a) if r.rank < 3 else None
-        margin = lp_interior_margin(a) if r.rank < 3 else -np.inf
+        f = equilibrium_weights(a) if r.rank < 3 else None
+        margin = lp_interior_margin(a) if r.rank < 3 else None
         assert (r.magnitudes is not None) == (f is not None)
         if f is not None:
             np.testing.assert_allclose(r.magnitudes, f, atol=1e-6)
             np.testing.assert_allclose(a @ r.magnitudes, 0, atol=1e-8)
-        assert r.origin_in_interior == (margin > 1e-9)
+        assert r.origin_in_interior == (margin is not None and margin > FC_TOL)
         assert r.conv_meets_lin == (r.rank < 3 and lp_conv_meets_lin(a))
         kinds.add((r.rank, r.conv_meets_lin, r.origin_in_interior))
     if concurrent:
@@ -170,23 +135,22 @@ def test_random_cases_agree_with_linprog(concurrent):
 
 
 def test_bad_input_names_the_argument():
-    mids = [[0.5, 0], [0.75, H / 2], [0.25, H / 2]]
     with pytest.raises(fcgrasp.InvalidArgumentError, match=r"direction 2 is \(0, 0\)"):
-        fcgrasp.three_force_equilibrium(TRIANGLE, mids, [[0, 1], [1, 0], [0, 0]])
+        fcgrasp.three_force_equilibrium(TRIANGLE, TRIANGLE_MIDS, [[0, 1], [1, 0], [0, 0]])
     with pytest.raises(fcgrasp.InvalidArgumentError, match="direction 0"):
-        fcgrasp.three_force_equilibrium(TRIANGLE, mids, [[np.nan, 1], [1, 0], [0, 1]])
+        fcgrasp.three_force_equilibrium(TRIANGLE, TRIANGLE_MIDS, [[np.nan, 1], [1, 0], [0, 1]])
     with pytest.raises(fcgrasp.InvalidArgumentError, match=r"`directions`.*\(3, 2\)"):
-        fcgrasp.three_force_equilibrium(TRIANGLE, mids, [[0, 1], [1, 0]])
+        fcgrasp.three_force_equilibrium(TRIANGLE, TRIANGLE_MIDS, [[0, 1], [1, 0]])
     with pytest.raises(fcgrasp.InvalidArgumentError, match=r"`contacts`.*exactly 3"):
-        fcgrasp.three_force_equilibrium(TRIANGLE, mids[:2], [[0, 1], [1, 0], [0, 1]])
+        fcgrasp.three_force_equilibrium(TRIANGLE, TRIANGLE_MIDS[:2], [[0, 1], [1, 0], [0, 1]])
     with pytest.raises(fcgrasp.InvalidContactError, match="contact 1"):
         fcgrasp.three_force_equilibrium(TRIANGLE, [[0.5, 0], [0.5, 0.5], [0.25, H / 2]], [[0, 1], [1, 0], [0, 1]])
     with pytest.raises(TypeError):
-        fcgrasp.three_force_equilibrium(TRIANGLE, mids, "up")
+        fcgrasp.three_force_equilibrium(TRIANGLE, TRIANGLE_MIDS, "up")
 
 
-def test_result_is_immutable_and_json_serialisable():
-    r = fcgrasp.three_force_equilibrium(SQUARE, [[0.5, 0], [2, 1.5], [1, 2]], [[0, 1], [-1, 0], [0, -1]])
+def test_three_force_result_is_immutable_and_json_serialisable():
+    r = fcgrasp.three_force_equilibrium(SQUARE_2X2, [[0.5, 0], [2, 1.5], [1, 2]], [[0, 1], [-1, 0], [0, -1]])
     d = json.loads(json.dumps(r.to_dict(), allow_nan=False))
     assert d["rank"] == 3 and d["magnitudes"] is None and len(d["wrenches"]) == 3
     assert repr(r).startswith("ThreeForceEquilibrium(rank=3")

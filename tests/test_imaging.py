@@ -11,6 +11,7 @@ import shapely
 from shapely.geometry import Polygon as ShapelyPolygon
 
 import fcgrasp
+from reference import rotation
 
 H, W = 240, 320
 
@@ -33,10 +34,9 @@ def draw(vertices, *, height=H, width=W, object_level=210, background=40, noise=
 
 
 def rotated(vertices, degrees, centre):
-    a = math.radians(degrees)
-    c, s = math.cos(a), math.sin(a)
+    """The vertices turned CCW by ``degrees`` about ``centre``."""
     v = np.asarray(vertices, dtype=float) - centre
-    return v @ np.array([[c, s], [-s, c]]) + centre
+    return v @ rotation(math.radians(degrees)).T + centre
 
 
 def assert_same_vertices(found, expected, within=1.5):
@@ -112,7 +112,7 @@ def test_float_images_and_threshold_in_their_own_scale():
         fcgrasp.polygon_from_image(image, threshold=0.9)
 
 
-def test_tolerance_and_max_vertices():
+def test_tolerance_and_max_vertices_bound_the_vertex_count():
     angles = np.linspace(0, 2 * np.pi, 720, endpoint=False)
     circle = CENTRE + 90 * np.stack([np.cos(angles), np.sin(angles)], axis=1)
     image = draw(circle, supersample=4)
@@ -126,7 +126,7 @@ def test_tolerance_and_max_vertices():
     assert_same_vertices(fcgrasp.polygon_from_image(draw(octagon, supersample=4)), octagon)
 
 
-def test_files_round_trip(tmp_path: Path):
+def test_png_bmp_and_jpeg_files_give_back_the_drawn_triangle(tmp_path: Path):
     matplotlib = pytest.importorskip("matplotlib")
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -158,14 +158,14 @@ def test_images_without_an_object_raise_clear_errors(image, error, fragment):
         fcgrasp.polygon_from_image(image)
 
 
-def test_speck_is_too_small():
+def test_single_pixel_speck_is_no_object():
     image = np.zeros((40, 40), dtype=np.uint8)
     image[20, 20] = 255  # the median filter removes a single pixel
     with pytest.raises(fcgrasp.InvalidImageError, match="no object"):
         fcgrasp.polygon_from_image(image)
 
 
-def test_bad_arguments():
+def test_bad_outline_arguments_name_the_argument():
     image = draw(RECTANGLE)
     with pytest.raises(fcgrasp.InvalidArgumentError, match="max_vertices"):
         fcgrasp.polygon_from_image(image, max_vertices=2)
@@ -177,7 +177,7 @@ def test_bad_arguments():
         fcgrasp.polygon_from_image(image, threshold="high")
 
 
-def test_missing_and_corrupt_files(tmp_path: Path):
+def test_missing_truncated_and_empty_files_raise_naming_the_file(tmp_path: Path):
     with pytest.raises(FileNotFoundError):
         fcgrasp.polygon_from_image(tmp_path / "nothing.png")
     text = tmp_path / "notes.png"
@@ -202,7 +202,7 @@ def test_missing_and_corrupt_files(tmp_path: Path):
         fcgrasp.read_image(tmp_path)
 
 
-def test_outline_solves():
+def test_outline_of_a_noisy_rotated_l_shape_solves_to_force_closure():
     vertices = fcgrasp.polygon_from_image(draw(rotated(L_SHAPE, 30, CENTRE), noise=20, supersample=4))
     result = fcgrasp.solve(vertices, seed=3)
     assert result.force_closure

@@ -68,7 +68,7 @@ def test_json_lines_round_trip(tmp_path: Path):
     "content, fragment",
     [("{broken", "not valid JSON"), ('{"contacts": []}', "missing vertices"), ("[1, 2]", "from a dict")],
 )
-def test_bad_result_files(tmp_path: Path, content, fragment):
+def test_bad_result_files_raise_naming_the_problem_and_line(tmp_path: Path, content, fragment):
     path = tmp_path / "bad.json"
     path.write_text(content)
     with pytest.raises(fcgrasp.FcgraspError, match=fragment):
@@ -79,7 +79,7 @@ def test_bad_result_files(tmp_path: Path, content, fragment):
         fio.load_results(lines)
 
 
-def test_load_shape_formats(tmp_path: Path):
+def test_load_shape_reads_json_geojson_csv_and_gallery_names(tmp_path: Path):
     expected = [[0.0, 0.0], [3.0, 0.0], [3.0, 1.0], [0.0, 1.0]]
     (tmp_path / "a.json").write_text(json.dumps({"vertices": expected}))
     (tmp_path / "b.geojson").write_text(json.dumps(
@@ -104,7 +104,7 @@ def test_load_shape_reads_images(tmp_path: Path):
     assert sorted(map(tuple, np.round(vertices, 6).tolist())) == [(30, 40), (30, 80), (100, 40), (100, 80)]
 
 
-def test_records_pickle():
+def test_result_records_and_error_records_pickle():
     import pickle
 
     result = fcgrasp.solve(fcgrasp.shapes.get("pentagon"), seed=3, generations=10)

@@ -10,120 +10,9 @@ import math
 import fcgrasp
 import numpy as np
 import pytest
-from scipy.optimize import linprog
-from scipy.spatial import ConvexHull
+from reference import SQUARE, lp_force_closure, lp_nguyen_step4_margin, random_convex, rotation, wrenches_at
 
 GALLERY = fcgrasp.shapes.gallery()
-
-
-# --- independent references (SPEC section 2 and 3, written without fcgrasp) -----------
-
-
-def ref_frame(v):
-    """Area centroid, rho, and per edge: start, unit tangent, length, unit inward normal."""
-    v = np.asarray(v, float)
-    nxt = np.roll(v, -1, axis=0)
-    cross = v[:, 0] * nxt[:, 1] - nxt[:, 0] * v[:, 1]
-    a2 = cross.sum()
-    c = np.array([((v[:, 0] + nxt[:, 0]) * cross).sum(), ((v[:, 1] + nxt[:, 1]) * cross).sum()]) / (3 * a2)
-    rho = np.linalg.norm(v - c, axis=1).max()
-    d = nxt - v
-    length = np.linalg.norm(d, axis=1)
-    tau = d / length[:, None]
-    left = np.stack([-tau[:, 1], tau[:, 0]], axis=1)
-    normal = left if a2 > 0 else -left
-    return c, rho, v, tau, length, normal
-
-
-def frictionless_wrenches(v, points):
-    c, rho, start, tau, length, normal = ref_frame(v)
-    cols = []
-    for p in points:
-        dist = []
-        for a, t, l in zip(start, tau, length):
-            s = np.clip(np.dot(p - a, t), 0, l)
-            dist.append(np.linalg.norm(a + s * t - p))
-        i = int(np.argmin(dist))
-        n = normal[i]
-        r = p - c
-        cols.append([n[0], n[1], (r[0] * n[1] - r[1] * n[0]) / rho])
-    return np.array(cols).T
-
-
-def lp_force_closure(w):
-    """Origin in the interior of conv(W): rank 3 and a strictly positive null combination."""
-    if np.linalg.matrix_rank(w, tol=1e-9) < 3:
-        return False
-    m = w.shape[1]
-    c = np.zeros(m + 1)
-    c[-1] = -1.0
-    a_eq = np.zeros((4, m + 1))
-    a_eq[:3, :m] = w
-    a_eq[3, :m] = 1.0
-    a_ub = np.hstack([-np.eye(m), np.ones((m, 1))])
-    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(m), A_eq=a_eq, b_eq=[0, 0, 0, 1],
-                  bounds=[(0, None)] * m + [(None, None)])
-    return bool(res.status == 0 and -res.fun > 1e-9)
-
-
-def lp_step4_margin(v, order):
-    """Largest s such that P12, P34 exist with every band coordinate in [s, 1 - s] and
-    P34 - P12 = a1 n1 + a2 n2 = -(a3 n3 + a4 n4) (or the same with the sign of the
-    difference flipped), every a_i >= s: the construction's steps 1-4 succeed iff s > 0."""
-    _, _, start, tau, length, normal = ref_frame(v)
-    e = list(order)
-    best = -np.inf
-    for sign in (1.0, -1.0):
-        # Variables: P12 (2), P34 (2), a1..a4, s.  Maximise s.
-        nv = 9
-        a_eq, b_eq, a_ub, b_ub = [], [], [], []
-        for k in range(2):  # P34 - P12 = sign (a1 n1 + a2 n2), and = -sign (a3 n3 + a4 n4)
-            row = np.zeros(nv)
-            row[2 + k], row[k] = 1.0, -1.0
-            row[4] = -sign * normal[e[0]][k]
-            row[5] = -sign * normal[e[1]][k]
-            a_eq.append(row)
-            b_eq.append(0.0)
-            row = np.zeros(nv)
-            row[2 + k], row[k] = 1.0, -1.0
-            row[6] = sign * normal[e[2]][k]
-            row[7] = sign * normal[e[3]][k]
-            a_eq.append(row)
-            b_eq.append(0.0)
-        for point, edge in [(0, e[0]), (0, e[1]), (1, e[2]), (1, e[3])]:
-            # t = (P - a) . tau / l in [s, 1 - s]
-            g = np.zeros(nv)
-            g[2 * point:2 * point + 2] = tau[edge] / length[edge]
-            off = np.dot(start[edge], tau[edge]) / length[edge]
-            row = -g.copy()
-            row[8] = 1.0
-            a_ub.append(row)  # s - t <= 0
-            b_ub.append(-off)
-            row = g.copy()
-            row[8] = 1.0
-            a_ub.append(row)  # t + s <= 1
-            b_ub.append(1.0 + off)
-        for k in range(4):
-            row = np.zeros(nv)
-            row[4 + k], row[8] = -1.0, 1.0  # s <= a_k
-            a_ub.append(row)
-            b_ub.append(0.0)
-        c = np.zeros(nv)
-        c[8] = -1.0
-        bounds = [(None, None)] * 4 + [(0, None)] * 4 + [(None, 1)]
-        res = linprog(c, A_ub=np.array(a_ub), b_ub=b_ub, A_eq=np.array(a_eq), b_eq=b_eq, bounds=bounds)
-        if res.status == 0:
-            best = max(best, -res.fun)
-    return best
-
-
-def random_convex(rng, n):
-    while True:
-        ang = np.sort(rng.uniform(0, 2 * np.pi, n))
-        pts = np.c_[rng.uniform(1.0, 2.0) * np.cos(ang), np.sin(ang)]
-        hull = ConvexHull(pts)
-        if len(hull.vertices) == n and hull.volume > 0.3:
-            return pts[hull.vertices]
 
 
 # --- hand-derived constructions ---------------------------------------------------------
@@ -161,12 +50,11 @@ def test_rectangle_construction_is_the_pinwheel_derived_by_hand(w, h):
     assert f[0] == pytest.approx(f[2], abs=1e-6) and f[1] == pytest.approx(f[3], abs=1e-6)
     assert f[0] * w == pytest.approx(f[1] * h, abs=1e-6)
     assert f.sum() == pytest.approx(1.0)
-    assert g.force_closure and lp_force_closure(frictionless_wrenches(rect, g.contacts))
+    assert g.force_closure and lp_force_closure(wrenches_at(rect, g.contacts, mu=0))
 
 
 def test_best_pairing_of_a_square_is_one_of_the_two_pinwheels():
-    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
-    g = fcgrasp.nguyen_grasp(square, [2, 0, 3, 1])
+    g = fcgrasp.nguyen_grasp(SQUARE, [2, 0, 3, 1])
     assert g.ok and g.depth == pytest.approx(0.5, abs=1e-5)
     pinwheels = [
         {(0.75, 0.0), (1.0, 0.25), (0.25, 1.0), (0.0, 0.75)},
@@ -214,7 +102,7 @@ def test_far_apart_parallelograms_fail_at_step_four():
                 seen += 1
                 assert g.reason.startswith("step 4:") and "Π12" in g.reason
                 assert g.sector is not None and g.parallelogram12 is not None and g.p12 is None
-                assert lp_step4_margin(v, quad) <= 1e-7
+                assert lp_nguyen_step4_margin(v, quad) <= 1e-7
     assert seen > 0
 
 
@@ -236,7 +124,7 @@ def test_steps_one_to_four_agree_with_an_lp(seed):
     for quad in itertools.combinations(range(len(v)), 4):
         for order in (quad, (quad[0], quad[2], quad[1], quad[3]), (quad[0], quad[3], quad[1], quad[2])):
             g = fcgrasp.nguyen_grasp(v, list(order), pairing="given")
-            margin = lp_step4_margin(v, order)
+            margin = lp_nguyen_step4_margin(v, order)
             if g.ok:
                 assert margin > 1e-9, (order, margin)
                 assert g.depth > 0
@@ -250,7 +138,7 @@ def test_steps_one_to_four_agree_with_an_lp(seed):
 @pytest.mark.parametrize(
     "vertices",
     [
-        [[0, 0], [1, 0], [1, 1], [0, 1]],
+        SQUARE,
         [[0, 0], [2, 0], [2, 1], [0, 1]],
         [[0, 0], [4, 0], [4, 1], [0, 1]],
         [[0, 0], [0, 3], [1, 3], [1, 0]],  # clockwise
@@ -261,7 +149,7 @@ def test_square_and_rectangles_every_grasp_is_force_closure(vertices):
     assert [g.pairing for g in grasps] == [((0, 1), (2, 3)), ((0, 3), (1, 2))]
     for g in grasps:
         assert g.ok and g.force_closure and g.epsilon > 0
-        assert lp_force_closure(frictionless_wrenches(vertices, g.contacts))
+        assert lp_force_closure(wrenches_at(vertices, g.contacts, mu=0))
         assert fcgrasp.is_force_closure(vertices, g.contacts, mu=0)
         assert np.all(g.magnitudes > 0)
 
@@ -273,7 +161,7 @@ def test_random_convex_polygons_every_grasp_is_force_closure(seed):
     grasps = fcgrasp.nguyen_grasps(v)
     for g in grasps:
         assert g.ok
-        w = frictionless_wrenches(v, g.contacts)
+        w = wrenches_at(v, g.contacts, mu=0)
         assert lp_force_closure(w)
         # The magnitudes balance the wrenches.
         np.testing.assert_allclose(w @ g.magnitudes, 0, atol=1e-9)
@@ -305,7 +193,7 @@ def test_frictionless_ga_finds_force_closure_whenever_nguyen_does(name):
     for seed in range(20):
         r = fcgrasp.solve(v, fingers=4, mu=0, seed=seed)
         assert r.force_closure, (name, seed)
-        assert lp_force_closure(frictionless_wrenches(v, r.contacts)), (name, seed)
+        assert lp_force_closure(wrenches_at(v, r.contacts, mu=0)), (name, seed)
 
 
 def test_frictionless_synthesis_needs_four_fingers():
@@ -319,35 +207,33 @@ def test_frictionless_synthesis_needs_four_fingers():
 
 
 def test_bad_edges_name_the_argument():
-    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
     with pytest.raises(fcgrasp.InvalidArgumentError, match=r"`edges`.*entries 1 and 2 are both edge 1"):
-        fcgrasp.nguyen_grasp(square, [0, 1, 1, 2])
+        fcgrasp.nguyen_grasp(SQUARE, [0, 1, 1, 2])
     with pytest.raises(fcgrasp.InvalidArgumentError, match=r"edge index 7 \(entry 3\)"):
-        fcgrasp.nguyen_grasp(square, [0, 1, 2, 7])
+        fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 7])
     with pytest.raises(fcgrasp.InvalidArgumentError, match=r"edge index -1 \(entry 0\) is negative"):
-        fcgrasp.nguyen_grasp(square, [-1, 1, 2, 3])
+        fcgrasp.nguyen_grasp(SQUARE, [-1, 1, 2, 3])
     with pytest.raises(fcgrasp.InvalidArgumentError, match="4 distinct edge indices, got 3"):
-        fcgrasp.nguyen_grasp(square, [0, 1, 2])
+        fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2])
     with pytest.raises(fcgrasp.InvalidArgumentError, match="`edges`"):
-        fcgrasp.nguyen_grasp(square, 3)
+        fcgrasp.nguyen_grasp(SQUARE, 3)
     with pytest.raises(TypeError, match="entry 1"):
-        fcgrasp.nguyen_grasp(square, [0, 1.5, 2, 3])
+        fcgrasp.nguyen_grasp(SQUARE, [0, 1.5, 2, 3])
     with pytest.raises(fcgrasp.InvalidArgumentError, match="pairing"):
-        fcgrasp.nguyen_grasp(square, [0, 1, 2, 3], pairing="all")
+        fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 3], pairing="all")
     with pytest.raises(fcgrasp.InvalidArgumentError, match="limit"):
-        fcgrasp.nguyen_grasps(square, limit=-1)
-    assert fcgrasp.nguyen_grasp(square, np.array([0, 1, 2, 3], dtype=np.int32)).ok
+        fcgrasp.nguyen_grasps(SQUARE, limit=-1)
+    assert fcgrasp.nguyen_grasp(SQUARE, np.array([0, 1, 2, 3], dtype=np.int32)).ok
 
 
-def test_result_is_immutable_and_json_serialisable():
-    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
-    for g in (fcgrasp.nguyen_grasp(square, [0, 1, 2, 3]), fcgrasp.nguyen_grasp(square, [0, 2, 1, 3], pairing="given")):
+def test_nguyen_result_is_immutable_and_json_serialisable():
+    for g in (fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 3]), fcgrasp.nguyen_grasp(SQUARE, [0, 2, 1, 3], pairing="given")):
         d = json.loads(json.dumps(g.to_dict(), allow_nan=False))
         assert d["ok"] == g.ok and d["failed_step"] == g.failed_step
         assert "NguyenGrasp(ok=" in repr(g)
         with pytest.raises(AttributeError):
             g.depth = 1.0
-    d = fcgrasp.nguyen_grasp(square, [0, 1, 2, 3]).to_dict()
+    d = fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 3]).to_dict()
     assert len(d["parallelogram12"]) == 4 and len(d["contacts"]) == 4 and d["pairing"] == [[0, 1], [2, 3]]
 
 
@@ -356,7 +242,7 @@ def test_construction_is_invariant_under_similarity(seed):
     rng = np.random.default_rng(50 + seed)
     v = random_convex(rng, 6)
     angle, scale, shift = rng.uniform(0, 2 * np.pi), 10 ** rng.uniform(-3, 3), rng.uniform(-100, 100, 2)
-    rot = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+    rot = rotation(angle)
     moved = scale * v @ rot.T + shift
     a, b = fcgrasp.nguyen_grasps(v), fcgrasp.nguyen_grasps(moved)
     assert [g.pairing for g in a] == [g.pairing for g in b]

@@ -13,6 +13,7 @@ matplotlib.use("Agg")
 
 import fcgrasp  # noqa: E402
 import fcgrasp.plot  # noqa: E402
+from reference import SQUARE  # noqa: E402
 
 
 def _png(path: Path) -> bytes:
@@ -36,7 +37,7 @@ def test_grasp_plot_of_a_result_and_an_analysis(tmp_path: Path):
     _png(tmp_path / "analysis.png")
 
 
-def test_convergence_plot(tmp_path: Path):
+def test_convergence_plot_has_one_point_per_generation(tmp_path: Path):
     result = fcgrasp.solve(fcgrasp.shapes.get("circle"), seed=2, generations=30)
     ax = fcgrasp.plot.convergence(result)
     best = ax.get_lines()[0].get_ydata()
@@ -64,7 +65,7 @@ def test_fingers_at_one_point_share_a_label():
     assert sorted(t.get_text() for t in ax.texts if t.get_text()) == ["1", "2,3"]
 
 
-def test_grasp_over_an_image(tmp_path: Path):
+def test_grasp_drawn_over_an_image_outline(tmp_path: Path):
     mask = np.zeros((120, 160), dtype=bool)
     mask[30:90, 40:130] = True
     outline = fcgrasp.image_outline(mask)
@@ -91,14 +92,13 @@ def test_figure6_has_paired_panels(tmp_path: Path):
         fcgrasp.plot.figure6(results, names[:2])
 
 
-def test_nguyen_construction_plot(tmp_path: Path):
-    square = [[0, 0], [1, 0], [1, 1], [0, 1]]
-    ax = fcgrasp.plot.nguyen(square, fcgrasp.nguyen_grasp(square, [0, 1, 2, 3]))
+def test_nguyen_plot_labels_the_construction_and_a_failed_step(tmp_path: Path):
+    ax = fcgrasp.plot.nguyen(SQUARE, fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 3]))
     labels = {t.get_text() for t in ax.get_legend().get_texts()}
     assert {"object", "Π12", "Π34", "P12 P34", "sector C", "contacts", "back-projection"} <= labels
     assert "depth" in ax.get_title()
     ax.figure.savefig(tmp_path / "nguyen.png")
     _png(tmp_path / "nguyen.png")
-    failed = fcgrasp.nguyen_grasp(square, [0, 2, 1, 3], pairing="given")
-    ax = fcgrasp.plot.nguyen(square, failed)
+    failed = fcgrasp.nguyen_grasp(SQUARE, [0, 2, 1, 3], pairing="given")
+    ax = fcgrasp.plot.nguyen(SQUARE, failed)
     assert "step 1" in ax.get_title()

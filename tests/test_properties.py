@@ -8,8 +8,8 @@
   marginal (|signed epsilon| < 1e-9, rejected with ``assume``), floats to relative
   1e-7 (with an absolute floor of 1e-10, the rounding level of near-zero values).
 * contacts_at returns points on the boundary (distance to the nearest edge
-  < 1e-9 rho, computed here in numpy), at the arc length that s asks for, and s and
-  s + 1 give the same points.
+  < 1e-9 rho, computed in numpy by tests/reference.py), at the arc length that s
+  asks for, and s and s + 1 give the same points.
 
 Polygons are convex (hull of random points) or star-shaped, generally non-convex
 (sorted random angles with random radii), 3-12 vertices, either orientation.
@@ -26,6 +26,7 @@ from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
 import fcgrasp
+from reference import edge_distances, perimeter, point_at_arc_length, rho, rotation
 
 # Hypothesis turns failing examples into patches with libcst, imported lazily inside
 # pytest's report hook; there, `filterwarnings = error` makes libcst's import-time
@@ -43,41 +44,6 @@ MARGINAL = 1e-9
 RTOL = 1e-7
 ATOL = 1e-10
 NEAR_FRICTION_LIMIT = 5e5  # a factor 2 below required_friction's limit of 1e6
-
-
-# --------------------------------------------------------------------------------------
-# Independent geometry
-# --------------------------------------------------------------------------------------
-
-
-def frame(v):
-    """Area centroid and rho (shoelace about v[0])."""
-    o = v[0]
-    q = v - o
-    qn = np.roll(q, -1, axis=0)
-    cr = q[:, 0] * qn[:, 1] - qn[:, 0] * q[:, 1]
-    c = o + ((q + qn) * cr[:, None]).sum(axis=0) / (3.0 * cr.sum())
-    return c, float(np.max(np.hypot(*(v - c).T)))
-
-
-def boundary_distance(v, points):
-    """(P, n) distances from points to each edge of the polygon."""
-    a, b = v, np.roll(v, -1, axis=0)
-    d = b - a
-    w = points[:, None, :] - a[None, :, :]
-    u = np.clip((w * d).sum(-1) / (d * d).sum(-1), 0.0, 1.0)
-    return np.hypot(*(w - u[..., None] * d).transpose(2, 0, 1))
-
-
-def point_at_arc_length(v, s):
-    """Reference contacts_at: the point at arc length (s mod 1) * perimeter."""
-    d = np.roll(v, -1, axis=0) - v
-    lengths = np.hypot(*d.T)
-    cum = np.r_[0.0, np.cumsum(lengths)]
-    a = np.mod(s, 1.0) * cum[-1]
-    i = np.clip(np.searchsorted(cum, a, side="right") - 1, 0, len(v) - 1)
-    u = (a - cum[i]) / lengths[i]
-    return v[i] + u[:, None] * d[i]
 
 
 # --------------------------------------------------------------------------------------
@@ -111,10 +77,9 @@ def grasps(draw):
     edges = np.array(draw(st.lists(st.integers(0, n - 1), min_size=k, max_size=k)))
     t = np.array(draw(st.lists(st.floats(0.02, 0.98), min_size=k, max_size=k)))
     p = v[edges] + t[:, None] * (v[(edges + 1) % n] - v[edges])
-    _, rho = frame(v)
-    dist = boundary_distance(v, p)
+    dist = edge_distances(v, p)
     dist[np.arange(k), edges] = np.inf
-    assume(dist.min() > 1e-5 * rho)
+    assume(dist.min() > 1e-5 * rho(v))
     mu = draw(st.one_of(st.sampled_from([0.0, 0.1, 0.3, 1.0]), st.floats(0.01, 2.0)))
     return v, p, mu
 
@@ -137,8 +102,7 @@ def similarities(draw):
 
 
 def transform(points, theta, scale, shift):
-    rot = np.array([[np.cos(theta), -np.sin(theta)], [np.sin(theta), np.cos(theta)]])
-    return scale * (points @ rot.T + shift)
+    return scale * (points @ rotation(theta).T + shift)
 
 
 def results(v, p, mu):
@@ -195,19 +159,16 @@ def test_contacts_at_lies_on_the_boundary(v, s, closed):
     assert isinstance(pts, np.ndarray)
     assert pts.shape == (len(s), 2)
     assert pts.dtype == np.float64
-    _, rho = frame(v)
-    perimeter = np.hypot(*(np.roll(v, -1, axis=0) - v).T).sum()
-    assert np.all(boundary_distance(v, pts).min(axis=1) < 1e-9 * rho)
+    assert np.all(edge_distances(v, pts).min(axis=1) < 1e-9 * rho(v))
     ref = point_at_arc_length(v, s)
     # s within rounding of an integer may give either end of the last edge (both v[0]).
-    assert np.all(np.hypot(*(pts - ref).T) < 1e-9 * perimeter)
+    assert np.all(np.hypot(*(pts - ref).T) < 1e-9 * perimeter(v))
 
 
 @SETTINGS
 @given(polygons(), st.lists(st.floats(-3.0, 3.0), min_size=1, max_size=20))
 def test_contacts_at_wraps_with_period_one(v, s):
     s = np.array(s)
-    _, rho = frame(v)
     a = fcgrasp.contacts_at(v, s)
     b = fcgrasp.contacts_at(v, s + 1.0)
-    assert np.all(np.hypot(*(a - b).T) < 1e-9 * rho)
+    assert np.all(np.hypot(*(a - b).T) < 1e-9 * rho(v))

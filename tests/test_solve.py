@@ -8,60 +8,20 @@ import threading
 
 import numpy as np
 import pytest
-from scipy.optimize import linprog
 
 import fcgrasp
+from reference import BOWTIE, lp_force_closure, wrenches_at
 
 GALLERY = fcgrasp.shapes.gallery()
 SEEDS = range(20)
 MU = 0.3
 
 
-def reference_wrenches(vertices: np.ndarray, points: np.ndarray, mu: float) -> np.ndarray:
-    """SPEC section 3 wrenches, written independently of fcgrasp."""
-    v = np.asarray(vertices, float)
-    nxt = np.roll(v, -1, axis=0)
-    cross = v[:, 0] * nxt[:, 1] - nxt[:, 0] * v[:, 1]
-    area2 = cross.sum()
-    c = np.array([((v[:, 0] + nxt[:, 0]) * cross).sum(), ((v[:, 1] + nxt[:, 1]) * cross).sum()]) / (3 * area2)
-    rho = np.linalg.norm(v - c, axis=1).max()
-    cols = []
-    for p in points:
-        # The edge whose segment holds p.
-        d = []
-        for a, b in zip(v, nxt):
-            ab = b - a
-            t = np.clip(np.dot(p - a, ab) / np.dot(ab, ab), 0, 1)
-            d.append(np.linalg.norm(a + t * ab - p))
-        i = int(np.argmin(d))
-        tau = (nxt[i] - v[i]) / np.linalg.norm(nxt[i] - v[i])
-        n = np.array([-tau[1], tau[0]]) if area2 > 0 else np.array([tau[1], -tau[0]])
-        for f in ([n + mu * tau, n - mu * tau] if mu > 0 else [n]):
-            r = p - c
-            cols.append([f[0], f[1], (r[0] * f[1] - r[1] * f[0]) / rho])
-    return np.array(cols).T
-
-
-def lp_force_closure(w: np.ndarray) -> bool:
-    """Origin in the interior of conv(W): rank 3 and a strictly positive null combination."""
-    if np.linalg.matrix_rank(w) < 3:
-        return False
-    m = w.shape[1]
-    # maximise t: W l = 0, sum l = 1, l_i >= t.
-    c = np.zeros(m + 1)
-    c[-1] = -1.0
-    a_eq = np.zeros((4, m + 1))
-    a_eq[:3, :m] = w
-    a_eq[3, :m] = 1.0
-    a_ub = np.hstack([-np.eye(m), np.ones((m, 1))])
-    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(m), A_eq=a_eq, b_eq=[0, 0, 0, 1], bounds=[(0, None)] * m + [(None, None)])
-    return bool(res.status == 0 and -res.fun > 1e-9)
-
-
 def midpoint_triple_exists(vertices: np.ndarray) -> bool:
+    """Whether three edge midpoints of the polygon make a force-closure grasp at MU (LP)."""
     mids = (vertices + np.roll(vertices, -1, axis=0)) / 2
     return any(
-        lp_force_closure(reference_wrenches(vertices, mids[list(c)], MU))
+        lp_force_closure(wrenches_at(vertices, mids[list(c)], MU))
         for c in itertools.combinations(range(len(vertices)), 3)
     )
 
@@ -74,7 +34,7 @@ def test_paper_objective_reaches_the_midpoint_optimum(name):
         # The returned grasp's flags agree with the analysis functions and the LP.
         assert r.force_closure == fcgrasp.is_force_closure(vertices, r.contacts, MU)
         assert r.equilibrium == fcgrasp.is_equilibrium(vertices, r.contacts, MU)
-        assert r.force_closure == lp_force_closure(reference_wrenches(vertices, r.contacts, MU))
+        assert r.force_closure == lp_force_closure(wrenches_at(vertices, r.contacts, MU))
         assert r.fitness == pytest.approx(r.paper_fitness)
     if midpoint_triple_exists(vertices):
         good = sum(r.fitness <= 0.005 and r.force_closure for r in results)
@@ -148,7 +108,7 @@ def test_threads_at_once_give_the_same_results():
         np.testing.assert_array_equal(e, g)
 
 
-def test_result_fields_and_json():
+def test_result_fields_history_and_json_of_a_four_finger_solve():
     r = fcgrasp.solve(GALLERY["square"], fingers=4, mu=0.5, population=40, generations=25, seed=5, elite=3)
     assert r.history.shape == (26, 2)
     assert r.generations == 25 and r.seed == 5 and r.n_fingers == 4 and r.mu == 0.5
@@ -177,7 +137,7 @@ def test_stall_generations_stop_early():
     assert r.generations < 500 and r.history.shape == (r.generations + 1, 2)
 
 
-def test_more_fingers():
+def test_six_fingers_on_the_octagon_reach_force_closure():
     r = fcgrasp.solve(GALLERY["octagon"], fingers=6, seed=2)
     assert r.n_fingers == 6 and r.force_closure
 
@@ -200,14 +160,14 @@ def test_more_fingers():
         (dict(colour="red"), TypeError, "colour"),
     ],
 )
-def test_bad_settings(kwargs, error, fragment):
+def test_bad_settings_raise_naming_the_setting(kwargs, error, fragment):
     with pytest.raises(error) as info:
         fcgrasp.solve(GALLERY["square"], **kwargs)
     assert fragment in str(info.value)
 
 
 def test_solve_many_names_the_bad_polygon_before_working():
-    shapes = [GALLERY["square"], [[0, 0], [1, 1], [1, 0], [0, 1]], GALLERY["hexagon"]]
+    shapes = [GALLERY["square"], BOWTIE, GALLERY["hexagon"]]
     with pytest.raises(fcgrasp.InvalidPolygonError, match="polygon 1: .*edges 0 and 2 intersect"):
         fcgrasp.solve_many(shapes, seed=1)
 
