@@ -87,6 +87,7 @@ def rho(v):
 
 
 def perimeter(v):
+    """Sum of the edge lengths."""
     v = np.asarray(v, dtype=float)
     return float(np.hypot(*(np.roll(v, -1, axis=0) - v).T).sum())
 
