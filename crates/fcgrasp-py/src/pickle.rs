@@ -6,10 +6,10 @@
 //! constructor validates again); `GraspAnalysis` and `Solution` reduce to a state dict
 //! read back by `_core._restore_analysis` / `_core._restore_solution`.
 
-use crate::analysis::PyGraspAnalysis;
 use crate::error::IntoPyResult;
-use crate::solve::{PySolution, PySolveSettings};
-use fcgrasp::contact::Contact;
+use crate::quality::PyGraspAnalysis;
+use crate::synth::{PySolution, PySolveSettings};
+use fcgrasp::grasp::Contact;
 use fcgrasp::{Analysis, Approach, Polygon, Solution, SolveOptions};
 use nalgebra::{Point2, Vector2};
 use pyo3::conversion::FromPyObjectOwned;

@@ -19,9 +19,9 @@ use std::time::Duration;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use fcgrasp::batch::evaluate;
 use fcgrasp::closure::{epsilon, is_equilibrium, is_force_closure, signed_epsilon};
-use fcgrasp::contact::contacts_at_points;
+use fcgrasp::grasp::contacts_at_points;
+use fcgrasp::grasp::{push_primitive_wrenches, WrenchFrame};
 use fcgrasp::quality::required_friction;
-use fcgrasp::wrench::{push_primitive_wrenches, WrenchFrame};
 use fcgrasp::{analyze, primitive_wrenches, Contact, Polygon, QualityOptions};
 use nalgebra::Vector3;
 

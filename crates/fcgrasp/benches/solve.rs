@@ -3,8 +3,8 @@
 //! fingers, population and generations.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use fcgrasp::ga::GaConfig;
-use fcgrasp::{solve, Polygon, SolveOptions};
+use fcgrasp::synth::GaConfig;
+use fcgrasp::{solve, Control, Polygon, SolveOptions};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -37,7 +37,7 @@ fn bench_edges(c: &mut Criterion) {
         let polygon = regular(n);
         let opts = options(3, 100, 100);
         group.bench_with_input(BenchmarkId::from_parameter(n), &polygon, |b, p| {
-            b.iter(|| solve(black_box(p), &opts).expect("valid options"))
+            b.iter(|| solve(black_box(p), &opts, &Control::default()).expect("valid options"))
         });
     }
     group.finish();
@@ -49,13 +49,13 @@ fn bench_scaling(c: &mut Criterion) {
     for fingers in [2, 3, 4, 6, 8] {
         let opts = options(fingers, 100, 100);
         group.bench_with_input(BenchmarkId::new("fingers", fingers), &opts, |b, o| {
-            b.iter(|| solve(black_box(&polygon), o).expect("valid options"))
+            b.iter(|| solve(black_box(&polygon), o, &Control::default()).expect("valid options"))
         });
     }
     for population in [50, 200] {
         let opts = options(3, population, 100);
         group.bench_with_input(BenchmarkId::new("population", population), &opts, |b, o| {
-            b.iter(|| solve(black_box(&polygon), o).expect("valid options"))
+            b.iter(|| solve(black_box(&polygon), o, &Control::default()).expect("valid options"))
         });
     }
     for generations in [50, 200] {
@@ -63,7 +63,11 @@ fn bench_scaling(c: &mut Criterion) {
         group.bench_with_input(
             BenchmarkId::new("generations", generations),
             &opts,
-            |b, o| b.iter(|| solve(black_box(&polygon), o).expect("valid options")),
+            |b, o| {
+                b.iter(|| {
+                    solve(black_box(&polygon), o, &Control::default()).expect("valid options")
+                })
+            },
         );
     }
     group.finish();

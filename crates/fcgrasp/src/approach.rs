@@ -1,5 +1,4 @@
-//! Approachability: whether a finger can reach a contact by moving in along the
-//! contact's outward normal without hitting the part.
+//! Approachability: whether a finger can reach a contact by moving in along the contact's outward normal without hitting the part.
 //!
 //! A finger is modelled as a straight rod of width `w` (a segment of length `w`
 //! centred on the contact, along the edge) that slides towards the contact along
@@ -19,9 +18,9 @@
 //!
 //! On a convex polygon every contact is approachable, for any length and width.
 
-use crate::contact::Contact;
 use crate::error::{Error, Result};
-use crate::polygon::Polygon;
+use crate::geometry::Polygon;
+use crate::grasp::contact::Contact;
 
 /// Boundary points closer than this fraction of `rho` outside the contact's edge do
 /// not block a finger.
@@ -173,24 +172,9 @@ pub fn blocked_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -
 
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
-pub(crate) mod tests {
+mod tests {
     use super::*;
-
-    /// A U: a 3 x 3 square with a 1-wide slot cut down to y = 1 (also used by the
-    /// GA's tests).
-    pub(crate) fn u_shape() -> Polygon {
-        Polygon::new(&[
-            [0., 0.],
-            [3., 0.],
-            [3., 3.],
-            [2., 3.],
-            [2., 1.],
-            [1., 1.],
-            [1., 3.],
-            [0., 3.],
-        ])
-        .unwrap()
-    }
+    use crate::test_support::u_shape;
 
     fn l_shape() -> Polygon {
         Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap()

@@ -1,9 +1,9 @@
 //! Evaluating one measure on many grasps of the same polygon, in parallel.
 
-use crate::contact::{contacts_at_points_into, push_wrenches_at_points};
 use crate::error::{Error, Result};
-use crate::polygon::Polygon;
-use crate::wrench::{push_primitive_wrenches, WrenchFrame};
+use crate::geometry::Polygon;
+use crate::grasp::contact::{contacts_at_points_into, Contact};
+use crate::grasp::wrench::{push_primitive_wrenches, push_wrenches_at_points, WrenchFrame};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
@@ -23,7 +23,7 @@ fn grasp_contacts(
     polygon: &Polygon,
     index: usize,
     grasp: &[[f64; 2]],
-    out: &mut Vec<crate::Contact>,
+    out: &mut Vec<Contact>,
 ) -> Result<()> {
     contacts_at_points_into(polygon, grasp, out).map_err(|err| match err {
         Error::InvalidContact(msg) => Error::InvalidContact(format!("grasp {index}: {msg}")),
@@ -104,7 +104,7 @@ pub fn evaluate_contacts<T, F>(
 ) -> Result<Vec<T>>
 where
     T: Send,
-    F: Fn(&[crate::Contact]) -> T + Sync,
+    F: Fn(&[Contact]) -> T + Sync,
 {
     check_split(points.len(), fingers)?;
     let results: Vec<Result<T>> = points

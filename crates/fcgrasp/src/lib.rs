@@ -2,21 +2,23 @@
 //!
 //! The core of the fcgrasp Python package, usable from Rust on its own:
 //!
-//! * [`Polygon`]: validated simple polygons, their centroid, `rho`, perimeter
-//!   coordinates and boundary projection;
-//! * [`Contact`]: contacts with their inward normal and tangent;
-//! * [`wrench`]: primitive wrenches of Coulomb friction cones;
+//! * [`geometry`]: validated simple polygons ([`Polygon`]), their centroid, `rho`,
+//!   perimeter coordinates and boundary projection;
+//! * [`grasp`]: contacts ([`Contact`]) with their inward normal and tangent, and the
+//!   primitive wrenches of their Coulomb friction cones;
 //! * [`closure`]: equilibrium, force closure and the Ferrari–Canny epsilon;
 //! * [`quality`]: required friction, equilibrium forces, focus, the paper's three
 //!   stability measures and the empirical measures Q1–Q3;
-//! * `outline` (cargo feature `image`): polygons from images.
+//! * [`synth`]: grasp synthesis with the paper's genetic algorithm;
+//! * [`batch`]: one measure on many grasps of a polygon, in parallel;
 //! * [`nguyen`]: Nguyen's frictionless 4-finger construction;
-//! * [`three_force`]: the equilibrium analysis of three applied forces (Mishra);
-//! * [`approach`]: whether a finger can reach a contact along its outward normal.
+//! * [`equilibrium`]: the equilibrium analysis of three applied forces (Mishra);
+//! * [`approach`]: whether a finger can reach a contact along its outward normal;
+//! * `imaging` (cargo feature `image`): polygons from images.
 //!
 //! # Example
 //! ```
-//! use fcgrasp::{analyze, contact::contacts_at_points, Polygon, QualityOptions};
+//! use fcgrasp::{analyze, grasp::contacts_at_points, Polygon, QualityOptions};
 //! let h = 3f64.sqrt() / 2.0;
 //! let triangle = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap();
 //! let mids = [[0.5, 0.0], [0.75, h / 2.0], [0.25, h / 2.0]];
@@ -32,22 +34,20 @@
 pub mod approach;
 pub mod batch;
 pub mod closure;
-pub mod contact;
+pub mod equilibrium;
 pub mod error;
-pub mod ga;
-pub mod nguyen;
+pub mod geometry;
+pub mod grasp;
 #[cfg(feature = "image")]
-pub mod outline;
-mod partner;
-pub mod polygon;
+pub mod imaging;
+pub mod nguyen;
 pub mod quality;
-pub mod solve;
-pub mod three_force;
-pub mod wrench;
+pub mod synth;
+#[cfg(test)]
+pub(crate) mod test_support;
 
-pub use contact::Contact;
 pub use error::{Error, Result};
-pub use polygon::Polygon;
+pub use geometry::Polygon;
+pub use grasp::{primitive_wrenches, Contact, WrenchFrame};
 pub use quality::{analyze, Analysis, QualityOptions};
-pub use solve::{solve, solve_many, Approach, Objective, Solution, SolveOptions};
-pub use wrench::{primitive_wrenches, WrenchFrame};
+pub use synth::{solve, solve_many, Approach, Control, Objective, Solution, SolveOptions};

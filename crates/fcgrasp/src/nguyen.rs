@@ -1,11 +1,11 @@
 //! Nguyen's construction of a frictionless 4-finger force-closure grasp on four edges.
 //!
-//! The paper's six steps, in SPEC's conventions:
+//! The paper's six steps, in the conventions of docs/conventions.md:
 //!
 //! 1. Pair edges `e1, e2` against `e3, e4` so that the sectors `C12` and `C34` are
 //!    non-null. The paper (after Nguyen) defines `C12` as the smallest sector between
 //!    `-n1` and `-n2`, with Nguyen's **outward** normals `n_i`; a frictionless finger
-//!    pushes along the inward normal, so with SPEC's **inward** normals `n_i` the
+//!    pushes along the inward normal, so with the **inward** normals of docs/conventions.md `n_i` the
 //!    sector is the cone spanned by `n1` and `n2` (the directions in which the two
 //!    fingers can push together). It is null when `n1` and `n2` are parallel (the
 //!    lines of action never meet, or coincide).
@@ -50,10 +50,11 @@
 //! `(1/4, 1)`, `(0, 3/4)` with equal forces (a pinwheel).
 
 use crate::closure;
-use crate::contact::Contact;
 use crate::error::{short, Error, Result};
-use crate::polygon::Polygon;
-use crate::wrench::primitive_wrenches;
+use crate::geometry::points::{area_centroid, clip_half_plane, convex_hull, signed_area};
+use crate::geometry::Polygon;
+use crate::grasp::contact::Contact;
+use crate::grasp::wrench::primitive_wrenches;
 use nalgebra::{Matrix3, Point2, Vector2};
 use std::f64::consts::{PI, TAU};
 
@@ -196,7 +197,7 @@ impl Pair {
             self.point(hi, hi),
             self.point(lo, hi),
         ];
-        if area(&p) < 0.0 {
+        if signed_area(&p) < 0.0 {
             p.reverse();
         }
         p
@@ -217,85 +218,15 @@ impl Pair {
     }
 }
 
-/// Signed area of a polygon (positive counter-clockwise).
-fn area(p: &[Point2<f64>]) -> f64 {
-    let n = p.len();
-    if n < 3 {
-        return 0.0;
-    }
-    let o = p[0];
-    0.5 * (1..n - 1)
-        .map(|i| (p[i] - o).perp(&(p[i + 1] - o)))
-        .sum::<f64>()
-}
-
 /// Area centroid of a convex polygon (vertex mean when degenerate).
 fn centroid(p: &[Point2<f64>]) -> Point2<f64> {
-    let o = p[0];
-    let (mut a2, mut c) = (0.0, Vector2::zeros());
-    for i in 1..p.len().saturating_sub(1) {
-        let (u, v) = (p[i] - o, p[i + 1] - o);
-        let cross = u.perp(&v);
-        a2 += cross;
-        c += (u + v) * cross;
-    }
+    let (a2, c) = area_centroid(p, p[0], 1.0);
     if a2.abs() > 0.0 {
-        o + c / (3.0 * a2)
+        c
     } else {
         let sum = p.iter().fold(Vector2::zeros(), |s, q| s + q.coords);
         Point2::from(sum / p.len() as f64)
     }
-}
-
-/// Keeps the part of a convex polygon where `c . x + d >= 0`.
-fn clip(poly: &[Point2<f64>], c: Vector2<f64>, d: f64) -> Vec<Point2<f64>> {
-    let n = poly.len();
-    let mut out = Vec::with_capacity(n + 1);
-    for i in 0..n {
-        let (p, q) = (poly[i], poly[(i + 1) % n]);
-        let (gp, gq) = (c.dot(&p.coords) + d, c.dot(&q.coords) + d);
-        if gp >= 0.0 {
-            out.push(p);
-        }
-        if (gp >= 0.0) != (gq >= 0.0) {
-            let s = gp / (gp - gq);
-            out.push(p + (q - p) * s);
-        }
-    }
-    out
-}
-
-/// Convex hull (counter-clockwise, monotone chain) of a few points.
-fn hull(mut pts: Vec<Point2<f64>>) -> Vec<Point2<f64>> {
-    pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    pts.dedup();
-    if pts.len() < 3 {
-        return pts;
-    }
-    let mut lower: Vec<Point2<f64>> = Vec::with_capacity(pts.len());
-    for p in &pts {
-        while lower.len() >= 2
-            && (lower[lower.len() - 1] - lower[lower.len() - 2]).perp(&(p - lower[lower.len() - 2]))
-                <= 0.0
-        {
-            lower.pop();
-        }
-        lower.push(*p);
-    }
-    let mut upper: Vec<Point2<f64>> = Vec::with_capacity(pts.len());
-    for p in pts.iter().rev() {
-        while upper.len() >= 2
-            && (upper[upper.len() - 1] - upper[upper.len() - 2]).perp(&(p - upper[upper.len() - 2]))
-                <= 0.0
-        {
-            upper.pop();
-        }
-        upper.push(*p);
-    }
-    lower.pop();
-    upper.pop();
-    lower.extend(upper);
-    lower
 }
 
 /// The part of `region` inside the cone `S` (`negate`: inside `-S`).
@@ -306,11 +237,11 @@ fn in_cone(region: &[Point2<f64>], sector: &Sector, negate: bool) -> Vec<Point2<
         hi = -hi;
     }
     // cross(lo, x) >= 0 and cross(x, hi) >= 0.
-    let k = clip(region, Vector2::new(-lo.y, lo.x), 0.0);
+    let k = clip_half_plane(region, Vector2::new(-lo.y, lo.x), 0.0);
     if k.len() < 3 {
         return k;
     }
-    clip(&k, Vector2::new(hi.y, -hi.x), 0.0)
+    clip_half_plane(&k, Vector2::new(hi.y, -hi.x), 0.0)
 }
 
 /// The result of the construction on one pairing of four edges.
@@ -466,7 +397,7 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     let candidates = |depth: f64| -> Option<(f64, Vec<Point2<f64>>)> {
         let a = pair12.parallelogram(depth);
         let b = pair34.parallelogram(depth);
-        let diff = hull(
+        let diff = convex_hull(
             b.iter()
                 .flat_map(|q| a.iter().map(move |p| Point2::from(q - p)))
                 .collect(),
@@ -476,7 +407,7 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
         let mut best: Option<(f64, Vec<Point2<f64>>)> = None;
         for negate in [false, true] {
             let k = in_cone(&diff, &cone, negate);
-            if area(&k) <= AREA_TOLERANCE * rho2 {
+            if signed_area(&k) <= AREA_TOLERANCE * rho2 {
                 continue;
             }
             let far = k.iter().map(|v| v.coords.norm()).fold(0.0, f64::max);
@@ -518,7 +449,7 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
         if s.len() < 3 {
             break;
         }
-        s = clip(&s, cv, d);
+        s = clip_half_plane(&s, cv, d);
     }
     if s.is_empty() || delta == Vector2::zeros() {
         return g.fail(
@@ -697,9 +628,7 @@ pub fn nguyen_grasps(polygon: &Polygon, limit: Option<usize>) -> Vec<NguyenGrasp
 mod tests {
     use super::*;
 
-    fn rect(w: f64, h: f64) -> Polygon {
-        Polygon::new(&[[0.0, 0.0], [w, 0.0], [w, h], [0.0, h]]).unwrap()
-    }
+    use crate::test_support::rectangle as rect;
 
     #[test]
     fn sectors_of_a_square_by_hand() {
@@ -713,7 +642,7 @@ mod tests {
         assert!((c.start - PI / 2.0).abs() < 1e-12 && (c.width - PI / 2.0).abs() < 1e-12);
         // Π12: x in [0, 1] (bottom's band) and y in [0, 1] (right's band): the square.
         let p = g.parallelogram12.unwrap();
-        assert!((area(&p) - 1.0).abs() < 1e-15);
+        assert!((signed_area(&p) - 1.0).abs() < 1e-15);
         assert!(g.ok(), "{:?}", g.failure);
     }
 

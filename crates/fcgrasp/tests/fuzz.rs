@@ -3,7 +3,7 @@
 //! the answers are consistent. `PROPTEST_CASES` sets the number of cases (`make fuzz`).
 
 use fcgrasp::closure::{epsilon, is_equilibrium, is_force_closure, min_norm_point, signed_epsilon};
-use fcgrasp::{analyze, contact::contacts_at_points, Contact, Polygon, QualityOptions};
+use fcgrasp::{analyze, grasp::contacts_at_points, Contact, Polygon, QualityOptions};
 use nalgebra::Vector3;
 use proptest::prelude::*;
 

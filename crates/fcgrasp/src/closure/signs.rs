@@ -14,7 +14,7 @@
 // The unrolled loops shift by their index, 0 included.
 #![allow(clippy::identity_op)]
 
-use super::PlaneTest;
+use super::plane::PlaneTest;
 use nalgebra::Vector3;
 use seq_macro::seq;
 
@@ -196,7 +196,7 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
     products
 }
 
-/// The pair-plane test (see [`super::plane_test`]) of 4 to [`SMALL_SET`] wrenches from
+/// The pair-plane test (see [`super::is_force_closure`]) of 4 to [`SMALL_SET`] wrenches from
 /// the signs of their triple products; `None` when some product is within 2e-12
 /// `max|w|^3` of 0, or the largest norm is outside 1e-20..1e20, where the tolerant
 /// test decides.
@@ -453,6 +453,7 @@ fn facets_from_products<const M: usize, Bits: QuadBits>(
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+    use crate::test_support::Lcg;
 
     fn det(a: Vector3<f64>, b: Vector3<f64>, c: Vector3<f64>) -> f64 {
         a.cross(&b).dot(&c)
@@ -460,13 +461,8 @@ mod tests {
 
     /// Small integer points, so that every determinant below is exact.
     fn points(seed: u64) -> Vec<Vector3<f64>> {
-        let mut state = seed;
-        let mut next = move || {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            ((state >> 33) % 41) as f64 - 20.0
-        };
+        let mut lcg = Lcg::new(seed);
+        let mut next = move || ((lcg.next_u64() >> 33) % 41) as f64 - 20.0;
         (0..SMALL_SET)
             .map(|_| Vector3::new(next(), next(), next()))
             .collect()
@@ -515,53 +511,6 @@ mod tests {
                 }
                 assert_eq!(tables.triple_quads[t].count_ones() as usize, SMALL_SET - 3);
             }
-        }
-    }
-
-    #[test]
-    fn a_coplanar_four_goes_to_the_tolerant_test_at_every_scale() {
-        // w0..w3 lie on the plane 0.7 x + 1.5 y = 1 (w2, w3 are w0, w1 moved along
-        // z): a face of the hull, whose 4 triples have an orientation that is 0 up
-        // to rounding. Exactly those 4 must get the tolerant test, on both paths.
-        let base: Vec<_> = [
-            [1.0, 0.2, 0.3],
-            [-0.5, 0.9, 0.1],
-            [1.0, 0.2, -0.8],
-            [-0.5, 0.9, -0.6],
-            [-0.4, -1.0, 0.2],
-            [0.1, -0.2, 1.0],
-        ]
-        .iter()
-        .map(|x| Vector3::from(*x))
-        .collect();
-        for scale in [1.0, 1e-6, 1e6, 1e15] {
-            let w: Vec<_> = base.iter().map(|x| x * scale).collect();
-            let calls = std::cell::RefCell::new(Vec::new());
-            let raw = epsilon_by_signs(&w, |normal, h, eij, eik, largest| {
-                calls.borrow_mut().push(h);
-                super::super::is_facet_within_tolerance(&w, normal, h, eij, eik, largest)
-            });
-            assert_eq!(calls.borrow().len(), 4, "scale {scale}");
-            let largest = w.iter().map(|x| x.norm()).fold(0.0, f64::max);
-            let unit: Vec<_> = w.iter().map(|x| x / largest).collect();
-            calls.borrow_mut().clear();
-            let nearest2 = nearest_facet(&unit, |normal, h, eij, eik| {
-                calls.borrow_mut().push(h);
-                super::super::is_facet_within_tolerance(&unit, normal, h, eij, eik, 1.0)
-            });
-            assert_eq!(calls.borrow().len(), 4, "scale {scale}");
-            // And the answer is the inradius (SciPy's ConvexHull: 0.32723824337).
-            let expected = 0.3272382433732687 * scale;
-            let r = raw.unwrap();
-            assert!(
-                (r - expected).abs() <= 1e-12 * expected,
-                "{r} vs {expected}"
-            );
-            let r = nearest2.sqrt() * largest;
-            assert!(
-                (r - expected).abs() <= 1e-12 * expected,
-                "{r} vs {expected}"
-            );
         }
     }
 

@@ -1,5 +1,4 @@
-//! The GA's operators on perimeter-coordinate genes: tournament selection, wrap-around
-//! blend crossover and multi-scale Gaussian mutation.
+//! The GA's operators on perimeter-coordinate genes: tournament selection, wrap-around blend crossover and multi-scale Gaussian mutation.
 
 use rand::RngExt;
 use rand_pcg::Pcg64Mcg;
@@ -9,7 +8,7 @@ use rand_pcg::Pcg64Mcg;
 ///
 /// # Example
 /// ```
-/// use fcgrasp::ga::operators::circular_difference;
+/// use fcgrasp::synth::ga::operators::circular_difference;
 /// assert!((circular_difference(0.9, 0.1) - 0.2).abs() < 1e-15);
 /// assert!((circular_difference(0.1, 0.9) + 0.2).abs() < 1e-15);
 /// ```
@@ -111,7 +110,7 @@ fn half_power(level: i32) -> f64 {
 ///
 /// # Example
 /// ```
-/// use fcgrasp::ga::operators::step_levels;
+/// use fcgrasp::synth::ga::operators::step_levels;
 /// assert_eq!(step_levels(0.1, &[0.0, 0.25, 0.5, 0.75, 1.0]), 11);
 /// let thousand: Vec<f64> = (0..=1000).map(|i| i as f64 / 1000.0).collect();
 /// assert_eq!(step_levels(0.1, &thousand), 18);
@@ -132,7 +131,7 @@ pub fn step_levels(scale: f64, knots: &[f64]) -> i32 {
 ///
 /// # Example
 /// ```
-/// use fcgrasp::ga::operators::edge_jump;
+/// use fcgrasp::synth::ga::operators::edge_jump;
 /// use rand::SeedableRng;
 /// let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(1);
 /// let knots = [0.0, 0.25, 0.5, 0.75, 1.0]; // a square

@@ -31,7 +31,8 @@ pub struct GaConfig {
     pub tournament: usize,
     /// Share of each new generation drawn uniformly at random instead of bred
     /// ("random immigrants"), which keeps the search from settling on one local
-    /// optimum; `None` means 0.1 here and the objective's default in `solve`.
+    /// optimum; `None` means 0.1 here and the objective's default in
+    /// [`solve`](crate::synth::solve).
     pub immigrant_rate: Option<f64>,
     /// Stop when the best fitness has not improved for this many generations.
     pub stall_generations: Option<usize>,
@@ -64,7 +65,7 @@ impl GaConfig {
     ///
     /// # Example
     /// ```
-    /// use fcgrasp::ga::GaConfig;
+    /// use fcgrasp::synth::ga::GaConfig;
     /// assert!(GaConfig::default().validate().is_ok());
     /// assert!(GaConfig { population: 1, ..GaConfig::default() }.validate().is_err());
     /// ```
@@ -169,54 +170,15 @@ fn summary(fitness: &[f64]) -> [f64; 2] {
     [best, mean]
 }
 
-/// Minimises `fitness` over `genes` perimeter coordinates.
+/// Minimises a fitness over `genes` perimeter coordinates of a polygon's boundary:
+/// `knots` are the perimeter coordinates of its vertices followed by 1, which lets
+/// mutation carry a finger to another edge (empty: no edges). The fitness is taken a
+/// generation at a time: `evaluate(population, fitness)` fills `fitness[i]` with the
+/// fitness of `population[i * genes..(i + 1) * genes]`. When `cancel` is given, it is
+/// checked once per generation.
 ///
 /// Genes are kept sorted within an individual (finger order does not matter to a
 /// grasp), which lets crossover pair each finger with its counterpart.
-///
-/// # Errors
-/// [`Error::InvalidArgument`] for an invalid configuration or `genes == 0`.
-///
-/// # Example
-/// ```
-/// use fcgrasp::ga::{run, GaConfig};
-/// // Put two genes at 0.25 and 0.75.
-/// let cfg = GaConfig { seed: 7, ..GaConfig::default() };
-/// let out = run(2, &cfg, |g| (g[0] - 0.25).abs() + (g[1] - 0.75).abs()).unwrap();
-/// assert!(out.best_fitness < 1e-3);
-/// assert_eq!(out.history.len(), 101);
-/// ```
-pub fn run<F: FnMut(&[f64]) -> f64>(
-    genes: usize,
-    config: &GaConfig,
-    fitness: F,
-) -> Result<GaOutcome> {
-    run_on_boundary(genes, config, &[], None, fitness)
-}
-
-/// [`run`] on a polygon's boundary: `knots` are the perimeter coordinates of its
-/// vertices followed by 1, which lets mutation carry a finger to another edge.
-/// When `cancel` is given, it is checked once per generation.
-///
-/// # Errors
-/// As [`run`], and [`Error::Cancelled`] once `cancel` is set.
-pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
-    genes: usize,
-    config: &GaConfig,
-    knots: &[f64],
-    cancel: Option<&AtomicBool>,
-    mut fitness: F,
-) -> Result<GaOutcome> {
-    run_on_boundary_batched(genes, config, knots, cancel, |population, scores| {
-        for (individual, value) in population.chunks(genes).zip(scores.iter_mut()) {
-            *value = fitness(individual);
-        }
-    })
-}
-
-/// [`run_on_boundary`] with the fitness taken a generation at a time:
-/// `evaluate(population, fitness)` fills `fitness[i]` with the fitness of
-/// `population[i * genes..(i + 1) * genes]`.
 ///
 /// The run depends only on the values, not on the order or the thread in which
 /// they are computed, so `evaluate` may compute them in parallel: a generation is
@@ -224,21 +186,24 @@ pub fn run_on_boundary<F: FnMut(&[f64]) -> f64>(
 /// time) and evaluated after.
 ///
 /// # Errors
-/// As [`run_on_boundary`].
+/// [`Error::InvalidArgument`] for an invalid configuration or `genes == 0`, and
+/// [`Error::Cancelled`] once `cancel` is set.
 ///
 /// # Example
 /// ```
-/// use fcgrasp::ga::{run_on_boundary_batched, GaConfig};
+/// use fcgrasp::synth::ga::{run, GaConfig};
+/// // Put two genes at 0.25 and 0.75.
 /// let cfg = GaConfig { seed: 7, ..GaConfig::default() };
-/// let out = run_on_boundary_batched(1, &cfg, &[], None, |genes, fitness| {
-///     for (g, f) in genes.iter().zip(fitness.iter_mut()) {
-///         *f = (g - 0.25).abs();
+/// let out = run(2, &cfg, &[], None, |genes, fitness| {
+///     for (g, f) in genes.chunks(2).zip(fitness.iter_mut()) {
+///         *f = (g[0] - 0.25).abs() + (g[1] - 0.75).abs();
 ///     }
 /// })
 /// .unwrap();
 /// assert!(out.best_fitness < 1e-3);
+/// assert_eq!(out.history.len(), 101);
 /// ```
-pub fn run_on_boundary_batched<E: FnMut(&[f64], &mut [f64])>(
+pub fn run<E: FnMut(&[f64], &mut [f64])>(
     genes: usize,
     config: &GaConfig,
     knots: &[f64],
@@ -366,6 +331,19 @@ pub fn run_on_boundary_batched<E: FnMut(&[f64], &mut [f64])>(
 mod tests {
     use super::*;
 
+    /// [`run`] with the fitness of one individual at a time, off any polygon.
+    fn run_each<F: FnMut(&[f64]) -> f64>(
+        genes: usize,
+        config: &GaConfig,
+        mut fitness: F,
+    ) -> Result<GaOutcome> {
+        run(genes, config, &[], None, |population, scores| {
+            for (individual, value) in population.chunks(genes).zip(scores.iter_mut()) {
+                *value = fitness(individual);
+            }
+        })
+    }
+
     fn target(g: &[f64]) -> f64 {
         g.iter()
             .zip([0.1, 0.4, 0.8])
@@ -380,10 +358,10 @@ mod tests {
             generations: 20,
             ..GaConfig::default()
         };
-        let a = run(3, &cfg, target).unwrap();
-        let b = run(3, &cfg, target).unwrap();
+        let a = run_each(3, &cfg, target).unwrap();
+        let b = run_each(3, &cfg, target).unwrap();
         assert_eq!(a, b);
-        let c = run(3, &GaConfig { seed: 12, ..cfg }, target).unwrap();
+        let c = run_each(3, &GaConfig { seed: 12, ..cfg }, target).unwrap();
         assert_ne!(a.history, c.history);
     }
 
@@ -393,7 +371,7 @@ mod tests {
             seed: 5,
             ..GaConfig::default()
         };
-        let out = run(3, &cfg, target).unwrap();
+        let out = run_each(3, &cfg, target).unwrap();
         for w in out.history.windows(2) {
             assert!(w[1][0] <= w[0][0]);
         }
@@ -409,7 +387,7 @@ mod tests {
             generations: 1000,
             ..GaConfig::default()
         };
-        let out = run(1, &cfg, |_| 1.0).unwrap();
+        let out = run_each(1, &cfg, |_| 1.0).unwrap();
         assert_eq!(out.generations, 3);
         assert_eq!(out.history.len(), 4);
     }
@@ -421,7 +399,7 @@ mod tests {
             generations: 0,
             ..GaConfig::default()
         };
-        let out = run(2, &cfg, target).unwrap();
+        let out = run_each(2, &cfg, target).unwrap();
         assert_eq!(
             (out.generations, out.history.len(), out.evaluations),
             (0, 1, 100)
@@ -435,7 +413,7 @@ mod tests {
             generations: 5,
             ..GaConfig::default()
         };
-        let out = run(1, &cfg, |g| if g[0] < 0.5 { f64::NAN } else { g[0] }).unwrap();
+        let out = run_each(1, &cfg, |g| if g[0] < 0.5 { f64::NAN } else { g[0] }).unwrap();
         assert!(out.best_fitness.is_finite() && out.best[0] >= 0.5);
     }
 }

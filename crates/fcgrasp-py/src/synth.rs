@@ -1,15 +1,14 @@
 //! `solve` and `solve_many`: the GA run with the GIL released, and its raw result class.
 
-use crate::analysis::{quality_options, PyGraspAnalysis};
-use crate::error::{run_interruptible, IntoPyResult};
-use crate::polygon::PyPolygon;
-use fcgrasp::ga::GaConfig;
-use fcgrasp::solve::Evaluation;
+use crate::error::IntoPyResult;
+use crate::geometry::PyPolygon;
+use crate::interrupt::run_interruptible;
+use crate::quality::{quality_options, PyGraspAnalysis};
+use fcgrasp::synth::{self, Control, Evaluation, GaConfig};
 use fcgrasp::{Approach, Objective, Polygon, Solution, SolveOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple, PyType};
-use std::sync::atomic::AtomicBool;
 
 /// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
 #[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
@@ -196,11 +195,15 @@ pub fn solve(
         .saturating_mul(options.ga.generations + 1);
     let solution = if work > 200_000 {
         run_interruptible(py, |cancel| {
-            fcgrasp::solve::solve_with(inner, &options, cancel, evaluation)
+            synth::solve(
+                inner,
+                &options,
+                &Control::cancellable(cancel).with_evaluation(evaluation),
+            )
         })?
     } else {
-        let go = AtomicBool::new(false);
-        py.detach(|| fcgrasp::solve::solve_with(inner, &options, &go, evaluation))
+        let control = Control::default().with_evaluation(evaluation);
+        py.detach(|| synth::solve(inner, &options, &control))
             .py(py)?
     };
     Ok(PySolution {
@@ -222,7 +225,7 @@ pub fn solve_many(
     let shapes: Vec<Polygon> = polygons.iter().map(|p| p.inner.clone()).collect();
     let options = settings.options;
     let solutions = run_interruptible(py, |cancel| {
-        let run = || fcgrasp::solve::solve_many_cancellable(&shapes, &options, &seeds, cancel);
+        let run = || synth::solve_many(&shapes, &options, &seeds, &Control::cancellable(cancel));
         match threads {
             Some(n) => rayon::ThreadPoolBuilder::new()
                 .num_threads(n)
@@ -242,5 +245,5 @@ pub fn solve_many(
 /// The seed `solve_many` gives shape `index` for base seed `base`.
 #[pyfunction]
 pub fn derive_seed(base: u64, index: u64) -> u64 {
-    fcgrasp::solve::derive_seed(base, index)
+    synth::derive_seed(base, index)
 }

@@ -1,9 +1,8 @@
-//! Contact points on a polygon's boundary and their frames (edge, parameter, normal, tangent).
+//! Contact points on a polygon's boundary, their frames (edge, parameter, normal, tangent) and the snapping of user-given points.
 
 use crate::error::{short, Error, Result};
-use crate::polygon::Polygon;
-use crate::wrench::{push_contact_wrenches, WrenchFrame};
-use nalgebra::{Point2, Vector2, Vector3};
+use crate::geometry::Polygon;
+use nalgebra::{Point2, Vector2};
 
 /// Contacts closer than this fraction of the edge length to a vertex have no normal.
 pub const VERTEX_TOLERANCE: f64 = 1e-9;
@@ -146,7 +145,7 @@ impl Contact {
 
 /// Why a point is not a contact; worded into a message only when it is reported.
 #[derive(Debug, Clone, Copy)]
-enum Fault {
+pub(crate) enum Fault {
     NotFinite,
     OffBoundary(f64),
     AtVertex { edge: usize, t: f64 },
@@ -155,7 +154,7 @@ enum Fault {
 /// The one decision of whether a user-given point is a contact: finite, within
 /// `1e-6 rho` of the boundary, and not within `1e-9` of an edge length of a vertex.
 #[inline]
-fn snap(polygon: &Polygon, point: [f64; 2]) -> std::result::Result<Snapped, Fault> {
+pub(crate) fn snap(polygon: &Polygon, point: [f64; 2]) -> std::result::Result<Snapped, Fault> {
     let [x, y] = point;
     if !x.is_finite() || !y.is_finite() {
         return Err(Fault::NotFinite);
@@ -171,48 +170,13 @@ fn snap(polygon: &Polygon, point: [f64; 2]) -> std::result::Result<Snapped, Faul
 
 /// A point accepted by [`snap`]: the edge, parameter and boundary point it snaps to.
 #[derive(Debug, Clone, Copy)]
-struct Snapped {
-    edge: usize,
-    t: f64,
-    point: Point2<f64>,
-}
-
-/// Appends the primitive wrenches (as [`push_primitive_wrenches`]) of the contacts at
-/// `points`, without building [`Contact`]s: the batch path. Returns `false`, with
-/// `out` in an unspecified state, when some point is not a valid contact; then
-/// [`contacts_at_points`] says which and why.
-///
-/// # Example
-/// ```
-/// use fcgrasp::{contact::push_wrenches_at_points, Polygon, WrenchFrame};
-/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-/// let frame = WrenchFrame::of(&square);
-/// let mut w = Vec::new();
-/// assert!(push_wrenches_at_points(&square, &frame, &[[0.5, 0.0], [0.5, 1.0]], 0.3, &mut w));
-/// assert_eq!(w.len(), 4);
-/// assert!(!push_wrenches_at_points(&square, &frame, &[[0.5, 0.5]], 0.3, &mut w));
-/// ```
-pub fn push_wrenches_at_points(
-    polygon: &Polygon,
-    frame: &WrenchFrame,
-    points: &[[f64; 2]],
-    mu: f64,
-    out: &mut Vec<Vector3<f64>>,
-) -> bool {
-    for &p in points {
-        let Ok(proj) = snap(polygon, p) else {
-            return false;
-        };
-        push_contact_wrenches(
-            frame,
-            proj.point,
-            polygon.inward_normal(proj.edge),
-            polygon.edge_direction(proj.edge),
-            mu,
-            out,
-        );
-    }
-    true
+pub(crate) struct Snapped {
+    /// The edge.
+    pub(crate) edge: usize,
+    /// The parameter along it.
+    pub(crate) t: f64,
+    /// The boundary point.
+    pub(crate) point: Point2<f64>,
 }
 
 /// Contacts for a list of user-given points (see [`Contact::at_point`]).
@@ -222,7 +186,7 @@ pub fn push_wrenches_at_points(
 ///
 /// # Example
 /// ```
-/// use fcgrasp::{contact::contacts_at_points, Polygon};
+/// use fcgrasp::{grasp::contacts_at_points, Polygon};
 /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
 /// let cs = contacts_at_points(&square, &[[0.5, 0.0], [0.5, 1.0]]).unwrap();
 /// assert_eq!(cs[1].edge, 2);
@@ -253,9 +217,10 @@ pub fn contacts_at_points_into(
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+    use crate::test_support::rectangle;
 
     fn square() -> Polygon {
-        Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap()
+        rectangle(1.0, 1.0)
     }
 
     #[test]

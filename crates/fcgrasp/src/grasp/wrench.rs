@@ -1,8 +1,9 @@
-//! Planar wrenches of contact forces and the primitive wrenches of Coulomb friction cones.
+//! Planar wrenches of contact forces, the edges of Coulomb friction cones and the primitive wrenches of a grasp.
 
-use crate::contact::Contact;
-use crate::polygon::Polygon;
+use super::contact::{snap, Contact};
+use crate::geometry::Polygon;
 use nalgebra::{Point2, Vector2, Vector3};
+use std::ops::{Add, Mul, Sub};
 
 /// The frame that turns forces into wrenches: the torque origin `c` and scale `rho`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,12 +40,38 @@ impl WrenchFrame {
     }
 }
 
+/// The edges of a Coulomb friction cone of normal `n` and tangent `t` at friction
+/// `mu`, passed to `push` in order: `n + t mu` and `n - t mu` when `mu > 0`, `n` alone
+/// otherwise. The one formula of the cone edges, for forces (`Vector2`) and for
+/// wrenches (`Vector3`, from the wrenches of the unit normal and tangent forces).
+///
+/// # Example
+/// ```
+/// use fcgrasp::grasp::wrench::cone_edges;
+/// use nalgebra::Vector2;
+/// let mut edges = Vec::new();
+/// cone_edges(Vector2::new(0.0, 1.0), Vector2::new(1.0, 0.0), 0.5, |f| edges.push(f));
+/// assert_eq!(edges, [Vector2::new(0.5, 1.0), Vector2::new(-0.5, 1.0)]);
+/// ```
+#[inline(always)]
+pub fn cone_edges<V>(n: V, t: V, mu: f64, mut push: impl FnMut(V))
+where
+    V: Copy + Add<Output = V> + Sub<Output = V> + Mul<f64, Output = V>,
+{
+    if mu > 0.0 {
+        push(n + t * mu);
+        push(n - t * mu);
+    } else {
+        push(n);
+    }
+}
+
 /// The primitive wrenches of a grasp, two per contact (`n + mu tau`, `n - mu tau`)
 /// when `mu > 0`, one (`n`) when `mu = 0`, in contact order.
 ///
 /// # Example
 /// ```
-/// use fcgrasp::{contact::contacts_at_points, primitive_wrenches, Polygon};
+/// use fcgrasp::{grasp::contacts_at_points, primitive_wrenches, Polygon};
 /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
 /// let contacts = contacts_at_points(&square, &[[0.5, 0.0], [0.5, 1.0]]).unwrap();
 /// assert_eq!(primitive_wrenches(&square, &contacts, 0.3).len(), 4);
@@ -79,12 +106,47 @@ pub(crate) fn push_contact_wrenches(
     mu: f64,
     out: &mut Vec<Vector3<f64>>,
 ) {
-    if mu > 0.0 {
-        out.push(frame.wrench(point, normal + tangent * mu));
-        out.push(frame.wrench(point, normal - tangent * mu));
-    } else {
-        out.push(frame.wrench(point, normal));
+    cone_edges(normal, tangent, mu, |force| {
+        out.push(frame.wrench(point, force))
+    });
+}
+
+/// Appends the primitive wrenches (as [`push_primitive_wrenches`]) of the contacts at
+/// `points`, without building [`Contact`]s: the batch path. Returns `false`, with
+/// `out` in an unspecified state, when some point is not a valid contact; then
+/// [`contacts_at_points`](super::contact::contacts_at_points) says which and why.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{grasp::wrench::push_wrenches_at_points, Polygon, WrenchFrame};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let frame = WrenchFrame::of(&square);
+/// let mut w = Vec::new();
+/// assert!(push_wrenches_at_points(&square, &frame, &[[0.5, 0.0], [0.5, 1.0]], 0.3, &mut w));
+/// assert_eq!(w.len(), 4);
+/// assert!(!push_wrenches_at_points(&square, &frame, &[[0.5, 0.5]], 0.3, &mut w));
+/// ```
+pub fn push_wrenches_at_points(
+    polygon: &Polygon,
+    frame: &WrenchFrame,
+    points: &[[f64; 2]],
+    mu: f64,
+    out: &mut Vec<Vector3<f64>>,
+) -> bool {
+    for &p in points {
+        let Ok(proj) = snap(polygon, p) else {
+            return false;
+        };
+        push_contact_wrenches(
+            frame,
+            proj.point,
+            polygon.inward_normal(proj.edge),
+            polygon.edge_direction(proj.edge),
+            mu,
+            out,
+        );
     }
+    true
 }
 
 /// The wrenches of each contact's unit normal and unit tangent forces, `(N_i, T_i)`:
@@ -108,11 +170,12 @@ pub fn normal_and_tangent_wrenches(
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-    use crate::contact::contacts_at_points;
+    use crate::grasp::contact::contacts_at_points;
+    use crate::test_support::rectangle;
 
     #[test]
     fn opposite_midpoints_of_square_have_zero_torque() {
-        let sq = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+        let sq = rectangle(2.0, 2.0);
         let cs = contacts_at_points(&sq, &[[1.0, 0.0], [1.0, 2.0]]).unwrap();
         let w = primitive_wrenches(&sq, &cs, 0.0);
         assert_eq!(w[0], Vector3::new(0.0, 1.0, 0.0));
@@ -121,7 +184,7 @@ mod tests {
 
     #[test]
     fn friction_edges_carry_tangent_torque() {
-        let sq = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+        let sq = rectangle(2.0, 2.0);
         let cs = contacts_at_points(&sq, &[[1.0, 0.0]]).unwrap();
         let w = primitive_wrenches(&sq, &cs, 0.5);
         // Force (0.5, 1) at (1, 0); r = (0, -1); cross = 0*1 - (-1)(0.5) = 0.5; rho = sqrt 2.

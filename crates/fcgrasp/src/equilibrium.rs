@@ -1,5 +1,6 @@
-//! Equilibrium of three applied forces of given directions (the paper's Mishra
-//! section): the rank of the 3 x 3 wrench matrix, `conv(w1, w2) ∩ lin(w3)`, the
+//! Equilibrium of three applied forces of given directions (the paper's Mishra section).
+//!
+//! The analysis gives the rank of the 3 x 3 wrench matrix, `conv(w1, w2) ∩ lin(w3)`, the
 //! origin in the relative interior of `conv(w1, w2, w3)` and the force magnitudes.
 //!
 //! The unit forces `u_i` applied at the contacts have wrenches
@@ -19,10 +20,10 @@
 //! The rank counts singular values above [`RANK_TOLERANCE`] times the largest;
 //! null-vector components within [`COMPONENT_TOLERANCE`] of the largest count as 0.
 
-use crate::contact::Contact;
 use crate::error::{short, Error, Result};
-use crate::polygon::Polygon;
-use crate::wrench::WrenchFrame;
+use crate::geometry::Polygon;
+use crate::grasp::contact::Contact;
+use crate::grasp::wrench::WrenchFrame;
 use nalgebra::{Matrix3, Vector2, Vector3};
 
 /// Relative size under which a singular value of the wrench matrix counts as zero.
@@ -73,7 +74,7 @@ fn signs(x: &Vector3<f64>) -> [i8; 3] {
 ///
 /// # Example
 /// ```
-/// use fcgrasp::{contact::contacts_at_points, three_force::three_force_equilibrium, Polygon};
+/// use fcgrasp::{equilibrium::three_force_equilibrium, grasp::contacts_at_points, Polygon};
 /// let h = 3f64.sqrt() / 2.0;
 /// let triangle = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap();
 /// let mids = [[0.5, 0.0], [0.75, h / 2.0], [0.25, h / 2.0]];
@@ -203,10 +204,11 @@ pub fn three_force_equilibrium(
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
-    use crate::contact::contacts_at_points;
+    use crate::grasp::contact::contacts_at_points;
+    use crate::test_support::rectangle;
 
     fn square() -> Polygon {
-        Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap()
+        rectangle(2.0, 2.0)
     }
 
     fn run(points: &[[f64; 2]], dirs: &[[f64; 2]]) -> ThreeForceEquilibrium {

@@ -27,7 +27,7 @@
 //!
 //! # Example
 //! ```
-//! use fcgrasp::outline::{outline, OutlineOptions};
+//! use fcgrasp::imaging::{outline, OutlineOptions};
 //! use image::GrayImage;
 //! // a bright 40 x 20 rectangle, columns 10..50 and rows 30..50 of an 80 x 80 image
 //! let img = GrayImage::from_fn(80, 80, |x, y| {
@@ -39,7 +39,7 @@
 //! ```
 
 use crate::error::{short, Error, Result};
-use crate::polygon::Polygon;
+use crate::geometry::Polygon;
 use ::image::{GrayImage, ImageReader, Luma};
 use imageproc::contours::{find_contours, BorderType};
 use imageproc::contrast::otsu_level;
@@ -99,7 +99,7 @@ fn image_error(message: impl Into<String>) -> Error {
 ///
 /// # Example
 /// ```
-/// assert!(fcgrasp::outline::decode(b"not an image").is_err());
+/// assert!(fcgrasp::imaging::decode(b"not an image").is_err());
 /// ```
 pub fn decode(bytes: &[u8]) -> Result<GrayImage> {
     if bytes.is_empty() {
@@ -132,7 +132,7 @@ pub fn decode(bytes: &[u8]) -> Result<GrayImage> {
 ///
 /// # Example
 /// ```
-/// let err = fcgrasp::outline::read("no/such/file.png").unwrap_err();
+/// let err = fcgrasp::imaging::read("no/such/file.png").unwrap_err();
 /// assert!(err.to_string().contains("no/such/file.png"));
 /// ```
 pub fn read(path: impl AsRef<std::path::Path>) -> Result<GrayImage> {
@@ -152,7 +152,7 @@ pub fn read(path: impl AsRef<std::path::Path>) -> Result<GrayImage> {
 ///
 /// # Example
 /// ```
-/// let img = fcgrasp::outline::gray_image(2, 1, vec![0, 255]).unwrap();
+/// let img = fcgrasp::imaging::gray_image(2, 1, vec![0, 255]).unwrap();
 /// assert_eq!(img.get_pixel(1, 0).0, [255]);
 /// ```
 pub fn gray_image(width: u32, height: u32, pixels: Vec<u8>) -> Result<GrayImage> {
@@ -201,7 +201,7 @@ fn check(options: &OutlineOptions) -> Result<()> {
 ///
 /// # Example
 /// ```
-/// use fcgrasp::outline::{outline, OutlineOptions};
+/// use fcgrasp::imaging::{outline, OutlineOptions};
 /// let uniform = image::GrayImage::new(10, 10);
 /// let err = outline(&uniform, &OutlineOptions::default()).unwrap_err();
 /// assert!(err.to_string().contains("uniform"));

@@ -1,8 +1,8 @@
 //! Polygons from images: decoding and outlining with the GIL released.
 
 use crate::error::IntoPyResult;
-use crate::polygon::array_of;
-use fcgrasp::outline::{self as outlining, OutlineOptions};
+use crate::geometry::array_of;
+use fcgrasp::imaging::{self, OutlineOptions};
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
 use pyo3::prelude::*;
 
@@ -10,7 +10,7 @@ use pyo3::prelude::*;
 #[pyfunction]
 pub fn decode_image<'py>(py: Python<'py>, data: &[u8]) -> PyResult<Bound<'py, PyArray2<u8>>> {
     let data = data.to_vec();
-    let image = py.detach(|| outlining::decode(&data)).py(py)?;
+    let image = py.detach(|| imaging::decode(&data)).py(py)?;
     let (w, h) = image.dimensions();
     PyArray1::from_vec(py, image.into_raw()).reshape([h as usize, w as usize])
 }
@@ -47,7 +47,7 @@ pub fn outline<'py>(
     };
     let found = py
         .detach(|| {
-            outlining::gray_image(w32, h32, raw).and_then(|img| outlining::outline(&img, &options))
+            imaging::gray_image(w32, h32, raw).and_then(|img| imaging::outline(&img, &options))
         })
         .py(py)?;
     let vertices = array_of(py, found.polygon.vertices().iter().map(|p| [p.x, p.y]))?;

@@ -1,4 +1,4 @@
-//! The `Polygon` class and perimeter-coordinate conversion.
+//! The `Polygon` class, `contacts_at` and the conversions of points and numbers shared by the bindings.
 
 use crate::error::IntoPyResult;
 use fcgrasp::Polygon;
@@ -30,6 +30,20 @@ pub fn array_of<'py>(
     let flat: Vec<f64> = points.flat_map(|p| p.into_iter()).collect();
     let rows = flat.len() / 2;
     PyArray1::from_vec(py, flat).reshape([rows, 2])
+}
+
+/// `Some(x)` when `x` is finite (a missing value for Python otherwise).
+pub fn finite(x: f64) -> Option<f64> {
+    x.is_finite().then_some(x)
+}
+
+/// Python's spelling of a flag, for `__repr__`.
+pub fn py_bool(b: bool) -> &'static str {
+    if b {
+        "True"
+    } else {
+        "False"
+    }
 }
 
 /// A validated simple polygon (the core's `Polygon`).

@@ -1,0 +1,405 @@
+//! Equilibrium, force closure and the Ferrari–Canny epsilon of a set of primitive wrenches.
+//!
+//! All functions take the primitive wrenches `W` (the columns of the 3 x m wrench
+//! matrix) and decide where the origin lies relative to `conv(W)`:
+//!
+//! * **force closure**: the origin is in the interior of `conv(W)` ([`is_force_closure`]);
+//! * **equilibrium**: the origin is in `conv(W)` ([`is_equilibrium`]);
+//! * **epsilon**: the radius of the largest origin-centred ball inside `conv(W)`
+//!   ([`epsilon`]), and its signed extension ([`signed_epsilon`]), which is minus
+//!   the distance from the origin to `conv(W)` when the origin is outside.
+//!
+//! Tolerances are relative to the largest wrench norm, so every answer is
+//! invariant under the uniform scalings that the wrench frame already removes.
+
+mod inradius;
+mod min_norm;
+mod plane;
+mod signs;
+
+use inradius::{inradius_by_hull, inradius_by_triples, is_facet_within_tolerance};
+use min_norm::max_norm;
+pub use min_norm::{hull_distance, min_norm_point, MinNormPoint};
+use nalgebra::Vector3;
+pub use plane::PLANE_TOLERANCE;
+use plane::{plane_test_by_pairs, separation_bound, PlaneTest};
+
+/// Relative distance from the origin to `conv(W)` under which equilibrium holds.
+pub const EQUILIBRIUM_TOLERANCE: f64 = 1e-12;
+/// Up to this many wrenches epsilon enumerates candidate facets directly; above it
+/// uses parry's 3D convex hull.
+pub const DIRECT_FACET_LIMIT: usize = 12;
+
+/// Whether the origin lies in the interior of `conv(W)`, i.e. `W` positively spans R^3.
+///
+/// `W` fails to positively span R^3 exactly when it has rank < 3 or some plane through
+/// the origin has all of `W` on one closed side; such a plane can always be turned to
+/// contain two independent wrenches, so the test tries the planes spanned by pairs.
+///
+/// # Example
+/// ```
+/// use fcgrasp::closure::is_force_closure;
+/// use nalgebra::Vector3;
+/// let octahedron: Vec<_> = [
+///     [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
+///     [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0],
+/// ].iter().map(|v| Vector3::from(*v)).collect();
+/// assert!(is_force_closure(&octahedron));
+/// assert!(!is_force_closure(&octahedron[..5]));
+/// ```
+pub fn is_force_closure(w: &[Vector3<f64>]) -> bool {
+    matches!(plane_test(w), PlaneTest::ForceClosure)
+}
+
+/// The pair-plane test behind [`is_force_closure`], with its witness.
+fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
+    let m = w.len();
+    if m < 4 {
+        return PlaneTest::Flat;
+    }
+    signs::plane_test_by_signs(w).unwrap_or_else(|| plane_test_by_pairs(w))
+}
+
+/// Relative distance from the origin to `conv(W)` beyond which a separating plane's
+/// witness is trusted without computing the distance (1000 times the equilibrium
+/// tolerance, far above rounding).
+const SEPARATION_CERTIFICATE: f64 = 1e3 * EQUILIBRIUM_TOLERANCE;
+
+/// Equilibrium of wrenches that the pair-plane test found not force closure.
+fn equilibrium_after(w: &[Vector3<f64>], test: PlaneTest) -> bool {
+    let scale = max_norm(w);
+    if let PlaneTest::Separated { pair, side } = test {
+        if separation_bound(w, pair, side) > SEPARATION_CERTIFICATE * scale {
+            return false;
+        }
+    }
+    hull_distance(w) <= EQUILIBRIUM_TOLERANCE * scale
+}
+
+/// Force closure and equilibrium together (the paper's two static measures), sharing
+/// the work: `(is_force_closure(w), is_equilibrium(w))`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::closure::closure_and_equilibrium;
+/// use nalgebra::Vector3;
+/// let pair = [Vector3::new(1.0, 0.0, 0.0), Vector3::new(-1.0, 0.0, 0.0)];
+/// assert_eq!(closure_and_equilibrium(&pair), (false, true));
+/// ```
+pub fn closure_and_equilibrium(w: &[Vector3<f64>]) -> (bool, bool) {
+    if w.is_empty() {
+        return (false, false);
+    }
+    match plane_test(w) {
+        PlaneTest::ForceClosure => (true, true),
+        test => (false, equilibrium_after(w, test)),
+    }
+}
+
+/// Whether the origin lies in `conv(W)` (some admissible forces balance).
+///
+/// # Example
+/// ```
+/// use fcgrasp::closure::is_equilibrium;
+/// use nalgebra::Vector3;
+/// let pair = [Vector3::new(1.0, 0.0, 0.0), Vector3::new(-1.0, 0.0, 0.0)];
+/// assert!(is_equilibrium(&pair));
+/// assert!(!is_equilibrium(&pair[..1]));
+/// ```
+pub fn is_equilibrium(w: &[Vector3<f64>]) -> bool {
+    closure_and_equilibrium(w).1
+}
+
+/// Ferrari–Canny epsilon (L1): radius of the largest origin-centred ball in `conv(W)`,
+/// 0 when the grasp is not force closure. Positive exactly when [`is_force_closure`]:
+/// a force-closure set whose inradius the facet search cannot resolve (wrenches of
+/// wildly different sizes) gets `f64::MIN_POSITIVE`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::closure::epsilon;
+/// use nalgebra::Vector3;
+/// let octahedron: Vec<_> = [
+///     [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
+///     [0.0, -1.0, 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, -1.0],
+/// ].iter().map(|v| Vector3::from(*v)).collect();
+/// assert!((epsilon(&octahedron) - 1.0 / 3f64.sqrt()).abs() < 1e-12);
+/// ```
+pub fn epsilon(w: &[Vector3<f64>]) -> f64 {
+    let tolerant_facet =
+        |normal, h, eij, eik, scale| is_facet_within_tolerance(w, normal, h, eij, eik, scale);
+    if let Some(r) = signs::epsilon_by_signs(w, tolerant_facet) {
+        return r;
+    }
+    if !is_force_closure(w) {
+        return 0.0;
+    }
+    let scale = max_norm(w);
+    if w.len() > DIRECT_FACET_LIMIT {
+        if let Some(r) = inradius_by_hull(w, scale) {
+            if r > 0.0 {
+                return r;
+            }
+        }
+    }
+    let r = inradius_by_triples(w, scale);
+    if r > 0.0 && r.is_finite() {
+        return r;
+    }
+    // Force closure, but the facet search cannot resolve the inradius: wrenches of
+    // wildly different sizes (say 1 and 1e100), where the facet tolerance, relative
+    // to the largest, swallows the small ones. Report the clearly marginal answer
+    // that keeps `epsilon > 0` exactly when the grasp is force closure.
+    f64::MIN_POSITIVE
+}
+
+/// Signed epsilon: [`epsilon`] when force closure, else minus the distance from the
+/// origin to `conv(W)` (0 when the origin lies on its boundary).
+///
+/// # Example
+/// ```
+/// use fcgrasp::closure::signed_epsilon;
+/// use nalgebra::Vector3;
+/// let one_side = [Vector3::new(1.0, 0.0, 0.0), Vector3::new(2.0, 1.0, 0.0)];
+/// assert!((signed_epsilon(&one_side) + 1.0).abs() < 1e-12);
+/// ```
+pub fn signed_epsilon(w: &[Vector3<f64>]) -> f64 {
+    if w.is_empty() {
+        return f64::NEG_INFINITY;
+    }
+    // epsilon > 0 exactly when force closure.
+    let inradius = epsilon(w);
+    if inradius > 0.0 {
+        return inradius;
+    }
+    let distance = hull_distance(w);
+    if distance <= EQUILIBRIUM_TOLERANCE * max_norm(w) {
+        0.0
+    } else {
+        -distance
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::inradius::{inradius_by_every_triple, inradius_by_orientations};
+    use super::*;
+    use crate::test_support::{brute_force_distance, octahedron, signed_uniform, v, wrench_cloud};
+
+    #[test]
+    fn flat_set_is_not_force_closure_but_is_equilibrium() {
+        let flat = [v(1., 0., 0.), v(-1., 0., 0.), v(0., 1., 0.), v(0., -1., 0.)];
+        assert!(!is_force_closure(&flat));
+        assert!(is_equilibrium(&flat));
+        assert_eq!(epsilon(&flat), 0.0);
+        assert_eq!(signed_epsilon(&flat), 0.0);
+    }
+
+    #[test]
+    fn tetrahedron_around_origin_is_force_closure() {
+        let tet = [
+            v(1., 1., 1.),
+            v(1., -1., -1.),
+            v(-1., 1., -1.),
+            v(-1., -1., 1.),
+        ];
+        assert!(is_force_closure(&tet));
+        // Regular tetrahedron with circumradius sqrt 3 has inradius sqrt(3)/3.
+        assert!((epsilon(&tet) - 3f64.sqrt() / 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn shifted_tetrahedron_has_negative_signed_epsilon() {
+        let shift = v(0., 0., 2.0);
+        let tet: Vec<_> = [
+            v(1., 1., 1.),
+            v(1., -1., -1.),
+            v(-1., 1., -1.),
+            v(-1., -1., 1.),
+        ]
+        .iter()
+        .map(|p| p + shift)
+        .collect();
+        assert!(!is_force_closure(&tet));
+        assert!(!is_equilibrium(&tet));
+        // Nearest points: the bottom edge z = 1 from (1,-1) to (-1,1)... at (0,0,1).
+        assert!((signed_epsilon(&tet) + 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn origin_on_a_facet_is_equilibrium_only() {
+        let pts = [
+            v(1., 0., 0.),
+            v(-1., 1., 0.),
+            v(-1., -1., 0.),
+            v(0., 0., 1.),
+        ];
+        assert!(!is_force_closure(&pts));
+        assert!(is_equilibrium(&pts));
+        let nearest = min_norm_point(&pts);
+        assert!(nearest.distance < 1e-15);
+        let total: f64 = nearest.weights.iter().sum();
+        assert!((total - 1.0).abs() < 1e-12 && nearest.weights[3].abs() < 1e-12);
+    }
+
+    #[test]
+    fn coincident_wrenches_do_not_break_anything() {
+        let mut pts = octahedron();
+        pts.extend(octahedron());
+        pts.push(v(1e-300, 0., 0.));
+        assert!(is_force_closure(&pts));
+        assert!((epsilon(&pts) - 1.0 / 3f64.sqrt()).abs() < 1e-12);
+        let single = [v(0., 0., 0.)];
+        assert!(!is_force_closure(&single));
+        assert!(min_norm_point(&single).distance == 0.0);
+    }
+
+    #[test]
+    fn separation_bound_is_a_lower_bound_of_the_brute_force_distance() {
+        // Clouds on one side of the origin, some touching it: whenever the plane
+        // test has a witness, its bound never exceeds the true distance, and the
+        // shortcut gives the same equilibrium answer as the distance alone.
+        let mut next = signed_uniform(7u64);
+        let mut certified = 0;
+        for case in 0..3000 {
+            let m = 4 + case % 9;
+            let shift = v(next(), next(), next()) * [0.0, 0.3, 1.0, 2.0][case % 4];
+            let flat = if case % 5 == 0 { 1e-7 } else { 1.0 };
+            let pts: Vec<_> = (0..m)
+                .map(|_| v(next(), next(), next() * flat) + shift)
+                .collect();
+            let test = plane_test(&pts);
+            let expected = brute_force_distance(&pts);
+            if let PlaneTest::Separated { pair, side } = test {
+                let bound = separation_bound(&pts, pair, side);
+                assert!(
+                    bound <= expected * (1.0 + 1e-9) + 1e-15,
+                    "case {case}: {bound} > {expected}"
+                );
+                if bound > SEPARATION_CERTIFICATE * max_norm(&pts) {
+                    certified += 1;
+                }
+            }
+            let by_distance = test == PlaneTest::ForceClosure
+                || hull_distance(&pts) <= EQUILIBRIUM_TOLERANCE * max_norm(&pts);
+            assert_eq!(is_equilibrium(&pts), by_distance, "case {case}");
+        }
+        // The shortcut must actually be taken on clouds clearly off the origin.
+        assert!(certified > 1000, "only {certified} certified");
+    }
+
+    #[test]
+    fn orientation_signs_agree_with_every_triple() {
+        // Random clouds around the origin (force closure or not, some squashed flat,
+        // some with 4 exactly coplanar wrenches, some at large scales): both
+        // enumerations give the same inradius.
+        let mut next = signed_uniform(11u64);
+        let (mut closed, mut coplanar_closed) = (0, 0);
+        for case in 0..6000 {
+            let pts = wrench_cloud(case, &mut next);
+            if !is_force_closure(&pts) {
+                continue;
+            }
+            closed += 1;
+            coplanar_closed += usize::from(case % 4 == 1);
+            let s = max_norm(&pts);
+            let (a, b) = (
+                inradius_by_orientations(&pts, s),
+                inradius_by_every_triple(&pts, s),
+            );
+            assert!((a - b).abs() <= 1e-12 * s, "case {case}: {a} vs {b}");
+            // epsilon's one-pass path, on the wrenches as they are.
+            let e = epsilon(&pts);
+            assert!((e - b).abs() <= 1e-12 * s, "case {case}: {e} vs {b}");
+        }
+        assert!(closed > 800, "only {closed} force-closure clouds");
+        assert!(
+            coplanar_closed > 100,
+            "only {coplanar_closed} with a coplanar four"
+        );
+    }
+
+    #[test]
+    fn answers_do_not_change_with_extreme_scales() {
+        // Scaling by a power of two is exact (short of subnormals), and every test is
+        // scale invariant: force closure and epsilon at 2^-300 .. 2^300, where the
+        // sign tests hand over to the tolerant searches, are those at scale 1.
+        let mut next = signed_uniform(13u64);
+        let mut closed = 0;
+        for case in 0..3000 {
+            let pts = wrench_cloud(case, &mut next);
+            let (closure, eps) = (is_force_closure(&pts), epsilon(&pts));
+            closed += usize::from(closure);
+            for power in [-300, -80, 80, 300] {
+                let factor = 2f64.powi(power);
+                let scaled: Vec<_> = pts.iter().map(|x| x * factor).collect();
+                assert_eq!(is_force_closure(&scaled), closure, "case {case}, 2^{power}");
+                let e = epsilon(&scaled) / factor;
+                assert!(
+                    (e - eps).abs() <= 1e-12 * max_norm(&pts),
+                    "case {case}, 2^{power}"
+                );
+            }
+            // Subnormal: no exactness to compare with, but epsilon > 0 iff closure.
+            let tiny: Vec<_> = pts.iter().map(|x| x * 2f64.powi(-1060)).collect();
+            assert_eq!(epsilon(&tiny) > 0.0, is_force_closure(&tiny), "case {case}");
+        }
+        assert!(closed > 400, "only {closed} force-closure clouds");
+    }
+
+    #[test]
+    fn sign_test_agrees_with_the_pair_planes() {
+        // The branch-free sign test (or its fallback) decides as the tolerant
+        // pair-plane loop does, and its witness plane has every wrench on its side.
+        let mut next = signed_uniform(12u64);
+        let (mut closed, mut separated) = (0, 0);
+        for case in 0..6000 {
+            let pts = wrench_cloud(case, &mut next);
+            let (fast, by_pairs) = (plane_test(&pts), plane_test_by_pairs(&pts));
+            assert_eq!(
+                fast == PlaneTest::ForceClosure,
+                by_pairs == PlaneTest::ForceClosure,
+                "case {case}"
+            );
+            match fast {
+                PlaneTest::ForceClosure => closed += 1,
+                PlaneTest::Separated { pair: (i, j), side } => {
+                    separated += 1;
+                    assert!(i < j && j < pts.len(), "case {case}");
+                    let normal = pts[i].cross(&pts[j]) * side;
+                    let s = max_norm(&pts);
+                    let tol = 1e-12 * s * s * s;
+                    assert!(pts.iter().all(|x| normal.dot(x) >= -tol), "case {case}");
+                    assert!(pts.iter().any(|x| normal.dot(x) > tol), "case {case}");
+                }
+                PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
+            }
+        }
+        assert!(
+            closed > 800 && separated > 2000,
+            "{closed} closed, {separated} separated"
+        );
+    }
+
+    #[test]
+    fn small_wrenches_beside_a_huge_one_keep_epsilon_positive_found_by_fuzzing() {
+        // Force closure by the pair-plane test; a small triple beside a wrench 2e6
+        // times larger used to be taken for a facet through the origin (epsilon 0).
+        let w: Vec<_> = [
+            [0.0, -1.0676880082475604, 0.0],
+            [0.311139485510348, 0.0, 3.11139485510348e-14],
+            [0.0, 0.0, -2451151.007690664],
+            [0.0, 1.1516484402595586, 0.8604437861868874],
+            [-0.8410158461069502, 0.0, -8.410158461069502e-14],
+        ]
+        .iter()
+        .map(|x| Vector3::from(*x))
+        .collect();
+        assert!(is_force_closure(&w));
+        let eps = epsilon(&w);
+        // Positive, and at most the hull's extent along +x (the largest x is w1's
+        // 0.311...: a ball of radius r around the origin reaches x = r).
+        assert!(eps > 0.0 && eps <= 0.311139485510348, "{eps}");
+    }
+}

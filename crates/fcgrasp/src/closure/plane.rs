@@ -1,0 +1,137 @@
+//! The pair-plane test of force closure with the tolerances, and the separation bound of its witness plane.
+
+use nalgebra::Vector3;
+
+/// Relative tolerance under which a wrench counts as lying on a plane through the
+/// origin. A grasp is force closure only if the origin is interior by more than this.
+pub const PLANE_TOLERANCE: f64 = 1e-12;
+
+/// What the pair-plane test found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum PlaneTest {
+    /// Every independent pair's plane has wrenches strictly on both sides.
+    ForceClosure,
+    /// The plane of `pair` has every wrench on its `side` (`1.0` or `-1.0` times the
+    /// normal `w_i x w_j`), some strictly: a witness that is not force closure.
+    Separated { pair: (usize, usize), side: f64 },
+    /// Not force closure for another reason: fewer than 4 wrenches, no independent
+    /// pair, or a plane with every wrench on it.
+    Flat,
+}
+
+/// The pair-plane test of at least 4 wrenches by trying the plane of each pair in turn,
+/// with the tolerances.
+pub(super) fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
+    let m = w.len();
+    let mut stack = [0.0f64; 32];
+    let heap: Vec<f64>;
+    let norms: &[f64] = if m <= stack.len() {
+        for (slot, x) in stack.iter_mut().zip(w) {
+            *slot = x.norm();
+        }
+        &stack[..m]
+    } else {
+        heap = w.iter().map(|x| x.norm()).collect();
+        &heap
+    };
+    let scale = norms.iter().copied().fold(0.0, f64::max);
+    if !(scale > 1e-20 && scale < 1e20) && scale > 0.0 && scale.is_finite() {
+        // Far from 1 the tolerances (products of norms) over- or underflow; the
+        // test is invariant under scaling, so test the wrenches scaled to norm 1.
+        let unit: Vec<_> = w.iter().map(|x| x / scale).collect();
+        return plane_test_by_pairs(&unit);
+    }
+    let mut independent_pair = false;
+    for i in 0..m {
+        for j in (i + 1)..m {
+            let d = w[i].cross(&w[j]);
+            // The cross product's rounding error scales with |w_i| |w_j|, not |d|:
+            // nearly parallel pairs span a poorly determined plane.
+            let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
+            if d.norm_squared() <= scale_ij * scale_ij {
+                continue;
+            }
+            independent_pair = true;
+            let (mut above, mut below) = (false, false);
+            for (l, (x, &xn)) in w.iter().zip(norms).enumerate() {
+                if l == i || l == j {
+                    continue;
+                }
+                let side = d.dot(x);
+                let tol = scale_ij * xn;
+                if side > tol {
+                    above = true;
+                } else if side < -tol {
+                    below = true;
+                }
+                if above && below {
+                    break;
+                }
+            }
+            if !(above && below) {
+                return match (above, below) {
+                    (true, _) => PlaneTest::Separated {
+                        pair: (i, j),
+                        side: 1.0,
+                    },
+                    (_, true) => PlaneTest::Separated {
+                        pair: (i, j),
+                        side: -1.0,
+                    },
+                    _ => PlaneTest::Flat,
+                };
+            }
+        }
+    }
+    if independent_pair {
+        PlaneTest::ForceClosure
+    } else {
+        PlaneTest::Flat
+    }
+}
+
+/// A lower bound on the distance from the origin to `conv(W)`, from the witness of
+/// the pair-plane test (0 when it proves nothing).
+///
+/// Every wrench lies on the closed `side` of the plane of `w_i, w_j` through the
+/// origin, with `w_i`, `w_j` on it. Tilting the plane's unit normal `n` towards the
+/// in-plane bisector `b` of `w_i`, `w_j` gives `y = n + e b`, for which
+/// `y . w >= 0` for every wrench once `e` is small; then
+/// `min_l y . w_l / |y|` bounds the distance of every point of `conv(W)` from below.
+pub(super) fn separation_bound(w: &[Vector3<f64>], (i, j): (usize, usize), side: f64) -> f64 {
+    let d = w[i].cross(&w[j]) * side;
+    let normal = d / d.norm();
+    let mut bisector = w[i] / w[i].norm() + w[j] / w[j].norm();
+    bisector -= normal * normal.dot(&bisector);
+    let length = bisector.norm();
+    if !(length > 1e-6) {
+        // w_i, w_j (nearly) opposite: the origin may be on their segment.
+        return 0.0;
+    }
+    bisector /= length;
+    let mut tilt = 1.0f64;
+    for (l, x) in w.iter().enumerate() {
+        let along = bisector.dot(x);
+        if l != i && l != j && along < 0.0 {
+            tilt = tilt.min(normal.dot(x) / (-2.0 * along));
+        }
+    }
+    if !(tilt > 0.0) {
+        return 0.0;
+    }
+    // A NaN (from a non-finite wrench) proves nothing: `min` would skip it.
+    let lowest = w
+        .iter()
+        .map(|x| normal.dot(x) + tilt * bisector.dot(x))
+        .fold(f64::INFINITY, |low, side| {
+            if side < low || side.is_nan() {
+                side
+            } else {
+                low
+            }
+        });
+    if !(lowest > 0.0) {
+        return 0.0;
+    }
+    lowest / (1.0 + tilt * tilt).sqrt()
+}

@@ -1,0 +1,10 @@
+//! Planar geometry: validated simple polygons, projection onto their boundary and helpers on point lists.
+
+pub mod points;
+mod polygon;
+mod project;
+mod validate;
+
+pub use polygon::Polygon;
+pub use project::{BoundaryProjection, DIRECT_PROJECTION_LIMIT};
+pub use validate::{MAX_COORDINATE, MIN_SIZE};

@@ -1,0 +1,324 @@
+//! The `Polygon` type: a validated simple polygon, its mass properties (area, centroid, rho) and perimeter coordinates.
+
+use super::points::{area_centroid, orient};
+use super::project::{Boundary, BoundaryProjection, EdgeFrame, DIRECT_PROJECTION_LIMIT};
+use super::validate;
+use crate::error::{short, Error, Result};
+use nalgebra::{Point2, Vector2};
+
+/// A simple polygon (no self-intersections), in the caller's vertex order.
+///
+/// Edge `i` joins `vertices[i]` and `vertices[(i + 1) % n]`. Either orientation is
+/// accepted; normals always point into the polygon.
+#[derive(Debug, Clone)]
+pub struct Polygon {
+    vertices: Vec<Point2<f64>>,
+    /// Arc length from vertex 0 to vertex i (len n + 1; the last entry is the perimeter).
+    cumulative: Vec<f64>,
+    signed_area: f64,
+    centroid: Point2<f64>,
+    rho: f64,
+    convex: bool,
+    /// The edges' frames and the projection index.
+    pub(super) boundary: Boundary,
+    inverse_perimeter: f64,
+}
+
+impl Polygon {
+    /// Validates `vertices` and builds the polygon.
+    ///
+    /// A closing vertex equal to the first one is dropped. Collinear consecutive edges
+    /// are allowed.
+    ///
+    /// # Errors
+    /// [`Error::InvalidPolygon`] naming the vertex or edges at fault for: a
+    /// non-finite coordinate or one beyond [`MAX_COORDINATE`](super::MAX_COORDINATE), an extent below
+    /// [`MIN_SIZE`](super::MIN_SIZE), fewer than 3 vertices, a zero-length edge, a repeated
+    /// vertex, (nearly) collinear vertices enclosing no area, or two edges that cross,
+    /// touch or overlap.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::Polygon;
+    /// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+    /// assert_eq!(square.area(), 4.0);
+    /// assert!(Polygon::new(&[[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]).is_err());
+    /// ```
+    pub fn new(vertices: &[[f64; 2]]) -> Result<Polygon> {
+        let validate::Valid {
+            points: pts,
+            lower: lo,
+            diagonal,
+            twice_area,
+        } = validate::simple_polygon(vertices)?;
+        let n = pts.len();
+        let ccw = twice_area > 0.0;
+        let signed_area = 0.5 * twice_area;
+        // A power of two near the size: scaling by it is exact.
+        let unit = 2f64.powi(diagonal.log2().round() as i32);
+        let (_, centroid) = area_centroid(&pts, lo, unit);
+        let rho = pts
+            .iter()
+            .map(|p| (p - centroid).norm())
+            .fold(0.0, f64::max);
+        if !(rho.is_finite() && rho > 0.0 && centroid.x.is_finite() && centroid.y.is_finite()) {
+            return Err(Error::InvalidPolygon(format!(
+                "the polygon's centroid or size is not representable (centroid ({}, {}), rho {}); rescale the coordinates",
+                short(centroid.x),
+                short(centroid.y),
+                short(rho)
+            )));
+        }
+        let mut cumulative = Vec::with_capacity(n + 1);
+        cumulative.push(0.0);
+        for i in 0..n {
+            let delta = pts[(i + 1) % n] - pts[i];
+            let len = delta.x.hypot(delta.y);
+            cumulative.push(cumulative[i] + len);
+        }
+        let convex = (0..n).all(|i| {
+            let o = orient(&pts[i], &pts[(i + 1) % n], &pts[(i + 2) % n]);
+            if ccw {
+                o >= 0.0
+            } else {
+                o <= 0.0
+            }
+        });
+        let boundary = Boundary::new(&pts, ccw, centroid, rho)?;
+        let inverse_perimeter = 1.0 / cumulative[n];
+        Ok(Polygon {
+            vertices: pts,
+            cumulative,
+            signed_area,
+            centroid,
+            rho,
+            convex,
+            boundary,
+            inverse_perimeter,
+        })
+    }
+
+    /// The vertices, without a closing duplicate.
+    pub fn vertices(&self) -> &[Point2<f64>] {
+        &self.vertices
+    }
+    /// Number of edges (equal to the number of vertices).
+    pub fn n_edges(&self) -> usize {
+        self.vertices.len()
+    }
+    /// Enclosed area (positive).
+    pub fn area(&self) -> f64 {
+        self.signed_area.abs()
+    }
+    /// Whether the vertices run counter-clockwise.
+    pub fn is_ccw(&self) -> bool {
+        self.signed_area > 0.0
+    }
+    /// Whether every interior angle is at most 180 degrees.
+    pub fn is_convex(&self) -> bool {
+        self.convex
+    }
+    /// Area centroid `c`.
+    pub fn centroid(&self) -> Point2<f64> {
+        self.centroid
+    }
+    /// Torque scale `rho = max_i |v_i - c|`.
+    pub fn rho(&self) -> f64 {
+        self.rho
+    }
+    /// Total boundary length.
+    pub fn perimeter(&self) -> f64 {
+        self.cumulative[self.vertices.len()]
+    }
+    #[inline]
+    fn frame(&self, i: usize) -> &EdgeFrame {
+        self.boundary.frame(i)
+    }
+    /// Endpoints of edge `i` (taken modulo the number of edges).
+    pub fn edge(&self, i: usize) -> (Point2<f64>, Point2<f64>) {
+        let f = self.frame(i);
+        (f.start, f.start + f.delta)
+    }
+    /// Length of edge `i`.
+    pub fn edge_length(&self, i: usize) -> f64 {
+        let i = i % self.n_edges();
+        self.cumulative[i + 1] - self.cumulative[i]
+    }
+    /// Unit direction `tau` of edge `i`, from its first to its second vertex.
+    pub fn edge_direction(&self, i: usize) -> Vector2<f64> {
+        self.frame(i).direction
+    }
+    /// Unit normal of edge `i` pointing into the polygon.
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(square.inward_normal(0), nalgebra::Vector2::new(0.0, 1.0));
+    /// ```
+    pub fn inward_normal(&self, i: usize) -> Vector2<f64> {
+        self.frame(i).normal
+    }
+    /// The point at parameter `t` of edge `i`: `v[i] + t (v[i+1] - v[i])`.
+    pub fn point_on_edge(&self, i: usize, t: f64) -> Point2<f64> {
+        let f = self.frame(i);
+        f.start + f.delta * t
+    }
+    /// Perimeter coordinate `s in [0, 1)` of parameter `t` on edge `i`.
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(square.perimeter_coordinate(1, 0.5), 0.375);
+    /// ```
+    pub fn perimeter_coordinate(&self, i: usize, t: f64) -> f64 {
+        let n = self.n_edges();
+        let i = if i < n { i } else { i % n };
+        let start = self.cumulative[i];
+        let s = (start + t * (self.cumulative[i + 1] - start)) * self.inverse_perimeter;
+        if (0.0..1.0).contains(&s) {
+            s
+        } else {
+            s.rem_euclid(1.0)
+        }
+    }
+    /// Edge index and parameter of perimeter coordinate `s` (wrapped into `[0, 1)`).
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(square.locate(1.125), (0, 0.5));
+    /// ```
+    pub fn locate(&self, s: f64) -> (usize, f64) {
+        let n = self.n_edges();
+        let s = if (0.0..1.0).contains(&s) {
+            s
+        } else {
+            s.rem_euclid(1.0)
+        };
+        let arc = s * self.perimeter();
+        // First vertex whose arc length exceeds `arc`, minus one. The arc lengths are
+        // sorted, so that is the number not exceeding `arc`: counted without branches
+        // for a few edges (where a binary search's branches are unpredictable).
+        let ends = &self.cumulative[1..=n];
+        let upper = if n <= 2 * DIRECT_PROJECTION_LIMIT {
+            ends.iter().map(|&c| usize::from(c <= arc)).sum()
+        } else {
+            ends.partition_point(|&c| c <= arc)
+        };
+        let edge = upper.min(n - 1);
+        let len = self.cumulative[edge + 1] - self.cumulative[edge];
+        let t = ((arc - self.cumulative[edge]) / len).clamp(0.0, 1.0);
+        (edge, t)
+    }
+    /// The boundary point at perimeter coordinate `s`.
+    pub fn point_at(&self, s: f64) -> Point2<f64> {
+        let (edge, t) = self.locate(s);
+        self.point_on_edge(edge, t)
+    }
+
+    /// Projects `p` onto the boundary (parry's polyline projection; a direct scan for
+    /// polygons of at most [`DIRECT_PROJECTION_LIMIT`](super::DIRECT_PROJECTION_LIMIT) edges). A point more than
+    /// `1e100 rho` away (or not finite) gets its distance to the centroid and vertex 0.
+    ///
+    /// # Example
+    /// ```
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let proj = square.project(nalgebra::Point2::new(0.25, -0.5));
+    /// assert_eq!((proj.edge, proj.t, proj.distance), (0, 0.25, 0.5));
+    /// ```
+    #[inline]
+    pub fn project(&self, p: Point2<f64>) -> BoundaryProjection {
+        self.boundary.project(p)
+    }
+
+    /// [`Polygon::project`] for a point that must be within `limit` of the boundary:
+    /// the projection, or `Err` with the distance when it is farther. Only a point near
+    /// the limit pays for the square root.
+    #[inline]
+    pub(crate) fn project_within(
+        &self,
+        p: Point2<f64>,
+        limit: f64,
+    ) -> std::result::Result<(usize, f64, Point2<f64>), f64> {
+        self.boundary.project_within(p, limit)
+    }
+
+    /// Distance along the unit direction `direction` from `origin` to the first point
+    /// of the boundary within `max_distance` (parry's polyline ray cast), or `None`.
+    ///
+    /// # Example
+    /// ```
+    /// use nalgebra::{Point2, Vector2};
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let hit = square.cast_ray(Point2::new(0.5, -1.0), Vector2::new(0.0, 1.0), 10.0);
+    /// assert_eq!(hit, Some(1.0));
+    /// assert_eq!(square.cast_ray(Point2::new(0.5, -1.0), Vector2::new(0.0, -1.0), 10.0), None);
+    /// ```
+    pub fn cast_ray(
+        &self,
+        origin: Point2<f64>,
+        direction: Vector2<f64>,
+        max_distance: f64,
+    ) -> Option<f64> {
+        self.boundary.cast_ray(origin, direction, max_distance)
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unit_square_properties() {
+        let sq = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        assert_eq!(sq.area(), 1.0);
+        assert_eq!(sq.perimeter(), 4.0);
+        assert_eq!(sq.centroid(), Point2::new(0.5, 0.5));
+        assert!((sq.rho() - 0.5f64.sqrt()).abs() < 1e-15);
+        assert!(sq.is_convex() && sq.is_ccw());
+    }
+
+    #[test]
+    fn clockwise_input_has_inward_normals() {
+        let sq = Polygon::new(&[[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]]).unwrap();
+        assert!(!sq.is_ccw());
+        // Edge 0 runs up the left side; inward is +x.
+        assert_eq!(sq.inward_normal(0), Vector2::new(1.0, 0.0));
+    }
+
+    #[test]
+    fn centroid_of_l_shape_is_area_weighted() {
+        // Two unit squares side by side plus one on top of the left: area 3.
+        let l =
+            Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [1., 1.], [1., 2.], [0., 2.]]).unwrap();
+        assert_eq!(l.area(), 3.0);
+        let c = l.centroid();
+        // Squares centred at (0.5,0.5), (1.5,0.5), (0.5,1.5).
+        assert!((c.x - 2.5 / 3.0).abs() < 1e-15 && (c.y - 2.5 / 3.0).abs() < 1e-15);
+        assert!(!l.is_convex());
+    }
+
+    #[test]
+    fn perimeter_coordinates_round_trip() {
+        let p = Polygon::new(&[[0., 0.], [3., 0.], [3., 1.], [0., 1.]]).unwrap();
+        for &s in &[0.0, 0.1, 0.374, 0.5, 0.62, 0.99] {
+            let (e, t) = p.locate(s);
+            assert!((p.perimeter_coordinate(e, t) - s).abs() < 1e-15);
+        }
+        assert_eq!(p.locate(0.5), (2, 0.0));
+        assert_eq!(p.point_at(0.125), Point2::new(1.0, 0.0));
+    }
+
+    #[test]
+    fn centroid_of_tiny_and_huge_polygons_scales_with_them() {
+        for scale in [1e-140, 1e-110, 1e90] {
+            let v = [[0., 0.], [2. * scale, 0.], [2. * scale, scale], [0., scale]];
+            let c = Polygon::new(&v).unwrap().centroid();
+            assert!(
+                (c.x / scale - 1.0).abs() < 1e-12 && (c.y / scale - 0.5).abs() < 1e-12,
+                "{scale}: {c}"
+            );
+        }
+    }
+}

@@ -1,0 +1,344 @@
+//! The validation of a simple polygon's vertex list, in named steps, each naming the vertex or edges at fault.
+
+use super::points::{orient, twice_signed_area};
+use crate::error::{short, Error, Result};
+use nalgebra::Point2;
+
+/// Largest admissible coordinate magnitude (the centroid sums cubes of coordinates).
+pub const MAX_COORDINATE: f64 = 1e100;
+/// Smallest admissible polygon extent (squares of lengths must not underflow).
+pub const MIN_SIZE: f64 = 1e-150;
+
+/// A vertex list that passed every check.
+pub(super) struct Valid {
+    /// The vertices, without a closing duplicate.
+    pub(super) points: Vec<Point2<f64>>,
+    /// The lower corner of their bounding box.
+    pub(super) lower: Point2<f64>,
+    /// The length of their bounding box's diagonal.
+    pub(super) diagonal: f64,
+    /// Twice the signed area.
+    pub(super) twice_area: f64,
+}
+
+fn bad<T>(message: String) -> Result<T> {
+    Err(Error::InvalidPolygon(message))
+}
+
+/// Checks that `vertices` describe a simple polygon with positive area, in this order
+/// (the first fault found is reported): finite coordinates, coordinates within
+/// [`MAX_COORDINATE`], at least 3 vertices once a closing duplicate is dropped, no
+/// zero-length edge, no repeated vertex, an extent of at least [`MIN_SIZE`], no
+/// edge (nearly) zero against that extent, not every vertex collinear, no edges that
+/// fold back, cross or touch, and an area that is not (nearly) zero.
+pub(super) fn simple_polygon(vertices: &[[f64; 2]]) -> Result<Valid> {
+    check_finite(vertices)?;
+    check_magnitude(vertices)?;
+    let points = without_closing_vertex(vertices);
+    let n = points.len();
+    if n < 3 {
+        return bad(format!(
+            "a polygon needs at least 3 distinct vertices, got {n}"
+        ));
+    }
+    check_zero_length_edges(&points)?;
+    check_repeated_vertices(&points)?;
+    let (lower, diagonal) = extent(&points)?;
+    check_short_edges(&points, diagonal)?;
+    let twice_area = twice_signed_area(&points);
+    let zero_area = || {
+        bad(format!(
+            "the polygon has zero area: its {n} vertices are (nearly) collinear"
+        ))
+    };
+    if all_collinear(&points) {
+        return zero_area();
+    }
+    check_simple(&points)?;
+    if twice_area.abs() <= 1e-12 * diagonal * diagonal {
+        return zero_area();
+    }
+    Ok(Valid {
+        points,
+        lower,
+        diagonal,
+        twice_area,
+    })
+}
+
+/// Every coordinate is a finite number.
+fn check_finite(vertices: &[[f64; 2]]) -> Result<()> {
+    for (i, v) in vertices.iter().enumerate() {
+        if !v[0].is_finite() || !v[1].is_finite() {
+            return bad(format!(
+                "vertex {i} is ({}, {}); coordinates must be finite numbers",
+                v[0], v[1]
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Every coordinate is within [`MAX_COORDINATE`].
+fn check_magnitude(vertices: &[[f64; 2]]) -> Result<()> {
+    for (i, v) in vertices.iter().enumerate() {
+        if v[0].abs() > MAX_COORDINATE || v[1].abs() > MAX_COORDINATE {
+            return bad(format!(
+                "vertex {i} is ({}, {}); coordinates must lie within +-{MAX_COORDINATE:e} so that areas and torques do not overflow",
+                short(v[0]),
+                short(v[1])
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The vertices as points, without a closing vertex equal to the first one.
+fn without_closing_vertex(vertices: &[[f64; 2]]) -> Vec<Point2<f64>> {
+    let mut pts: Vec<Point2<f64>> = vertices.iter().map(|v| Point2::new(v[0], v[1])).collect();
+    if pts.len() >= 2 && pts[pts.len() - 1] == pts[0] {
+        pts.pop();
+    }
+    pts
+}
+
+/// No two consecutive vertices are equal.
+fn check_zero_length_edges(pts: &[Point2<f64>]) -> Result<()> {
+    let n = pts.len();
+    for i in 0..n {
+        let j = (i + 1) % n;
+        if pts[i] == pts[j] {
+            return bad(format!(
+                "edge {i} has zero length: vertex {i} and vertex {j} are both ({}, {})",
+                pts[i].x, pts[i].y
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// No vertex appears twice.
+fn check_repeated_vertices(pts: &[Point2<f64>]) -> Result<()> {
+    let n = pts.len();
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| {
+        (pts[a].x, pts[a].y)
+            .partial_cmp(&(pts[b].x, pts[b].y))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    for w in order.windows(2) {
+        if pts[w[0]] == pts[w[1]] {
+            let (a, b) = (w[0].min(w[1]), w[0].max(w[1]));
+            return bad(format!(
+                "vertex {a} and vertex {b} are the same point ({}, {}); each vertex must appear once",
+                pts[a].x, pts[a].y
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The lower corner and the diagonal of the bounding box, which must be at least
+/// [`MIN_SIZE`].
+fn extent(pts: &[Point2<f64>]) -> Result<(Point2<f64>, f64)> {
+    let mut lo = pts[0];
+    let mut hi = pts[0];
+    for p in pts {
+        lo = lo.inf(p);
+        hi = hi.sup(p);
+    }
+    let diagonal = (hi - lo).norm();
+    if diagonal < MIN_SIZE {
+        return bad(format!(
+            "the polygon is {} across; it must be at least {MIN_SIZE:e} so that lengths and normals do not underflow",
+            short(diagonal)
+        ));
+    }
+    Ok((lo, diagonal))
+}
+
+/// No edge is shorter than `1e-14` of the polygon's extent.
+fn check_short_edges(pts: &[Point2<f64>], diagonal: f64) -> Result<()> {
+    let n = pts.len();
+    for i in 0..n {
+        let delta = pts[(i + 1) % n] - pts[i];
+        let length = delta.x.hypot(delta.y);
+        if length < 1e-14 * diagonal {
+            return bad(format!(
+                "edge {i} has (nearly) zero length: {} against a polygon {} across",
+                short(length),
+                short(diagonal)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Whether every vertex lies exactly on the line through vertex 0 and the vertex
+/// farthest from it.
+fn all_collinear(pts: &[Point2<f64>]) -> bool {
+    let n = pts.len();
+    let far = (1..n)
+        .max_by(|&a, &b| {
+            (pts[a] - pts[0])
+                .norm_squared()
+                .partial_cmp(&(pts[b] - pts[0]).norm_squared())
+                .unwrap_or(std::cmp::Ordering::Equal)
+        })
+        .unwrap_or(1);
+    (1..n).all(|i| orient(&pts[0], &pts[far], &pts[i]) == 0.0)
+}
+
+/// Whether `q`, known to be collinear with segment `a b`, lies within its bounding box.
+fn within_box(a: &Point2<f64>, b: &Point2<f64>, q: &Point2<f64>) -> bool {
+    q.x >= a.x.min(b.x) && q.x <= a.x.max(b.x) && q.y >= a.y.min(b.y) && q.y <= a.y.max(b.y)
+}
+
+/// Exact test whether closed segments `a b` and `c d` share any point.
+fn segments_touch(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>, d: &Point2<f64>) -> bool {
+    let d1 = orient(a, b, c);
+    let d2 = orient(a, b, d);
+    let d3 = orient(c, d, a);
+    let d4 = orient(c, d, b);
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    (d1 == 0.0 && within_box(a, b, c))
+        || (d2 == 0.0 && within_box(a, b, d))
+        || (d3 == 0.0 && within_box(c, d, a))
+        || (d4 == 0.0 && within_box(c, d, b))
+}
+
+/// Rejects edges that fold back at a vertex, then touching or crossing edges with a
+/// sweep over the edges' x-extents.
+fn check_simple(pts: &[Point2<f64>]) -> Result<()> {
+    let n = pts.len();
+    for i in 0..n {
+        let (a, b, c) = (&pts[i], &pts[(i + 1) % n], &pts[(i + 2) % n]);
+        if orient(a, b, c) == 0.0 && (b - a).dot(&(c - b)) < 0.0 {
+            let j = (i + 1) % n;
+            return Err(Error::InvalidPolygon(format!(
+                "edges {i} and {j} overlap: the boundary folds back on itself at vertex {j}"
+            )));
+        }
+    }
+    let edge = |i: usize| (&pts[i], &pts[(i + 1) % n]);
+    let mut order: Vec<usize> = (0..n).collect();
+    let min_x = |i: usize| pts[i].x.min(pts[(i + 1) % n].x);
+    let max_x = |i: usize| pts[i].x.max(pts[(i + 1) % n].x);
+    order.sort_by(|&a, &b| {
+        min_x(a)
+            .partial_cmp(&min_x(b))
+            .unwrap_or(std::cmp::Ordering::Equal)
+    });
+    let mut active: Vec<usize> = Vec::new();
+    for &i in &order {
+        let x = min_x(i);
+        active.retain(|&j| max_x(j) >= x);
+        let (a, b) = edge(i);
+        for &j in &active {
+            let adjacent = (i + 1) % n == j || (j + 1) % n == i;
+            if adjacent {
+                continue;
+            }
+            let (c, d) = edge(j);
+            if segments_touch(a, b, c, d) {
+                let (e1, e2) = (i.min(j), i.max(j));
+                return Err(Error::InvalidPolygon(format!(
+                    "edges {e1} and {e2} intersect; the polygon must be simple (no crossing or touching edges)"
+                )));
+            }
+        }
+        active.push(i);
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::super::Polygon;
+    use super::*;
+
+    fn message(result: Result<Polygon>) -> String {
+        match result {
+            Err(Error::InvalidPolygon(m)) => m,
+            other => panic!("expected an invalid polygon, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn closing_vertex_is_dropped() {
+        let p = Polygon::new(&[[0., 0.], [1., 0.], [0., 1.], [0., 0.]]).unwrap();
+        assert_eq!(p.n_edges(), 3);
+    }
+
+    #[test]
+    fn collinear_consecutive_edges_are_valid() {
+        let p = Polygon::new(&[[0., 0.], [1., 0.], [2., 0.], [2., 1.], [0., 1.]]).unwrap();
+        assert_eq!(p.area(), 2.0);
+        assert!(p.is_convex());
+    }
+
+    #[test]
+    fn invalid_polygons_name_the_fault() {
+        assert!(message(Polygon::new(&[[0., 0.], [1., 0.]])).contains("at least 3"));
+        assert!(message(Polygon::new(&[[0., 0.], [f64::NAN, 0.], [0., 1.]])).contains("vertex 1"));
+        assert!(
+            message(Polygon::new(&[[0., 0.], [1., 0.], [1., 0.], [0., 1.]]))
+                .contains("edge 1 has zero length")
+        );
+        let repeated = message(Polygon::new(&[
+            [0., 0.],
+            [2., 0.],
+            [1., 1.],
+            [2., 2.],
+            [0., 2.],
+            [1., 1.],
+        ]));
+        assert!(repeated.contains("vertex 2 and vertex 5"), "{repeated}");
+        assert!(message(Polygon::new(&[[0., 0.], [1., 1.], [3., 3.]])).contains("zero area"));
+        let bowtie = message(Polygon::new(&[[0., 0.], [1., 1.], [1., 0.], [0., 1.]]));
+        assert!(bowtie.contains("edges 0 and 2 intersect"), "{bowtie}");
+        let spike = message(Polygon::new(&[
+            [0., 0.],
+            [4., 0.],
+            [4., 4.],
+            [2., 4.],
+            [2., -1.],
+            [0., 4.],
+        ]));
+        assert!(spike.contains("intersect"), "{spike}");
+        let fold = message(Polygon::new(&[[0., 0.], [2., 0.], [1., 0.], [1., 1.]]));
+        assert!(fold.contains("fold"), "{fold}");
+    }
+
+    #[test]
+    fn touching_vertex_is_rejected() {
+        // Vertex 3 touches edge 0 at its midpoint.
+        let msg = message(Polygon::new(&[
+            [0., 0.],
+            [2., 0.],
+            [2., 2.],
+            [1., 0.],
+            [0., 2.],
+        ]));
+        assert!(msg.contains("intersect"), "{msg}");
+    }
+
+    #[test]
+    fn tiny_and_huge_scales_are_valid() {
+        for scale in [1e-9, 1e9] {
+            let p = Polygon::new(&[[0., 0.], [scale, 0.], [scale, scale], [0., scale]]).unwrap();
+            assert!((p.area() / (scale * scale) - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn sliver_is_valid() {
+        let p = Polygon::new(&[[0., 0.], [1e6, 0.], [1e6, 1.], [0., 1.]]).unwrap();
+        assert_eq!(p.area(), 1e6);
+    }
+}

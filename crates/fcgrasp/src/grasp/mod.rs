@@ -1,0 +1,7 @@
+//! Grasps: contacts on a polygon's boundary and the wrenches of their friction cones.
+
+pub mod contact;
+pub mod wrench;
+
+pub use contact::{contacts_at_points, contacts_at_points_into, Contact};
+pub use wrench::{cone_edges, primitive_wrenches, push_primitive_wrenches, WrenchFrame};

@@ -1,0 +1,11 @@
+//! Grasp quality: required friction, the equilibrium forces and their focus, the paper's three stability measures and Q1–Q3.
+
+mod analyze;
+mod friction;
+mod measures;
+
+pub use analyze::{analyze, check_finger_count, Analysis, MAX_FINGERS};
+pub use friction::{required_friction, MAX_REQUIRED_FRICTION};
+pub use measures::{
+    fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualityOptions,
+};

@@ -1,0 +1,140 @@
+//! The evaluation of a generation: the contact of a gene, the evaluator and its per-thread buffers, and the generation-time estimate.
+
+use super::objective::{approach_penalty, objective_value};
+use super::options::SolveOptions;
+use crate::approach::blocked_count;
+use crate::geometry::Polygon;
+use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
+use crate::grasp::wrench::{push_contact_wrenches, WrenchFrame};
+use std::time::{Duration, Instant};
+
+/// The contact for a gene: the boundary point at perimeter coordinate `s`, nudged off
+/// a vertex when it lands within `1e-6` of an edge length of one.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{synth::contact_for_gene, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let c = contact_for_gene(&square, 0.25);
+/// assert_eq!(c.edge, 1);
+/// assert!(c.t > 0.0 && c.t < 1e-5);
+/// ```
+pub fn contact_for_gene(polygon: &Polygon, s: f64) -> Contact {
+    let (edge, t) = polygon.locate(s);
+    let margin = 1e3 * VERTEX_TOLERANCE;
+    let t = t.clamp(margin, 1.0 - margin);
+    Contact {
+        edge,
+        t,
+        s: polygon.perimeter_coordinate(edge, t),
+        point: polygon.point_on_edge(edge, t),
+        normal: polygon.inward_normal(edge),
+        tangent: polygon.edge_direction(edge),
+    }
+}
+
+/// Evaluates an objective on genes (shared by the threads of a parallel evaluation).
+pub(super) struct Evaluator<'a> {
+    polygon: &'a Polygon,
+    frame: WrenchFrame,
+    options: SolveOptions,
+    /// Penalty per blocked finger, 0 without the approach check.
+    blocked_penalty: f64,
+}
+
+/// One thread's buffers for [`Evaluator::fitness`].
+#[derive(Default)]
+pub(super) struct Scratch {
+    contacts: Vec<Contact>,
+    wrenches: Vec<nalgebra::Vector3<f64>>,
+}
+
+/// Below this many new individuals a generation is evaluated on one thread.
+pub(super) const PARALLEL_EVALUATION_MIN: usize = 16;
+
+/// [`Evaluation::Parallel`](super::Evaluation::Parallel) takes a partner thread only if a generation is estimated
+/// to take at least this long. On the 2-core development VM a partner made the
+/// default run (3 fingers, about 25 µs a generation) between 3 % slower and 15 %
+/// faster for twice the CPU time, 4 fingers 13 % faster, 6 and 8 fingers (120 and
+/// 280 µs) about 1.3x faster (`benches/README.md`).
+pub(super) const PARALLEL_GENERATION_TIME: Duration = Duration::from_micros(60);
+
+impl<'a> Evaluator<'a> {
+    pub(super) fn new(polygon: &'a Polygon, options: SolveOptions) -> Self {
+        Evaluator {
+            polygon,
+            frame: WrenchFrame::of(polygon),
+            options,
+            blocked_penalty: approach_penalty(polygon, &options),
+        }
+    }
+
+    fn fitness(&self, genes: &[f64], scratch: &mut Scratch) -> f64 {
+        // The same wrenches as `push_primitive_wrenches` of `contact_for_gene`, without
+        // building the contacts.
+        let polygon = self.polygon;
+        let mu = self.options.mu;
+        let margin_min = 1e3 * VERTEX_TOLERANCE;
+        let wrenches = &mut scratch.wrenches;
+        wrenches.clear();
+        let mut margin = 0.0;
+        for &s in genes {
+            let (edge, t) = polygon.locate(s);
+            let t = t.clamp(margin_min, 1.0 - margin_min);
+            margin += (2.0 * t - 1.0).abs();
+            let point = polygon.point_on_edge(edge, t);
+            let normal = polygon.inward_normal(edge);
+            let tangent = polygon.edge_direction(edge);
+            push_contact_wrenches(&self.frame, point, normal, tangent, mu, wrenches);
+        }
+        let value = objective_value(&self.options, wrenches, margin, genes.len());
+        if self.blocked_penalty > 0.0 {
+            scratch.contacts.clear();
+            scratch
+                .contacts
+                .extend(genes.iter().map(|&s| contact_for_gene(polygon, s)));
+            let blocked = blocked_count(polygon, &scratch.contacts, &self.options.quality.finger);
+            value + self.blocked_penalty * blocked as f64
+        } else {
+            value
+        }
+    }
+
+    /// The fitness of each individual of `population` into `fitness`.
+    pub(super) fn evaluate_here(
+        &self,
+        population: &[f64],
+        fitness: &mut [f64],
+        scratch: &mut Scratch,
+    ) {
+        let genes = self.options.fingers;
+        for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
+            *value = self.fitness(individual, scratch);
+        }
+    }
+}
+
+/// The time one generation's evaluation is likely to take, from a few individuals
+/// with their fingers spread evenly over the boundary, like the grasps a run settles
+/// on (a measurement: it does not touch the search).
+pub(super) fn generation_time(polygon: &Polygon, options: &SolveOptions) -> Duration {
+    const SAMPLE: usize = 8;
+    let evaluator = Evaluator::new(polygon, *options);
+    let genes = options.fingers;
+    let population: Vec<f64> = (0..SAMPLE)
+        .flat_map(|j| {
+            (0..genes).map(move |i| (i as f64 + (j as f64 + 0.5) / SAMPLE as f64) / genes as f64)
+        })
+        .collect();
+    let (mut fitness, mut scratch) = ([0.0; SAMPLE], Scratch::default());
+    // The faster of two timings: the first also warms the caches and the buffers.
+    let sample = (0..2)
+        .map(|_| {
+            let started = Instant::now();
+            evaluator.evaluate_here(&population, &mut fitness, &mut scratch);
+            started.elapsed()
+        })
+        .min()
+        .unwrap_or_default();
+    sample * (options.ga.population as u32).div_ceil(SAMPLE as u32)
+}

@@ -1,0 +1,412 @@
+//! Grasp synthesis: the GA with the paper's or the epsilon objective, for one polygon or many.
+//!
+//! [`solve`] finds a grasp of one polygon, [`solve_many`] of many; [`Control`] says
+//! whether a run can be cancelled and how it uses threads. Either way a run is fixed
+//! by its seed: the GA breeds each generation before evaluating it and depends only on
+//! the values.
+
+mod evaluator;
+pub mod ga;
+mod objective;
+mod options;
+mod partner;
+
+use crate::error::{Error, Result};
+use crate::geometry::Polygon;
+use crate::grasp::contact::Contact;
+use crate::quality::{analyze, Analysis};
+pub use evaluator::contact_for_gene;
+use evaluator::{
+    generation_time, Evaluator, Scratch, PARALLEL_EVALUATION_MIN, PARALLEL_GENERATION_TIME,
+};
+pub use ga::GaConfig;
+pub use options::{Approach, Objective, SolveOptions};
+use rayon::prelude::*;
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+
+/// The result of a synthesis run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// Full analysis of the best grasp.
+    pub analysis: Analysis,
+    /// The objective's value at the best grasp.
+    pub fitness: f64,
+    /// Per generation `[best, mean]` fitness, starting with the initial population.
+    pub history: Vec<[f64; 2]>,
+    /// Generations run.
+    pub generations: usize,
+    /// Fitness evaluations.
+    pub evaluations: usize,
+    /// The seed used.
+    pub seed: u64,
+    /// Wall time of the run in seconds.
+    pub elapsed_s: f64,
+    /// The settings used.
+    pub options: SolveOptions,
+    /// The approach check used on this polygon ([`Approach::Auto`] resolved).
+    pub approach: Approach,
+}
+
+/// How a generation's fitness values are computed. The result is the same either
+/// way (the search depends only on the values).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Evaluation {
+    /// On the calling thread ([`solve_many`]: one shape after another).
+    Sequential,
+    /// [`solve`]: each generation shared with a partner thread when it is estimated
+    /// to take long enough to gain from it and a core is spare (see [`solve`]);
+    /// [`solve_many`]: the shapes in parallel on rayon's pool, each on one thread.
+    #[default]
+    Parallel,
+}
+
+/// How a run is controlled: an optional cancellation flag and the [`Evaluation`].
+///
+/// `Control::default()` cannot be cancelled and evaluates in parallel.
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::{Control, Evaluation};
+/// use std::sync::atomic::AtomicBool;
+/// let stop = AtomicBool::new(false);
+/// let control = Control::cancellable(&stop).with_evaluation(Evaluation::Sequential);
+/// assert!(control.cancel.is_some());
+/// assert_eq!(Control::default().evaluation, Evaluation::Parallel);
+/// ```
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Control<'a> {
+    /// When given, checked once per generation: soon after it is set the run stops
+    /// with [`Error::Cancelled`].
+    pub cancel: Option<&'a AtomicBool>,
+    /// How the fitness values are computed.
+    pub evaluation: Evaluation,
+}
+
+impl<'a> Control<'a> {
+    /// The default control with the cancellation flag `cancel`.
+    pub fn cancellable(cancel: &'a AtomicBool) -> Self {
+        Control {
+            cancel: Some(cancel),
+            ..Control::default()
+        }
+    }
+
+    /// This control with `evaluation`.
+    pub fn with_evaluation(self, evaluation: Evaluation) -> Self {
+        Control { evaluation, ..self }
+    }
+}
+
+/// Finds a grasp of `options.fingers` fingers on `polygon` with the GA.
+///
+/// With [`Evaluation::Parallel`], a few spread grasps are timed first; if a
+/// generation would take at least 60 µs (about 5 fingers or more at the default
+/// population) and the process has a core without a partner, a partner thread
+/// evaluates every other individual of each generation while this one evaluates the
+/// rest. The two wait for each other by spinning (a sleeping thread takes tens of µs
+/// to wake on a virtual machine), so for the run's duration both cores are busy. The
+/// search is the same: the GA breeds each generation before evaluating it and
+/// depends only on the values.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for invalid options (see [`SolveOptions::validate`]);
+/// [`Error::Cancelled`] once `control.cancel` is set.
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::{solve, Control, Evaluation, SolveOptions};
+/// use fcgrasp::{Error, Polygon};
+/// use std::sync::atomic::AtomicBool;
+/// let h = 3f64.sqrt() / 2.0;
+/// let triangle = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap();
+/// let mut options = SolveOptions::default();
+/// options.ga.seed = 1;
+/// let found = solve(&triangle, &options, &Control::default()).unwrap();
+/// assert!(found.analysis.force_closure);
+/// assert!(found.fitness < 0.01);
+///
+/// // 8 fingers: long enough generations for a partner thread (when a core is spare).
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let mut options = SolveOptions { fingers: 8, ..SolveOptions::default() };
+/// options.ga.generations = 20;
+/// let sequential = Control::default().with_evaluation(Evaluation::Sequential);
+/// let one = solve(&square, &options, &sequential).unwrap();
+/// let two = solve(&square, &options, &Control::default()).unwrap();
+/// assert_eq!((one.fitness, one.history), (two.fitness, two.history));
+///
+/// let stop = AtomicBool::new(true);
+/// let err = solve(&square, &options, &Control::cancellable(&stop)).unwrap_err();
+/// assert_eq!(err, Error::Cancelled);
+/// ```
+pub fn solve(polygon: &Polygon, options: &SolveOptions, control: &Control<'_>) -> Result<Solution> {
+    let parallel = control.evaluation == Evaluation::Parallel
+        && options.validate().is_ok()
+        && options.ga.population - options.ga.elite >= PARALLEL_EVALUATION_MIN
+        && generation_time(polygon, options) >= PARALLEL_GENERATION_TIME;
+    synthesize(polygon, options, control.cancel, parallel)
+}
+
+fn synthesize(
+    polygon: &Polygon,
+    options: &SolveOptions,
+    cancel: Option<&AtomicBool>,
+    parallel: bool,
+) -> Result<Solution> {
+    options.validate()?;
+    let started = Instant::now();
+    let mut options = *options;
+    options.ga.immigrant_rate = Some(
+        options
+            .ga
+            .immigrant_rate
+            .unwrap_or(options.objective.default_immigrant_rate()),
+    );
+    let options = &options;
+    let evaluator = Evaluator::new(polygon, *options);
+    let knots: Vec<f64> = (0..polygon.n_edges())
+        .map(|i| polygon.perimeter_coordinate(i, 0.0))
+        .chain(std::iter::once(1.0))
+        .collect();
+    let run = |evaluate: &mut dyn FnMut(&[f64], &mut [f64])| {
+        ga::run(options.fingers, &options.ga, &knots, cancel, evaluate)
+    };
+    // Fresh buffers per half generation: two small allocations against ~10 µs of work.
+    let fitness_of = |population: &[f64], fitness: &mut [f64]| {
+        evaluator.evaluate_here(population, fitness, &mut Scratch::default());
+    };
+    let outcome = if parallel {
+        partner::with_partner(options.fingers, PARALLEL_EVALUATION_MIN, &fitness_of, run)?
+    } else {
+        let mut scratch = Scratch::default();
+        run(&mut |population, fitness| evaluator.evaluate_here(population, fitness, &mut scratch))?
+    };
+    let contacts: Vec<Contact> = outcome
+        .best
+        .iter()
+        .map(|&s| contact_for_gene(polygon, s))
+        .collect();
+    let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
+    Ok(Solution {
+        analysis,
+        fitness: outcome.best_fitness,
+        history: outcome.history,
+        generations: outcome.generations,
+        evaluations: outcome.evaluations,
+        seed: options.ga.seed,
+        elapsed_s: started.elapsed().as_secs_f64(),
+        options: *options,
+        approach: options.approach.resolve(polygon),
+    })
+}
+
+/// The seed of shape `index` in a batch run with base seed `base` (SplitMix64 of
+/// `base + index * golden ratio`), so each shape's search is independent and can be
+/// repeated alone with [`solve`].
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::derive_seed;
+/// assert_ne!(derive_seed(1, 0), derive_seed(1, 1));
+/// assert_eq!(derive_seed(1, 5), derive_seed(1, 5));
+/// ```
+pub fn derive_seed(base: u64, index: u64) -> u64 {
+    let mut z = base.wrapping_add(index.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// Solves many polygons, shape `i` with seed `seeds[i]`; each result equals [`solve`]
+/// of that polygon with that seed. With [`Evaluation::Parallel`] the shapes are
+/// solved in parallel on rayon's pool, each on one thread; with
+/// [`Evaluation::Sequential`] one after another on the calling thread.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] for invalid options or when `seeds` and `polygons`
+/// differ in length; [`Error::Cancelled`] once `control.cancel` is set.
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::{solve, solve_many, Control, GaConfig, SolveOptions};
+/// use fcgrasp::Polygon;
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let options = SolveOptions { ga: GaConfig { generations: 10, ..Default::default() }, ..Default::default() };
+/// let control = Control::default();
+/// let many = solve_many(&[square.clone(), square.clone()], &options, &[3, 4], &control).unwrap();
+/// let mut one = options;
+/// one.ga.seed = 4;
+/// let alone = solve(&square, &one, &control).unwrap();
+/// assert_eq!((&many[1].analysis.contacts, many[1].fitness), (&alone.analysis.contacts, alone.fitness));
+/// ```
+pub fn solve_many(
+    polygons: &[Polygon],
+    options: &SolveOptions,
+    seeds: &[u64],
+    control: &Control<'_>,
+) -> Result<Vec<Solution>> {
+    options.validate()?;
+    if seeds.len() != polygons.len() {
+        return Err(Error::argument(
+            "seeds",
+            format!("got {} seeds for {} polygons", seeds.len(), polygons.len()),
+        ));
+    }
+    let each = Control {
+        cancel: control.cancel,
+        evaluation: Evaluation::Sequential,
+    };
+    let solve_one = |(polygon, &seed): (&Polygon, &u64)| {
+        let mut one = *options;
+        one.ga.seed = seed;
+        solve(polygon, &one, &each)
+    };
+    match control.evaluation {
+        Evaluation::Parallel => polygons
+            .par_iter()
+            .zip(seeds.par_iter())
+            .map(solve_one)
+            .collect(),
+        Evaluation::Sequential => polygons.iter().zip(seeds).map(solve_one).collect(),
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::test_support::{regular, u_shape};
+
+    /// [`solve`] with the default control.
+    fn solve_plain(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
+        solve(polygon, options, &Control::default())
+    }
+
+    #[test]
+    fn paper_objective_reaches_midpoints_on_a_square() {
+        let options = SolveOptions {
+            ga: GaConfig {
+                seed: 9,
+                ..GaConfig::default()
+            },
+            ..SolveOptions::default()
+        };
+        let found = solve_plain(&regular(4), &options).unwrap();
+        assert!(found.analysis.force_closure);
+        assert!(found.fitness <= 0.005, "{}", found.fitness);
+        assert_eq!(found.fitness, found.analysis.paper_fitness);
+    }
+
+    #[test]
+    fn epsilon_objective_finds_force_closure() {
+        let options = SolveOptions {
+            objective: Objective::Epsilon,
+            ga: GaConfig {
+                seed: 2,
+                ..GaConfig::default()
+            },
+            ..SolveOptions::default()
+        };
+        let found = solve_plain(&regular(6), &options).unwrap();
+        assert!(found.analysis.force_closure);
+        assert!((found.fitness + found.analysis.epsilon).abs() < 1e-12);
+    }
+
+    #[test]
+    fn frictionless_with_three_fingers_is_rejected() {
+        let options = SolveOptions {
+            mu: 0.0,
+            ..SolveOptions::default()
+        };
+        let err = solve_plain(&regular(4), &options).unwrap_err();
+        assert!(
+            err.to_string().contains("needs at least 4 fingers"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn frictionless_four_fingers_find_force_closure_on_a_square() {
+        let options = SolveOptions {
+            mu: 0.0,
+            fingers: 4,
+            ..SolveOptions::default()
+        };
+        for seed in 0..5 {
+            let found = solve_plain(
+                &regular(4),
+                &SolveOptions {
+                    ga: GaConfig {
+                        seed,
+                        ..GaConfig::default()
+                    },
+                    ..options
+                },
+            )
+            .unwrap();
+            assert!(found.analysis.force_closure, "seed {seed}");
+        }
+    }
+
+    #[test]
+    fn approach_check_keeps_fingers_out_of_the_u_slot_walls() {
+        // The inner walls of the slot (edges 3 and 5) face each other: blocked.
+        let u = u_shape();
+        for seed in 0..5 {
+            let options = SolveOptions {
+                ga: GaConfig {
+                    seed,
+                    ..GaConfig::default()
+                },
+                ..SolveOptions::default()
+            };
+            let found = solve_plain(&u, &options).unwrap();
+            assert_eq!(found.approach, Approach::Normal);
+            assert!(
+                found.analysis.approachable.iter().all(|&a| a),
+                "seed {seed}"
+            );
+            assert!(found
+                .analysis
+                .contacts
+                .iter()
+                .all(|c| c.edge != 3 && c.edge != 5));
+        }
+    }
+
+    #[test]
+    fn parallel_evaluation_gives_the_sequential_result() {
+        // Ten fingers and 150 individuals: a generation takes well over the split
+        // threshold, so (when a core is spare) a partner thread evaluates half of each
+        // one; the search must not notice, for either objective and with the approach
+        // penalty. (`partner`'s own tests check the split itself.)
+        let sequential = Control::default().with_evaluation(Evaluation::Sequential);
+        for polygon in [regular(7), u_shape()] {
+            for objective in [Objective::Paper, Objective::Epsilon] {
+                for approach in [Approach::Off, Approach::Normal] {
+                    let mut options = SolveOptions {
+                        objective,
+                        approach,
+                        fingers: 10,
+                        ..SolveOptions::default()
+                    };
+                    options.ga.seed = 5;
+                    options.ga.population = 150;
+                    options.ga.generations = 10;
+                    let one = solve(&polygon, &options, &sequential).unwrap();
+                    let many = solve(&polygon, &options, &Control::default()).unwrap();
+                    assert_eq!(one.history, many.history, "{objective:?} {approach:?}");
+                    assert_eq!(one.fitness, many.fitness);
+                    assert_eq!(one.analysis.contacts, many.analysis.contacts);
+                    assert_eq!(one.evaluations, many.evaluations);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn derived_seeds_are_distinct() {
+        let seeds: std::collections::HashSet<u64> = (0..1000).map(|i| derive_seed(42, i)).collect();
+        assert_eq!(seeds.len(), 1000);
+    }
+}

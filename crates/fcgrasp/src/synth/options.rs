@@ -1,0 +1,180 @@
+//! The settings of a synthesis run: the objective, the approach check, the GA and their validation and defaults.
+
+use super::ga::GaConfig;
+use crate::error::{check_mu, Error, Result};
+use crate::geometry::Polygon;
+use crate::quality::{QualityOptions, MAX_FINGERS};
+
+/// What the GA minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Objective {
+    /// The paper's fitness: static penalties for failing equilibrium or force closure,
+    /// plus the dynamic penalty on the mean grasping margin.
+    Paper,
+    /// Minus the signed Ferrari–Canny epsilon: maximises epsilon, and for grasps that
+    /// are not force closure rewards getting the wrench hull closer to the origin.
+    Epsilon,
+}
+
+impl Objective {
+    /// Parses `"paper"` or `"epsilon"`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `objective` for any other name.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::synth::Objective;
+    /// assert_eq!(Objective::parse("epsilon").unwrap(), Objective::Epsilon);
+    /// assert!(Objective::parse("fast").is_err());
+    /// ```
+    pub fn parse(name: &str) -> Result<Objective> {
+        match name {
+            "paper" => Ok(Objective::Paper),
+            "epsilon" => Ok(Objective::Epsilon),
+            other => Err(Error::argument(
+                "objective",
+                format!("unknown objective {other:?}; expected \"paper\" or \"epsilon\""),
+            )),
+        }
+    }
+
+    /// The default share of random immigrants per generation: 0.1 for the paper's
+    /// fitness, 0.3 for epsilon, whose landscape has strong local optima (e.g. all
+    /// fingers at edge midpoints) away from the best grasp.
+    ///
+    /// # Example
+    /// ```
+    /// assert_eq!(fcgrasp::Objective::Epsilon.default_immigrant_rate(), 0.3);
+    /// ```
+    pub fn default_immigrant_rate(self) -> f64 {
+        match self {
+            Objective::Paper => 0.1,
+            Objective::Epsilon => 0.3,
+        }
+    }
+
+    /// The objective's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Objective::Paper => "paper",
+            Objective::Epsilon => "epsilon",
+        }
+    }
+}
+
+/// Whether the GA requires every finger to reach its contact along the outward normal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Approach {
+    /// `Normal` on non-convex polygons, `Off` on convex ones (where every contact is
+    /// approachable anyway).
+    Auto,
+    /// Penalise each contact that the finger of [`QualityOptions::finger`] cannot
+    /// reach (see [`crate::approach`]), so that returned grasps are approachable
+    /// whenever the GA finds such a grasp.
+    Normal,
+    /// No approach check.
+    Off,
+}
+
+impl Approach {
+    /// Parses `"auto"`, `"normal"` or `"none"`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `approach` for any other name.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::synth::Approach;
+    /// assert_eq!(Approach::parse("none").unwrap(), Approach::Off);
+    /// assert!(Approach::parse("side").is_err());
+    /// ```
+    pub fn parse(name: &str) -> Result<Approach> {
+        match name {
+            "auto" => Ok(Approach::Auto),
+            "normal" => Ok(Approach::Normal),
+            "none" => Ok(Approach::Off),
+            other => Err(Error::argument(
+                "approach",
+                format!("unknown approach {other:?}; expected \"normal\", \"none\" or None (normal on non-convex polygons)"),
+            )),
+        }
+    }
+
+    /// `Auto` made concrete for `polygon`.
+    pub fn resolve(self, polygon: &Polygon) -> Approach {
+        match self {
+            Approach::Auto if polygon.is_convex() => Approach::Off,
+            Approach::Auto => Approach::Normal,
+            other => other,
+        }
+    }
+
+    /// The approach's name (`"auto"`, `"normal"`, `"none"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Approach::Auto => "auto",
+            Approach::Normal => "normal",
+            Approach::Off => "none",
+        }
+    }
+}
+
+/// Settings of a synthesis run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SolveOptions {
+    /// Number of fingers, 2..=16 (default 3).
+    pub fingers: usize,
+    /// Friction coefficient (default 0.3).
+    pub mu: f64,
+    /// What to minimise (default the paper's fitness).
+    pub objective: Objective,
+    /// Penalties and empirical-measure settings.
+    pub quality: QualityOptions,
+    /// GA settings, including the seed.
+    pub ga: GaConfig,
+    /// The approach check (default [`Approach::Auto`]).
+    pub approach: Approach,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        SolveOptions {
+            fingers: 3,
+            mu: 0.3,
+            objective: Objective::Paper,
+            quality: QualityOptions::default(),
+            ga: GaConfig::default(),
+            approach: Approach::Auto,
+        }
+    }
+}
+
+impl SolveOptions {
+    /// Checks every setting.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the setting at fault; frictionless synthesis
+    /// with fewer than 4 fingers is rejected, since planar force closure without
+    /// friction needs at least 4 contacts.
+    pub fn validate(&self) -> Result<()> {
+        if !(2..=MAX_FINGERS).contains(&self.fingers) {
+            return Err(Error::argument(
+                "fingers",
+                format!("must lie in 2..={MAX_FINGERS}, got {}", self.fingers),
+            ));
+        }
+        check_mu(self.mu)?;
+        if self.mu == 0.0 && self.fingers < 4 {
+            return Err(Error::argument(
+                "fingers",
+                format!(
+                    "frictionless (mu = 0) planar force closure needs at least 4 fingers, got {}",
+                    self.fingers
+                ),
+            ));
+        }
+        self.quality.validate()?;
+        self.ga.validate()
+    }
+}
