@@ -89,7 +89,7 @@ def test_analysis_fields_of_the_triangle_midpoint_grasp():
     # Inward normals of a CCW triangle.
     np.testing.assert_allclose(a.normals[0], [0, 1], atol=1e-15)
     assert a.force_closure and a.equilibrium and a.force_arrangement_fit and a.real_focus_fit
-    assert a.fitness == 0.0 and a.grasping_margin == 0.0 and a.q1 == 0.0
+    assert a.paper_fitness == 0.0 and a.grasping_margin == 0.0 and a.q1 == 0.0
     # The equilibrium forces are the three normals, 1/3 each, meeting at the centroid.
     np.testing.assert_allclose(np.linalg.norm(a.forces, axis=1), 1 / 3, rtol=1e-9)
     np.testing.assert_allclose(a.focus, [0.5, H / 3], atol=1e-9)
@@ -103,7 +103,7 @@ def test_fitness_penalties_margins_and_q1_of_a_leaning_square_grasp():
     assert not a.equilibrium and not a.force_closure
     # Edge 2 runs from (1, 1) to (0, 1): x = 0.75 is t = 0.25 there too.
     np.testing.assert_allclose(a.margins, [0.5, 0.5])
-    assert a.fitness == pytest.approx(2.0 + 2.0 + 0.5 * 0.5)
+    assert a.paper_fitness == pytest.approx(2.0 + 2.0 + 0.5 * 0.5)
     # Q1 with lambda = 0.3 l: d = 0.25 l < lambda on both -> 2 * (0.3 / 0.25 - 1).
     b = fcgrasp.analyze(SQUARE, [[0.25, 0.0], [0.75, 1.0]], mu=0.1, margin_threshold=0.3)
     assert b.q1 == pytest.approx(2 * (0.3 / 0.25 - 1))

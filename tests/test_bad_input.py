@@ -14,7 +14,7 @@ import fcgrasp
 from fcgrasp import InvalidArgumentError as Arg
 from fcgrasp import InvalidContactError as Contact
 from fcgrasp import InvalidPolygonError as Poly
-from fcgrasp.batch import shape_seed, solve_dataset, write_parquet, write_records
+from fcgrasp.batch import solve_dataset, write_parquet, write_records
 from reference import BOWTIE, SQUARE
 
 GOOD = [[0.5, 0.0], [0.5, 1.0]]
@@ -147,8 +147,8 @@ CASES = [
     ("dataset client address", lambda: solve_dataset([SQUARE], client="tcp://127.0.0.1:8786"), TypeError, "dask.distributed.Client"),
     ("records suffix", lambda: write_records([], "grasps.csv"), Arg, "suffix"),
     ("parquet row groups", lambda: write_parquet([], "/nonexistent/g.parquet", rows_per_group=0), Arg, "rows_per_group"),
-    ("shape seed index", lambda: shape_seed(1, -1), Arg, "index"),
-    ("shape seed None", lambda: shape_seed(None, 0), TypeError, "run_seed"),
+    ("derived seed index", lambda: fcgrasp.derive_seed(1, -1), Arg, "index"),
+    ("derived seed None", lambda: fcgrasp.derive_seed(None, 0), TypeError, "seed"),
     # --- shapes
     ("unknown shape", lambda: fcgrasp.shapes.get("blob"), Arg, "unknown shape 'blob'"),
     ("regular 2-gon", lambda: fcgrasp.shapes.regular_polygon(2), Arg, "3 <= n"),
@@ -176,7 +176,7 @@ def test_catalogue_has_at_least_40_cases():
     [
         (["solve", "missing.json"], "neither a file nor a gallery shape"),
         (["solve", "square", "--seed", "-4"], "seed"),
-        (["solve", "square", "--objective", "best"], "invalid choice"),
+        (["solve", "square", "--objective", "best"], "unknown objective"),
         (["solve", "square", "--generations", "-2"], "generations"),
         (["solve", "square", "--population", "99999999999999999999999"], "population"),
         (["batch", "missing.jsonl", "--out", "r.jsonl", "--workers", "2", "--scheduler", "tcp://h:1"], "not allowed with"),

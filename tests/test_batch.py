@@ -19,7 +19,6 @@ from fcgrasp import _core
 from fcgrasp.batch import (
     RESULT_FIELDS,
     read_records,
-    shape_seed,
     solve_dataset,
     write_jsonl,
     write_parquet,
@@ -152,9 +151,11 @@ def test_without_a_seed_one_run_seed_is_drawn_and_reported():
     assert again == [without_elapsed(r) for r in records]
 
 
-def test_shape_seed_is_solve_manys_seed():
-    assert [shape_seed(9, i) for i in range(5)] == [r.seed for r in fcgrasp.solve_many([SQUARE] * 5, seed=9, **SMALL)]
-    assert shape_seed(2**64 - 1, 2**64 - 1) == _core.derive_seed(2**64 - 1, 2**64 - 1)
+def test_derive_seed_is_solve_manys_seed():
+    assert [fcgrasp.derive_seed(9, i) for i in range(5)] == [
+        r.seed for r in fcgrasp.solve_many([SQUARE] * 5, seed=9, **SMALL)
+    ]
+    assert fcgrasp.derive_seed(2**64 - 1, 2**64 - 1) == _core.derive_seed(2**64 - 1, 2**64 - 1)
 
 
 # ---------------------------------------------------------------- invalid shapes
@@ -362,24 +363,29 @@ def test_polygons_and_core_settings_pickle():
         copy = pickle.loads(pickle.dumps(p))
         np.testing.assert_array_equal(copy.vertices, p.vertices)
         assert (copy.area, copy.centroid.tolist(), copy.is_ccw) == (p.area, p.centroid.tolist(), p.is_ccw)
-    from fcgrasp.solve import _settings
+    from fcgrasp.synth import _settings
 
-    core_settings, _ = _settings(4, 0.0, "epsilon", 30, 7, dict(approach="none", finger_width=0.1))
+    core_settings = _settings(
+        fingers=4, mu=0.0, objective="epsilon", population=30, generations=7, approach="none", finger_width=0.1
+    )
     copy = pickle.loads(pickle.dumps(core_settings))
+    assert copy.to_dict() == core_settings.to_dict()
     a = _core.solve(core, core_settings, 5)
     b = _core.solve(core, copy, 5)
     assert pickle.loads(pickle.dumps(a)).analysis.to_dict() == b.analysis.to_dict()
-    assert copy.immigrant_rate == core_settings.immigrant_rate == 0.3
+    assert pickle.loads(pickle.dumps(a)).to_dict() == a.to_dict()
+    # The run resolves the objective's immigrant rate; the settings leave it open.
+    assert copy.immigrant_rate is None and a.settings["immigrant_rate"] == 0.3
 
 
 def test_a_broken_pickle_state_is_named():
-    with pytest.raises(ValueError, match="missing"):
-        _core._restore_solution({})
     result = fcgrasp.solve(SQUARE, seed=1, **SMALL)
-    _, (state,) = result._solution.__reduce__()
+    _, (vertices, state) = result._solution.__reduce__()
+    with pytest.raises(ValueError, match="missing"):
+        _core._restore_solution(vertices, {})
     state["analysis"]["mu"] = "high"
-    with pytest.raises(ValueError, match="mu"):
-        _core._restore_solution(state)
+    with pytest.raises(ValueError, match="analysis.mu"):
+        _core._restore_solution(vertices, state)
 
 
 # ---------------------------------------------------------------- output

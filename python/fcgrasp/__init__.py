@@ -11,15 +11,12 @@ True
 from __future__ import annotations
 
 from ._core import __version__
-from .analysis import (
-    GraspAnalysis,
-    analyze,
-    epsilon,
-    is_equilibrium,
-    is_force_closure,
-    required_friction,
-    wrenches,
-)
+
+# The former module names, kept so that old imports work; imported first, so that the
+# function `solve` below, not the module `fcgrasp.solve`, is the package's `solve`.
+from . import analysis as _analysis_module, solve as _solve_module  # noqa: F401
+from .closure import epsilon, is_equilibrium, is_force_closure, wrenches
+from .quality import GraspAnalysis, analyze, required_friction
 from .errors import (
     FcgraspError,
     InvalidArgumentError,
@@ -27,13 +24,13 @@ from .errors import (
     InvalidImageError,
     InvalidPolygonError,
 )
-from . import batch, io, shapes
+from . import batch, io, record, shapes
 from .imaging import ImageOutline, image_outline, polygon_from_image, read_image
 from .approach import approachable
 from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
 from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
-from .solve import GraspResult, solve, solve_many
+from .synth import GraspResult, derive_seed, solve, solve_many
 
 __all__ = [
     "__version__",
@@ -54,10 +51,12 @@ __all__ = [
     "ThreeForceEquilibrium",
     "solve",
     "solve_many",
+    "derive_seed",
     "GraspResult",
     "shapes",
     "io",
     "batch",
+    "record",
     "polygon_from_image",
     "image_outline",
     "ImageOutline",

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from .errors import InvalidArgumentError, InvalidContactError, InvalidPolygonError
+from .errors import InvalidContactError, InvalidPolygonError
 
 
 def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
@@ -27,14 +27,14 @@ def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
 
 
 def core_polygon(vertices: Any) -> _core.Polygon:
-    """The compiled polygon for ``vertices`` (a Polygon, an (n, 2) array-like, or an
-    object with ``exterior.coords`` such as a shapely Polygon)."""
-    from .geometry import Polygon
-
-    if isinstance(vertices, Polygon):
-        return vertices._core
+    """The compiled polygon for ``vertices`` (a :class:`fcgrasp.Polygon`, which
+    carries its compiled polygon as ``_core``, an (n, 2) array-like, or an object with
+    ``exterior.coords`` such as a shapely Polygon)."""
     if isinstance(vertices, _core.Polygon):
         return vertices
+    compiled = getattr(vertices, "_core", None)
+    if isinstance(compiled, _core.Polygon):
+        return compiled
     exterior = getattr(vertices, "exterior", None)
     if exterior is not None and hasattr(exterior, "coords"):
         vertices = list(exterior.coords)
@@ -61,11 +61,3 @@ def real(value: Any, name: str) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
     return float(value)
-
-
-def friction(mu: Any) -> float:
-    """A checked friction coefficient."""
-    mu = real(mu, "mu")
-    if not (mu >= 0.0 and np.isfinite(mu)):
-        raise InvalidArgumentError(f"invalid argument `mu`: the friction coefficient must be a finite number >= 0, got {mu}")
-    return mu

@@ -5,8 +5,10 @@ from __future__ import annotations
 import collections
 import itertools
 import json
+import math
 import os
 import uuid
+import warnings
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Optional, Union
 
@@ -14,7 +16,8 @@ from . import _core
 from ._coerce import core_polygon
 from .errors import FcgraspError, InvalidArgumentError
 from .io import PathLike, _as_dict, _shape_lines, save_results
-from .solve import _integer, _seed, _settings, _solve_seeded
+from .record import Field, parquet_type
+from .synth import RESULT_COLUMNS, _integer, _seed, _settings, _solve_seeded, derive_seed
 
 __all__ = [
     "DEFAULT_CHUNK_SIZE",
@@ -32,13 +35,17 @@ __all__ = [
 #: does not count, small enough to balance a cluster and to show progress.
 DEFAULT_CHUNK_SIZE = 256
 
-#: The result fields of every record, in order: the keys of ``GraspResult.to_dict()``.
-RESULT_FIELDS = (
-    "n_fingers", "vertices", "centroid", "rho", "mu", "contacts", "edges", "t", "s", "normals", "forces",
-    "force_closure", "equilibrium", "epsilon", "signed_epsilon", "required_friction", "force_arrangement_fit",
-    "grasping_margin", "margins", "approachable", "real_focus_fit", "q1", "q2", "q3", "focus", "focus_offset",
-    "fitness", "paper_fitness", "history", "generations", "evaluations", "seed", "elapsed_s", "objective",
-    "settings",
+#: The result fields of every record, in order: the keys of ``GraspResult.to_dict()``
+#: (the core's result columns, :data:`fcgrasp.synth.RESULT_COLUMNS`).
+RESULT_FIELDS = tuple(f.name for f in RESULT_COLUMNS)
+
+#: The fields a record has besides the result's, with their kinds.
+RECORD_COLUMNS = (
+    Field("index", "count", False, math.nan, "Position of the shape in the input, from 0."),
+    Field("line", "count", True, math.nan, "Line of the shape in a JSONL input, from 1."),
+    Field("name", "text", True, math.nan, "The shape's name in a JSONL input (None without one)."),
+    Field("error", "text", True, math.nan, "Why the shape has no result (None when it has one)."),
+    Field("run_seed", "seed", False, math.nan, "The run's seed; shape i is solved with derive_seed(run_seed, i)."),
 )
 
 _JSONL_SUFFIXES = (".jsonl", ".ndjson", ".json")
@@ -143,7 +150,7 @@ def _record(index: int, meta: dict[str, Any], error: Optional[str], run_seed: in
 
 
 def _solve_chunk(
-    entries: list[_Entry], core_settings: Any, settings: dict[str, Any], run_seed: int, threads: Optional[int]
+    entries: list[_Entry], settings: Any, run_seed: int, threads: Optional[int]
 ) -> list[dict[str, Any]]:
     """The records of one chunk, in its order: every shape validated on its own, the
     valid ones solved together by ``solve_many``'s engine, shape ``i`` (its global
@@ -163,7 +170,7 @@ def _solve_chunk(
                 continue
         records[position] = _record(index, meta, error, run_seed, None)
     if polygons:
-        results = _solve_seeded(polygons, core_settings, settings, seeds, threads)
+        results = _solve_seeded(polygons, settings, seeds, threads)
         for position, result in zip(positions, results):
             index, meta = entries[position][0], entries[position][1]
             records[position] = _record(index, meta, None, run_seed, result.to_dict())
@@ -202,28 +209,32 @@ def _on_cluster(
 
 
 def shape_seed(run_seed: int, index: int) -> int:
-    """The seed of shape ``index`` (counting from 0) in a run with seed ``run_seed``:
-    what :func:`solve_dataset`, ``solve_many`` and ``fcgrasp batch`` use, so that
-    ``fcgrasp.solve(shape, seed=shape_seed(run_seed, index))`` repeats one shape.
+    """Deprecated name of :func:`fcgrasp.derive_seed` (the one seed derivation).
 
     Examples
     --------
+    >>> import warnings, fcgrasp
     >>> from fcgrasp.batch import shape_seed
-    >>> shape_seed(7, 0) == shape_seed(7, 0) != shape_seed(7, 1)
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", DeprecationWarning)
+    ...     shape_seed(7, 1) == fcgrasp.derive_seed(7, 1)
     True
     """
+    warnings.warn(
+        "fcgrasp.batch.shape_seed is deprecated; use fcgrasp.derive_seed", DeprecationWarning, stacklevel=2
+    )
     if run_seed is None:
         raise TypeError("run_seed must be an integer in [0, 2**64), got None")
-    return _core.derive_seed(_seed(run_seed), _integer(index, "index", 0, 2**64 - 1))
+    return derive_seed(run_seed, index)
 
 
 def solve_dataset(
     shapes: Union[Iterable[Any], PathLike],
-    fingers: int = 3,
-    mu: float = 0.3,
-    objective: str = "paper",
-    population: int = 100,
-    generations: int = 100,
+    fingers: Optional[int] = None,
+    mu: Optional[float] = None,
+    objective: Optional[str] = None,
+    population: Optional[int] = None,
+    generations: Optional[int] = None,
     seed: Optional[int] = None,
     *,
     client: Any = None,
@@ -240,9 +251,9 @@ def solve_dataset(
     local cores without a ``client``, or as one task on a Dask cluster.
 
     Shape ``i`` (its position in the input, counting from 0) is solved with the seed
-    :func:`shape_seed(seed, i) <shape_seed>` (``solve_many``'s ``derive_seed``),
+    :func:`fcgrasp.derive_seed(seed, i) <fcgrasp.derive_seed>` (as in ``solve_many``),
     whatever the chunking and wherever it runs: the records equal those of
-    ``solve(shape_i, ..., seed=shape_seed(seed, i))``, locally and on any cluster
+    ``solve(shape_i, ..., seed=derive_seed(seed, i))``, locally and on any cluster
     (except ``elapsed_s``, a wall time).
 
     Parameters
@@ -292,19 +303,21 @@ def solve_dataset(
     Examples
     --------
     >>> import fcgrasp
-    >>> from fcgrasp.batch import shape_seed, solve_dataset
+    >>> from fcgrasp.batch import solve_dataset
     >>> shapes = [fcgrasp.shapes.get("square"), [[0, 0], [1, 1], [1, 0], [0, 1]], fcgrasp.shapes.get("hexagon")]
     >>> records = list(solve_dataset(shapes, seed=7, chunk_size=2, generations=20))
     >>> [(r["index"], r["force_closure"]) for r in records]
     [(0, True), (1, None), (2, True)]
     >>> records[1]["error"]
     'polygon 1: invalid polygon: edges 0 and 2 intersect...'
-    >>> direct = fcgrasp.solve(shapes[2], seed=shape_seed(7, 2), generations=20)
+    >>> direct = fcgrasp.solve(shapes[2], seed=fcgrasp.derive_seed(7, 2), generations=20)
     >>> records[2]["contacts"] == direct.contacts.tolist(), records[2]["seed"] == direct.seed
     (True, True)
     """
     shapes = _check_shapes(shapes)
-    core_settings, settings = _settings(fingers, mu, objective, population, generations, options)
+    settings = _settings(
+        fingers=fingers, mu=mu, objective=objective, population=population, generations=generations, **options
+    )
     run_seed = _seed(seed)
     chunk_size = _integer(chunk_size, "chunk_size", 1, 10**7)
     if threads is not None:
@@ -317,10 +330,10 @@ def solve_dataset(
             raise TypeError(f"client must be a dask.distributed.Client or None, got {type(client).__name__}")
     chunks = _chunks(_entries(shapes), chunk_size)
     if client is None:
-        return _local(chunks, (core_settings, settings, run_seed, threads))
+        return _local(chunks, (settings, run_seed, threads))
     if max_in_flight is None:
         max_in_flight = max(2, 2 * sum(client.nthreads().values()))
-    args = (core_settings, settings, run_seed, 1 if threads is None else threads)
+    args = (settings, run_seed, 1 if threads is None else threads)
     return _on_cluster(client, chunks, args, max_in_flight)
 
 
@@ -348,21 +361,10 @@ def write_jsonl(records: Iterable[Any], path: PathLike) -> Path:
 
 
 def _parquet_type(pa: Any, key: str) -> Any:
-    f64, i64 = pa.float64(), pa.int64()
-    points = pa.list_(pa.list_(f64))
-    vector = pa.list_(f64)
-    types = {
-        "index": i64, "line": i64, "name": pa.string(), "error": pa.string(), "run_seed": pa.uint64(),
-        "n_fingers": i64, "vertices": points, "centroid": vector, "rho": f64, "mu": f64, "contacts": points,
-        "edges": pa.list_(i64), "t": vector, "s": vector, "normals": points, "forces": points,
-        "force_closure": pa.bool_(), "equilibrium": pa.bool_(), "epsilon": f64, "signed_epsilon": f64,
-        "required_friction": f64, "force_arrangement_fit": pa.bool_(), "grasping_margin": f64,
-        "margins": vector, "approachable": pa.list_(pa.bool_()), "real_focus_fit": pa.bool_(), "q1": f64,
-        "q2": f64, "q3": f64, "focus": vector, "focus_offset": f64, "fitness": f64, "paper_fitness": f64,
-        "history": points, "generations": i64, "evaluations": i64, "seed": pa.uint64(), "elapsed_s": f64,
-        "objective": pa.string(),
-    }
-    return types.get(key)
+    return parquet_type(pa, _COLUMNS.get(key))
+
+
+_COLUMNS = {f.name: f for f in (*RECORD_COLUMNS, *RESULT_COLUMNS)}
 
 
 def _parquet_schema(pa: Any, keys: Iterable[str]) -> Any:

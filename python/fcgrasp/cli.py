@@ -62,14 +62,11 @@ def _table(result: Any) -> str:
 
 
 def _ga_options(args: argparse.Namespace) -> dict[str, Any]:
-    return dict(
-        fingers=args.fingers,
-        mu=args.mu,
-        objective=args.objective,
-        population=args.population,
-        generations=args.generations,
-        seed=args.seed,
-    )
+    """The settings given on the command line (the rest: the core's defaults), and the seed."""
+    from .synth import SETTINGS
+
+    given = {f.name: getattr(args, f.name) for f in SETTINGS if f.name != "seed"}
+    return {**{name: value for name, value in given.items() if value is not None}, "seed": args.seed}
 
 
 def _image_options(args: argparse.Namespace) -> dict[str, Any]:
@@ -117,7 +114,7 @@ def _report(result: Any, args: argparse.Namespace, outline: Any = None) -> int:
 
 
 def _solve(args: argparse.Namespace) -> int:
-    from .solve import solve
+    from .synth import solve
 
     if _is_image(args.shape):
         return _image(args)
@@ -130,7 +127,7 @@ def _solve(args: argparse.Namespace) -> int:
 
 def _image(args: argparse.Namespace) -> int:
     from .imaging import image_outline
-    from .solve import solve
+    from .synth import solve
 
     path = Path(args.shape)
     if not path.exists():
@@ -143,7 +140,7 @@ def _image(args: argparse.Namespace) -> int:
 def _demo(args: argparse.Namespace) -> int:
     from . import plot
     from .io import save_results
-    from .solve import solve_many
+    from .synth import solve_many
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -205,7 +202,7 @@ def _count_shapes(source: Path, stop_at_errors: bool) -> int:
 def _dask_client(args: argparse.Namespace) -> tuple[Any, Any]:
     """``(client, cluster)`` for ``--scheduler`` or ``--workers`` (None, None without)."""
     from .batch import _require_distributed
-    from .solve import _integer
+    from .synth import _integer
 
     if args.scheduler is None and args.workers is None:
         return None, None
@@ -225,7 +222,7 @@ def _dask_client(args: argparse.Namespace) -> tuple[Any, Any]:
 
 def _batch(args: argparse.Namespace) -> int:
     from .batch import DEFAULT_CHUNK_SIZE, _require_pyarrow, solve_dataset, write_parquet
-    from .solve import _integer, _seed, _settings
+    from .synth import _integer, _seed, _settings
 
     source = Path(args.shapes)
     if not source.exists():
@@ -235,7 +232,7 @@ def _batch(args: argparse.Namespace) -> int:
         _require_pyarrow()
     # every setting is checked before the file is read and a cluster started
     options = {**_ga_options(args), "seed": _seed(args.seed)}
-    _settings(options["fingers"], options["mu"], options["objective"], options["population"], options["generations"], {})
+    _settings(**{k: v for k, v in options.items() if k != "seed"})
     chunk_size = DEFAULT_CHUNK_SIZE if args.chunk_size is None else _integer(args.chunk_size, "chunk_size", 1, 10**7)
     if args.threads is not None:
         _integer(args.threads, "threads", 1, 4096)
@@ -288,12 +285,23 @@ def _batch(args: argparse.Namespace) -> int:
 
 
 def _add_ga_arguments(p: argparse.ArgumentParser, seed_default: Optional[int] = None) -> None:
-    ga = p.add_argument_group("genetic algorithm")
-    ga.add_argument("--fingers", type=int, default=3, help="number of fingers, 2-16 (default 3)")
-    ga.add_argument("--mu", type=float, default=0.3, help="friction coefficient (default 0.3)")
-    ga.add_argument("--objective", choices=["paper", "epsilon"], default="paper", help="what to optimise (default paper)")
-    ga.add_argument("--population", type=int, default=100, help="individuals per generation (default 100)")
-    ga.add_argument("--generations", type=int, default=100, help="generations (default 100, as in the paper)")
+    """One flag per setting of the core (``--finger-width`` for ``finger_width``), with
+    the core's doc and default."""
+    from . import _core
+    from .synth import SETTINGS
+
+    ga = p.add_argument_group("genetic algorithm and finger (every setting of fcgrasp.solve)")
+    defaults = _core.SolveSettings().to_dict()
+    types = {"count": int, "float": float, "text": str}
+    for f in SETTINGS:
+        if f.name == "seed":
+            continue
+        default = defaults[f.name]
+        shown = "none" if default is None else default
+        ga.add_argument(
+            "--" + f.name.replace("_", "-"), dest=f.name, type=types[f.kind], default=None,
+            metavar=f.kind.upper(), help=f"{f.doc} (default {shown})",
+        )
     ga.add_argument(
         "--seed", type=int, default=seed_default,
         help="seed for a reproducible run" + (f" (default {seed_default})" if seed_default is not None else ""),

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import math
 import os
 from pathlib import Path
 from typing import Any, Iterable, Iterator, Optional, Union
@@ -12,6 +11,7 @@ import numpy as np
 
 from . import shapes
 from .errors import FcgraspError, InvalidArgumentError
+from .record import from_json
 
 __all__ = [
     "IMAGE_SUFFIXES",
@@ -113,13 +113,15 @@ def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
 
 # ---------------------------------------------------------------- results
 
-_POINT_ARRAYS = ("vertices", "contacts", "normals", "forces")
-_VECTORS = ("centroid", "t", "s", "margins")
-_INF_WHEN_NONE = ("required_friction",)
+def _columns() -> dict[str, Any]:
+    """The result columns by name (a GraspResult's and a GraspAnalysis's), from the
+    core's declarations."""
+    from .record import fields_of
+    from .synth import RESULT_COLUMNS
 
-
-def _float(x: Any) -> float:
-    return math.nan if x is None else float(x)
+    columns = {f.name: f for f in fields_of("GraspAnalysis")}
+    columns.update((f.name, f) for f in RESULT_COLUMNS)
+    return columns
 
 
 class ResultRecord:
@@ -159,32 +161,14 @@ class ResultRecord:
         missing = [k for k in ("vertices", "contacts", "mu") if k not in data]
         if missing:
             raise FcgraspError(f"not a fcgrasp result: missing {', '.join(missing)}")
+        columns = _columns()
+        rows = len(data["contacts"] or ())
         fields: dict[str, Any] = {}
         for key, value in data.items():
-            if key == "forces" and value is None:
-                continue  # filled with NaN below
-            if key in _POINT_ARRAYS and value is not None:
-                fields[key] = np.array([[_float(x) for x in row] for row in value], dtype=float).reshape(-1, 2)
-            elif key in _VECTORS and value is not None:
-                fields[key] = np.array([_float(x) for x in value], dtype=float)
-            elif key == "history" and value is not None:
-                fields[key] = np.array([[_float(x) for x in row] for row in value], dtype=float).reshape(-1, 2)
-            elif key == "edges":
-                fields[key] = np.array(value, dtype=np.int64)
-            elif key == "focus":
-                fields[key] = None if value is None else np.array(value, dtype=float)
-            elif key in _INF_WHEN_NONE and value is None:
-                fields[key] = math.inf
-            elif value is None and key not in ("seed", "settings", "focus", "name", "error"):
-                fields[key] = math.nan
-            else:
-                fields[key] = value
-        if fields.get("forces") is None:
-            fields["forces"] = np.full((len(fields["contacts"]), 2), math.nan)
-        if "forces" in data:  # keep the JSON's key order
-            fields = {key: fields[key] for key in data if key in fields} | {
-                key: value for key, value in fields.items() if key not in data
-            }
+            column = columns.get(key)
+            fields[key] = value if column is None else from_json(column, value, rows)
+        if "forces" not in fields:
+            fields["forces"] = from_json(columns["forces"], None, rows)
         fields.setdefault("n_fingers", len(fields["contacts"]))
         fields.setdefault("focus", None)
         object.__setattr__(self, "_data", json.loads(json.dumps(data)))

@@ -72,6 +72,11 @@ def _finger_numbers(ax: Any, contacts: np.ndarray, normals: np.ndarray, rho: flo
                 color=color, zorder=7, path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")])
 
 
+
+def _fitness(result: Any) -> float:
+    """The run's fitness for a solve result; the paper's fitness for an analysis."""
+    return result.fitness if hasattr(result, "history") else result.paper_fitness
+
 def grasp(
     result: Any,
     ax: Any = None,
@@ -173,7 +178,7 @@ def grasp(
         ax.set_title(
             f"{result.n_fingers} fingers, mu = {result.mu:g}: {closure}\n"
             f"epsilon = {result.epsilon:.4g}, required friction = {result.required_friction:.3g}, "
-            f"fitness = {result.fitness:.3g}",
+            f"fitness = {_fitness(result):.3g}",
             fontsize=9,
         )
     return ax

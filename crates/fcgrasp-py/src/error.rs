@@ -13,7 +13,11 @@ pub fn to_py_err(py: Python<'_>, err: fcgrasp::Error) -> PyErr {
         fcgrasp::Error::Cancelled => "FcgraspError",
         fcgrasp::Error::InvalidImage(_) => "InvalidImageError",
     };
-    let message = err.to_string();
+    exception(py, class, err.to_string())
+}
+
+/// An exception of the class `class` of `fcgrasp.errors` with `message`.
+pub fn exception(py: Python<'_>, class: &str, message: String) -> PyErr {
     match py
         .import("fcgrasp.errors")
         .and_then(|m| m.getattr(class))

@@ -15,6 +15,9 @@ where
     use std::sync::atomic::{AtomicBool, Ordering};
     use std::sync::mpsc::{channel, RecvTimeoutError};
     use std::time::Duration;
+    // A Ctrl-C pressed while the inputs were converted (with the GIL held) is raised
+    // here, before any work starts.
+    py.check_signals()?;
     let cancel = AtomicBool::new(false);
     let (sender, receiver) = channel();
     std::thread::scope(|scope| {

@@ -11,11 +11,32 @@ mod geometry;
 mod imaging;
 mod interrupt;
 mod nguyen;
-mod pickle;
 mod quality;
+mod record;
 mod synth;
 
+use fcgrasp::record::Record;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
+
+/// The columns of one of the core's records, as `(name, kind, optional, null_means,
+/// doc)` tuples: what every Python list of fields (the result records, the batch
+/// columns, the settings keywords and CLI flags) is derived from.
+#[pyfunction]
+fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTuple>> {
+    let fields = match record {
+        "GraspAnalysis" => quality::analysis_fields().to_vec(),
+        "Solution" => synth::solution_fields().to_vec(),
+        "SolveSettings" => synth::settings_fields().to_vec(),
+        "QualityOptions" => fcgrasp::QualityOptions::fields(),
+        other => {
+            return Err(pyo3::exceptions::PyValueError::new_err(format!(
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\" or \"QualityOptions\""
+            )))
+        }
+    };
+    record::field_table(py, &fields)
+}
 
 /// The compiled core of fcgrasp (use the `fcgrasp` package, not this module).
 #[pymodule]
@@ -34,8 +55,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(synth::solve, m)?)?;
     m.add_function(wrap_pyfunction!(synth::solve_many, m)?)?;
     m.add_function(wrap_pyfunction!(synth::derive_seed, m)?)?;
-    m.add_function(wrap_pyfunction!(pickle::_restore_analysis, m)?)?;
-    m.add_function(wrap_pyfunction!(pickle::_restore_solution, m)?)?;
+    m.add_function(wrap_pyfunction!(quality::_restore_analysis, m)?)?;
+    m.add_function(wrap_pyfunction!(synth::_restore_solution, m)?)?;
+    m.add_function(wrap_pyfunction!(synth::_restore_settings, m)?)?;
+    m.add_function(wrap_pyfunction!(record_fields, m)?)?;
     m.add_function(wrap_pyfunction!(imaging::decode_image, m)?)?;
     m.add_function(wrap_pyfunction!(imaging::outline, m)?)?;
     m.add_class::<nguyen::PyNguyenGrasp>()?;
@@ -45,5 +68,15 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(equilibrium::three_force_equilibrium, m)?)?;
     m.add_function(wrap_pyfunction!(approach::approachable, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    let py = m.py();
+    quality::install(&py.get_type::<quality::PyGraspAnalysis>())?;
+    synth::install(
+        &py.get_type::<synth::PySolution>(),
+        &py.get_type::<synth::PySolveSettings>(),
+    )?;
+    // The numpy crate reads numpy's version (Python code) the first time it touches
+    // an array; doing it now keeps a Ctrl-C in a process's first call from landing
+    // there, where it would turn into a panic.
+    numpy::PyArray1::<f64>::zeros(py, 0, false);
     Ok(())
 }

@@ -1,78 +1,104 @@
-//! `solve` and `solve_many`: the GA run with the GIL released, and its raw result class.
+//! `solve` and `solve_many`: the GA run with the GIL released, its settings and its
+//! raw result class, whose columns come from the core's declarations.
 
 use crate::error::IntoPyResult;
 use crate::geometry::PyPolygon;
 use crate::interrupt::run_interruptible;
-use crate::quality::{quality_options, PyGraspAnalysis};
-use fcgrasp::synth::{self, Control, Evaluation, GaConfig};
-use fcgrasp::{Approach, Objective, Polygon, Solution, SolveOptions};
-use numpy::{PyArray1, PyArray2, PyArrayMethods};
+use crate::quality::PyGraspAnalysis;
+use crate::record::{self, settings_over_defaults};
+use fcgrasp::record::{Field, Record, Value};
+use fcgrasp::synth::{self, Control, Evaluation};
+use fcgrasp::{Polygon, PolygonFrame, Solution, SolveOptions};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyTuple, PyType};
+use pyo3::types::{PyDict, PyType};
+use std::sync::OnceLock;
+
+/// The columns of a `Solution`: the polygon's frame, then the core's `Solution`
+/// (the grasp's analysis in line, the run's own fields and its settings).
+pub fn solution_fields() -> &'static [Field] {
+    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+    FIELDS.get_or_init(|| {
+        let mut fields = PolygonFrame::fields();
+        fields.extend(Solution::fields());
+        fields
+    })
+}
+
+/// The columns of `SolveSettings`.
+pub fn settings_fields() -> &'static [Field] {
+    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+    FIELDS.get_or_init(SolveOptions::fields)
+}
 
 /// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
 #[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
 pub struct PySolution {
     pub(crate) inner: Solution,
     pub(crate) polygon: Polygon,
+    frame: PolygonFrame,
+    values: OnceLock<Vec<Value>>,
+}
+
+impl PySolution {
+    fn new(inner: Solution, polygon: Polygon) -> Self {
+        PySolution {
+            frame: PolygonFrame::of(&polygon),
+            inner,
+            polygon,
+            values: OnceLock::new(),
+        }
+    }
+
+    fn values(&self) -> &[Value] {
+        self.values.get_or_init(|| {
+            let mut values = self.frame.values();
+            values.extend(self.inner.values());
+            values
+        })
+    }
+
+    /// Column `index` of a `Solution` (the installed properties' getter).
+    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
+        let this = obj.cast::<PySolution>()?.get();
+        let rows = this.inner.analysis.contacts.len();
+        record::to_python(
+            obj.py(),
+            &solution_fields()[index],
+            &this.values()[index],
+            rows,
+        )
+        .map(Bound::unbind)
+    }
 }
 
 #[pymethods]
 impl PySolution {
+    /// The analysis of the grasp found.
     #[getter]
     fn analysis(&self) -> PyGraspAnalysis {
         PyGraspAnalysis::new(self.inner.analysis.clone(), &self.polygon)
     }
-    #[getter]
-    fn fitness(&self) -> f64 {
-        self.inner.fitness
+
+    /// A JSON-serialisable dict of every column (non-finite numbers become `None`).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        record::dict(py, solution_fields(), self.values())
     }
-    #[getter]
-    fn history<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let flat: Vec<f64> = self
-            .inner
-            .history
-            .iter()
-            .flat_map(|r| r.iter().copied())
-            .collect();
-        PyArray1::from_vec(py, flat).reshape([self.inner.history.len(), 2])
+
+    /// Pickle support: the polygon's vertices and the solution, field by field.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
+        let this = slf.get();
+        record::reduce(
+            slf.py(),
+            "_restore_solution",
+            &this.frame.vertices,
+            &this.inner,
+        )
     }
-    #[getter]
-    fn generations(&self) -> usize {
-        self.inner.generations
-    }
-    #[getter]
-    fn evaluations(&self) -> usize {
-        self.inner.evaluations
-    }
-    #[getter]
-    fn seed(&self) -> u64 {
-        self.inner.seed
-    }
-    #[getter]
-    fn elapsed_s(&self) -> f64 {
-        self.inner.elapsed_s
-    }
-    #[getter]
-    fn objective(&self) -> &'static str {
-        self.inner.options.objective.name()
-    }
-    /// The approach check used on this polygon: `"normal"` or `"none"`.
-    #[getter]
-    fn approach(&self) -> &'static str {
-        self.inner.approach.name()
-    }
-    /// Pickle support (see `pickle.rs`).
-    fn __reduce__<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyDict>,))> {
-        crate::pickle::reduce_solution(py, self)
-    }
+
     fn __repr__(&self) -> String {
         format!(
             "Solution(objective={:?}, fitness={}, generations={}, seed={})",
-            self.inner.options.objective.name(),
+            self.inner.settings.objective.name(),
             fcgrasp::error::short(self.inner.fitness),
             self.inner.generations,
             self.inner.seed
@@ -80,95 +106,76 @@ impl PySolution {
     }
 }
 
-/// The settings shared by `solve` and `solve_many`, in one Python-visible bundle.
+/// Rebuilds a `Solution` from its pickled state (the polygon is validated again).
+#[pyfunction]
+pub fn _restore_solution(
+    py: Python<'_>,
+    vertices: &Bound<'_, PyAny>,
+    solution: &Bound<'_, PyAny>,
+) -> PyResult<PySolution> {
+    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
+    let polygon = Polygon::new(&vertices).py(py)?;
+    Ok(PySolution::new(record::from_state(solution)?, polygon))
+}
+
+/// The settings of a run, given by keyword over the core's defaults and checked by
+/// the core (`SolveSettings(fingers=4, mu=0.5)`); one property per setting.
 #[pyclass(name = "SolveSettings", module = "fcgrasp._core", frozen)]
 #[derive(Clone)]
 pub struct PySolveSettings {
     pub(crate) options: SolveOptions,
 }
 
+impl PySolveSettings {
+    /// Setting `index` of a `SolveSettings` (the installed properties' getter).
+    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
+        let this = obj.cast::<PySolveSettings>()?.get();
+        let values = this.options.values();
+        record::to_python(obj.py(), &settings_fields()[index], &values[index], 0).map(Bound::unbind)
+    }
+}
+
 #[pymethods]
 impl PySolveSettings {
     #[new]
-    #[pyo3(signature = (fingers, mu, objective, population, generations, crossover_rate, mutation_rate,
-        mutation_scale, elite, tournament, immigrant_rate, stall_generations, static_penalty, dynamic_penalty,
-        margin_threshold, finger_extension, approach=None, finger_length=None, finger_width=0.0))]
-    #[allow(clippy::too_many_arguments)]
-    fn new(
-        py: Python<'_>,
-        fingers: usize,
-        mu: f64,
-        objective: &str,
-        population: usize,
-        generations: usize,
-        crossover_rate: f64,
-        mutation_rate: f64,
-        mutation_scale: f64,
-        elite: usize,
-        tournament: usize,
-        immigrant_rate: Option<f64>,
-        stall_generations: Option<usize>,
-        static_penalty: f64,
-        dynamic_penalty: f64,
-        margin_threshold: f64,
-        finger_extension: Option<f64>,
-        approach: Option<&str>,
-        finger_length: Option<f64>,
-        finger_width: f64,
-    ) -> PyResult<Self> {
-        let objective = Objective::parse(objective).py(py)?;
-        let approach = match approach {
-            Some(name) => Approach::parse(name).py(py)?,
-            None => Approach::Auto,
-        };
-        // `None` stays `None`: `fcgrasp::solve` resolves it to the objective's default.
-        let options = SolveOptions {
-            fingers,
-            mu,
-            objective,
-            quality: quality_options(
-                static_penalty,
-                dynamic_penalty,
-                margin_threshold,
-                finger_extension,
-                finger_length,
-                finger_width,
-            ),
-            approach,
-            ga: GaConfig {
-                population,
-                generations,
-                crossover_rate,
-                mutation_rate,
-                mutation_scale,
-                elite,
-                tournament,
-                immigrant_rate,
-                stall_generations,
-                seed: 0,
-            },
-        };
+    #[pyo3(signature = (**options))]
+    fn new(py: Python<'_>, options: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
+        let options: SolveOptions = settings_over_defaults(py, options)?;
         options.validate().py(py)?;
         Ok(PySolveSettings { options })
     }
 
-    /// The share of random immigrants actually used (the objective's default when
-    /// none was given).
-    #[getter]
-    fn immigrant_rate(&self) -> f64 {
-        self.options
-            .ga
-            .immigrant_rate
-            .unwrap_or(self.options.objective.default_immigrant_rate())
+    /// Every setting as a dict (a setting left to the run, such as the approach on
+    /// an unknown polygon, is `None`).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        record::dict(py, settings_fields(), &self.options.values())
     }
 
-    /// Pickle support: `SolveSettings(*args)` with the same arguments.
+    /// Pickle support: `SolveSettings(**settings)`.
     fn __reduce__<'py>(
         slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyType>, Bound<'py, PyTuple>)> {
-        let args = crate::pickle::settings_args(slf.py(), &slf.get().options)?;
-        Ok((slf.get_type(), args))
+    ) -> PyResult<(Bound<'py, PyAny>, (Bound<'py, PyAny>,))> {
+        let py = slf.py();
+        let restore = py.import("fcgrasp._core")?.getattr("_restore_settings")?;
+        Ok((restore, (record::state(py, &slf.get().options)?,)))
     }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "SolveSettings(fingers={}, mu={}, objective={:?})",
+            self.options.fingers,
+            self.options.mu,
+            self.options.objective.name()
+        )
+    }
+}
+
+/// Rebuilds `SolveSettings` from their pickled state (checked again).
+#[pyfunction]
+pub fn _restore_settings(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<PySolveSettings> {
+    let options: SolveOptions = record::from_state(state)?;
+    options.validate().py(py)?;
+    Ok(PySolveSettings { options })
 }
 
 /// Runs the GA on one polygon; `threads = 1` keeps it on one thread (otherwise a
@@ -206,10 +213,7 @@ pub fn solve(
         py.detach(|| synth::solve(inner, &options, &control))
             .py(py)?
     };
-    Ok(PySolution {
-        inner: solution,
-        polygon: inner.clone(),
-    })
+    Ok(PySolution::new(solution, inner.clone()))
 }
 
 /// Runs the GA on many polygons in parallel, polygon `i` with `seeds[i]`.
@@ -238,7 +242,7 @@ pub fn solve_many(
     Ok(solutions
         .into_iter()
         .zip(shapes)
-        .map(|(inner, polygon)| PySolution { inner, polygon })
+        .map(|(inner, polygon)| PySolution::new(inner, polygon))
         .collect())
 }
 
@@ -246,4 +250,12 @@ pub fn solve_many(
 #[pyfunction]
 pub fn derive_seed(base: u64, index: u64) -> u64 {
     synth::derive_seed(base, index)
+}
+
+/// Installs the columns' properties on `Solution` and `SolveSettings`.
+pub fn install(solution: &Bound<'_, PyType>, settings: &Bound<'_, PyType>) -> PyResult<()> {
+    // The grasp's columns are the analysis's (`Solution.analysis`); the run's own follow.
+    let own = PolygonFrame::fields().len() + fcgrasp::Analysis::fields().len();
+    record::install_properties(solution, solution_fields(), own, PySolution::column)?;
+    record::install_properties(settings, settings_fields(), 0, PySolveSettings::column)
 }

@@ -26,13 +26,15 @@ use crate::grasp::contact::Contact;
 /// not block a finger.
 pub const START_OFFSET: f64 = 1e-9;
 
-/// The finger that approaches a contact.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Finger {
-    /// How far from the contact obstacles matter (`None`: any distance).
-    pub length: Option<f64>,
-    /// Width of the finger (0: a line).
-    pub width: f64,
+crate::record! {
+    /// The finger that approaches a contact.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct Finger {
+        /// How far from the contact obstacles block the finger, in the polygon's units (None: any distance).
+        pub length: Option<f64> => "finger_length",
+        /// Width of the finger, in the polygon's units (0: a line).
+        pub width: f64 => "finger_width",
+    }
 }
 
 impl Default for Finger {

@@ -14,7 +14,9 @@
 //! * [`nguyen`]: Nguyen's frictionless 4-finger construction;
 //! * [`equilibrium`]: the equilibrium analysis of three applied forces (Mishra);
 //! * [`approach`]: whether a finger can reach a contact along its outward normal;
-//! * `imaging` (cargo feature `image`): polygons from images.
+//! * `imaging` (cargo feature `image`): polygons from images;
+//! * [`record`]: the field tables of the result and settings types, declared once
+//!   with [`record!`] and read by the bindings.
 //!
 //! # Example
 //! ```
@@ -42,12 +44,13 @@ pub mod grasp;
 pub mod imaging;
 pub mod nguyen;
 pub mod quality;
+pub mod record;
 pub mod synth;
 #[cfg(test)]
 pub(crate) mod test_support;
 
 pub use error::{Error, Result};
-pub use geometry::Polygon;
+pub use geometry::{Polygon, PolygonFrame};
 pub use grasp::{primitive_wrenches, Contact, WrenchFrame};
 pub use quality::{analyze, Analysis, QualityOptions};
 pub use synth::{solve, solve_many, Approach, Control, Objective, Solution, SolveOptions};

@@ -5,6 +5,6 @@ mod polygon;
 mod project;
 mod validate;
 
-pub use polygon::Polygon;
+pub use polygon::{Polygon, PolygonFrame};
 pub use project::{BoundaryProjection, DIRECT_PROJECTION_LIMIT};
 pub use validate::{MAX_COORDINATE, MIN_SIZE};

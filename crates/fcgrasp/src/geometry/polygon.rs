@@ -264,6 +264,40 @@ impl Polygon {
     }
 }
 
+crate::record! {
+    /// What a result carries of its polygon, so that it can be drawn and read on its
+    /// own: the vertices, the centroid and `rho`.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct PolygonFrame {
+        /// The polygon's vertices (n, 2), in the caller's order.
+        pub vertices: Vec<[f64; 2]>,
+        /// The polygon's area centroid c (the torque origin of the wrenches).
+        pub centroid: [f64; 2],
+        /// rho = the largest distance from c to a vertex (the torque scale of the wrenches).
+        pub rho: f64,
+    }
+}
+
+impl PolygonFrame {
+    /// The frame of `polygon`.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{Polygon, PolygonFrame};
+    /// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+    /// let frame = PolygonFrame::of(&square);
+    /// assert_eq!((frame.centroid, frame.rho), ([1.0, 1.0], 2f64.sqrt()));
+    /// ```
+    pub fn of(polygon: &Polygon) -> PolygonFrame {
+        let c = polygon.centroid();
+        PolygonFrame {
+            vertices: polygon.vertices().iter().map(|p| [p.x, p.y]).collect(),
+            centroid: [c.x, c.y],
+            rho: polygon.rho(),
+        }
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {

@@ -11,6 +11,7 @@ pub const BOUNDARY_TOLERANCE: f64 = 1e-6;
 
 /// A point contact on an edge, with its frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Contact {
     /// Index of the edge in the caller's vertex order.
     pub edge: usize,

@@ -15,49 +15,51 @@ use nalgebra::{Point2, Vector2};
 /// Most fingers a grasp may have.
 pub const MAX_FINGERS: usize = 16;
 
-/// Everything the analysis reports about one grasp (docs/conventions.md §3, §4 and §6).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Analysis {
-    /// The contacts, in the caller's order.
-    pub contacts: Vec<Contact>,
-    /// Friction coefficient the grasp was analysed at.
-    pub mu: f64,
-    /// Origin in the interior of the wrench hull.
-    pub force_closure: bool,
-    /// Origin in the wrench hull.
-    pub equilibrium: bool,
-    /// Ferrari–Canny epsilon (0 unless force closure).
-    pub epsilon: f64,
-    /// Epsilon, or minus the distance from the origin to the wrench hull.
-    pub signed_epsilon: f64,
-    /// Least friction coefficient admitting an equilibrium (`inf` if none).
-    pub required_friction: f64,
-    /// Equilibrium forces at the required friction (normal parts summing to 1).
-    pub forces: Option<Vec<Vector2<f64>>>,
-    /// Where the lines of action of the equilibrium forces meet.
-    pub focus: Option<Point2<f64>>,
-    /// `|focus - c| / rho`, NaN without a focus.
-    pub focus_offset: f64,
-    /// Per finger grasping margin `|2 t - 1|`.
-    pub margins: Vec<f64>,
-    /// Per finger: whether the finger of [`QualityOptions::finger`] can reach the
-    /// contact along its outward normal (always true on a convex polygon).
-    pub approachable: Vec<bool>,
-    /// Paper measure 1: every force can stay inside its friction cone (equilibrium at `mu`).
-    pub force_arrangement_fit: bool,
-    /// Paper measure 2: mean grasping margin.
-    pub grasping_margin: f64,
-    /// Paper measure 3: origin in the interior of the wrench hull (force closure).
-    pub real_focus_fit: bool,
-    /// The paper's fitness `U_s [1 unfit] + U_s [3 unfit] + U_d mean(m_i)`.
-    pub paper_fitness: f64,
-    /// Q1, the empirical grasping margin `sum q_i`.
-    pub q1: f64,
-    /// Q2, the force arrangement of a 3-finger grasp's equilibrium forces (NaN for
-    /// other finger counts or when fewer than 3 forces are non-zero).
-    pub q2: f64,
-    /// Q3, the real focus deviation `|c - focus| / (eta mu / 2)` (NaN without a focus).
-    pub q3: f64,
+crate::record! {
+    /// Everything the analysis reports about one grasp (docs/conventions.md §3, §4
+    /// and §6). Each field's doc is its one line in the Python docs and the CLI: what
+    /// it is, its unit and which way is better.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct Analysis {
+        /// The contacts, in the caller's order.
+        pub contacts: Vec<Contact>,
+        /// Friction coefficient the grasp was analysed at.
+        pub mu: f64,
+        /// Force closure: the grasp resists any small wrench (origin inside the wrench hull); True is good.
+        pub force_closure: bool,
+        /// Equilibrium: the contact forces can balance (origin in the wrench hull); True is needed for force closure.
+        pub equilibrium: bool,
+        /// Ferrari–Canny epsilon (L1): the smallest wrench the grasp resists per unit of total normal force, 0 unless force closure; higher is better.
+        pub epsilon: f64,
+        /// Epsilon, or minus the distance from the origin to the wrench hull when not force closure; higher is better.
+        pub signed_epsilon: f64,
+        /// Least friction coefficient at which an equilibrium exists (inf if none); lower is better.
+        pub required_friction: f64 => null_is_inf,
+        /// Equilibrium forces at the required friction (k, 2), normal parts summing to 1 (NaN without an equilibrium).
+        pub forces: Option<Vec<Vector2<f64>>>,
+        /// Where the lines of action of the equilibrium forces meet (None when they are parallel).
+        pub focus: Option<Point2<f64>>,
+        /// Distance from the focus to the centroid over rho (NaN without a focus); lower is better.
+        pub focus_offset: f64,
+        /// Grasping margin of each finger |2t - 1| (k,): 0 at the edge midpoint, 1 at a vertex; lower is better.
+        pub margins: Vec<f64>,
+        /// Whether the finger can reach each contact along its outward normal (k,); always True on a convex polygon.
+        pub approachable: Vec<bool>,
+        /// Paper measure 1: every force can stay inside its friction cone (equilibrium at mu); True is fit.
+        pub force_arrangement_fit: bool,
+        /// Paper measure 2: the mean grasping margin, 0 (midpoints) to 1 (vertices); lower is better.
+        pub grasping_margin: f64,
+        /// Paper measure 3: origin in the interior of the wrench hull (force closure); True is fit.
+        pub real_focus_fit: bool,
+        /// The paper's fitness U_s [1 unfit] + U_s [3 unfit] + U_d mean(m_i), 0 at best; lower is better.
+        pub paper_fitness: f64,
+        /// Q1, the empirical grasping margin: sum of lambda/d_i - 1 over fingers nearer a vertex than lambda; lower is better.
+        pub q1: f64,
+        /// Q2, the force arrangement of a 3-finger grasp's equilibrium forces, 0 at 120 degrees apart (NaN otherwise); lower is better.
+        pub q2: f64,
+        /// Q3, the real focus deviation |c - focus| / (eta mu / 2) (NaN without a focus); lower is better.
+        pub q3: f64,
+    }
 }
 
 /// Checks the number of contacts.

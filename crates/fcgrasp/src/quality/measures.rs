@@ -4,20 +4,22 @@ use crate::approach::Finger;
 use crate::error::{Error, Result};
 use nalgebra::{Matrix2, Point2, Vector2};
 
-/// Settings of the paper's fitness and of the empirical measures (docs/conventions.md §4).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct QualityOptions {
-    /// Static penalty `U_s` for each failed static test (default 1.0).
-    pub static_penalty: f64,
-    /// Dynamic penalty `U_d` on the mean grasping margin (default 0.5).
-    pub dynamic_penalty: f64,
-    /// Q1's threshold `lambda` as a fraction of the edge length (default 0.1).
-    pub margin_threshold: f64,
-    /// Q3's finger extension `eta`; `None` means `rho`.
-    pub finger_extension: Option<f64>,
-    /// The finger that must reach each contact along its outward normal (for
-    /// [`Analysis::approachable`] and the GA's approach check).
-    pub finger: Finger,
+crate::record! {
+    /// Settings of the paper's fitness and of the empirical measures (docs/conventions.md §4).
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct QualityOptions {
+        /// The paper's static penalty U_s for each failed static test.
+        pub static_penalty: f64,
+        /// The paper's dynamic penalty U_d on the mean grasping margin.
+        pub dynamic_penalty: f64,
+        /// Q1's threshold lambda, as a fraction of the edge length.
+        pub margin_threshold: f64,
+        /// Q3's finger extension eta, in the polygon's units (None: rho).
+        pub finger_extension: Option<f64>,
+        /// The finger that must reach each contact along its outward normal (the
+        /// analysis's `approachable` and the GA's approach check).
+        pub finger: Finger => flatten,
+    }
 }
 
 impl Default for QualityOptions {

@@ -25,27 +25,27 @@ use rayon::prelude::*;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
-/// The result of a synthesis run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Solution {
-    /// Full analysis of the best grasp.
-    pub analysis: Analysis,
-    /// The objective's value at the best grasp.
-    pub fitness: f64,
-    /// Per generation `[best, mean]` fitness, starting with the initial population.
-    pub history: Vec<[f64; 2]>,
-    /// Generations run.
-    pub generations: usize,
-    /// Fitness evaluations.
-    pub evaluations: usize,
-    /// The seed used.
-    pub seed: u64,
-    /// Wall time of the run in seconds.
-    pub elapsed_s: f64,
-    /// The settings used.
-    pub options: SolveOptions,
-    /// The approach check used on this polygon ([`Approach::Auto`] resolved).
-    pub approach: Approach,
+crate::record! {
+    /// The result of a synthesis run.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct Solution {
+        /// Full analysis of the best grasp (its columns in line).
+        pub analysis: Analysis => inline,
+        /// The objective's value at the grasp found (the paper's fitness, or minus the signed epsilon); lower is better.
+        pub fitness: f64,
+        /// Best and mean fitness per generation (generations + 1, 2), starting with the initial population.
+        pub history: Vec<[f64; 2]>,
+        /// Generations run (fewer than asked after a stall).
+        pub generations: usize,
+        /// Fitness evaluations performed.
+        pub evaluations: usize,
+        /// The seed used: pass it back to repeat the run exactly.
+        pub seed: u64,
+        /// Wall time of the run, in seconds.
+        pub elapsed_s: f64,
+        /// Every setting of the run, with the defaults it resolved: the immigrant rate, the elite and the approach used on this polygon.
+        pub settings: SolveOptions,
+    }
 }
 
 /// How a generation's fitness values are computed. The result is the same either
@@ -142,7 +142,7 @@ impl<'a> Control<'a> {
 pub fn solve(polygon: &Polygon, options: &SolveOptions, control: &Control<'_>) -> Result<Solution> {
     let parallel = control.evaluation == Evaluation::Parallel
         && options.validate().is_ok()
-        && options.ga.population - options.ga.elite >= PARALLEL_EVALUATION_MIN
+        && options.ga.population - options.ga.elite() >= PARALLEL_EVALUATION_MIN
         && generation_time(polygon, options) >= PARALLEL_GENERATION_TIME;
     synthesize(polygon, options, control.cancel, parallel)
 }
@@ -187,6 +187,9 @@ fn synthesize(
         .map(|&s| contact_for_gene(polygon, s))
         .collect();
     let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
+    let mut settings = *options;
+    settings.ga.elite = Some(options.ga.elite());
+    settings.approach = options.approach.resolve(polygon);
     Ok(Solution {
         analysis,
         fitness: outcome.best_fitness,
@@ -195,8 +198,7 @@ fn synthesize(
         evaluations: outcome.evaluations,
         seed: options.ga.seed,
         elapsed_s: started.elapsed().as_secs_f64(),
-        options: *options,
-        approach: options.approach.resolve(polygon),
+        settings,
     })
 }
 
@@ -361,7 +363,7 @@ mod tests {
                 ..SolveOptions::default()
             };
             let found = solve_plain(&u, &options).unwrap();
-            assert_eq!(found.approach, Approach::Normal);
+            assert_eq!(found.settings.approach, Approach::Normal);
             assert!(
                 found.analysis.approachable.iter().all(|&a| a),
                 "seed {seed}"

@@ -4,6 +4,7 @@ use super::ga::GaConfig;
 use crate::error::{check_mu, Error, Result};
 use crate::geometry::Polygon;
 use crate::quality::{QualityOptions, MAX_FINGERS};
+use crate::record::{field, Column, Field, Kind, Value};
 
 /// What the GA minimises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -120,21 +121,89 @@ impl Approach {
     }
 }
 
-/// Settings of a synthesis run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SolveOptions {
-    /// Number of fingers, 2..=16 (default 3).
-    pub fingers: usize,
-    /// Friction coefficient (default 0.3).
-    pub mu: f64,
-    /// What to minimise (default the paper's fitness).
-    pub objective: Objective,
-    /// Penalties and empirical-measure settings.
-    pub quality: QualityOptions,
-    /// GA settings, including the seed.
-    pub ga: GaConfig,
-    /// The approach check (default [`Approach::Auto`]).
-    pub approach: Approach,
+crate::record! {
+    /// Settings of a synthesis run: every option of `solve`, under the name the
+    /// Python keyword and the CLI flag use.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct SolveOptions {
+        /// Number of fingers, 2 to 16 (at least 4 without friction).
+        pub fingers: usize,
+        /// Friction coefficient mu (>= 0).
+        pub mu: f64,
+        /// What the GA minimises: "paper" (the paper's three stability measures) or "epsilon" (maximise epsilon).
+        pub objective: Objective,
+        /// Penalties and empirical-measure settings.
+        pub quality: QualityOptions => flatten,
+        /// GA settings, including the seed.
+        pub ga: GaConfig => flatten,
+        /// The approach check: "normal" (fingers must reach their contacts along the outward normal), "none", or None ("normal" on non-convex polygons).
+        pub approach: Approach,
+    }
+}
+
+/// An objective shows as its name.
+impl Column for Objective {
+    fn describe(name: &'static str, doc: &'static str, null_means: f64, out: &mut Vec<Field>) {
+        out.push(field(name, Kind::Text, doc, null_means));
+    }
+    fn push(&self, out: &mut Vec<Value>) {
+        out.push(Value::Text(self.name()));
+    }
+}
+
+/// An approach shows as its name; [`Approach::Auto`] (decided per polygon) as missing.
+impl Column for Approach {
+    fn describe(name: &'static str, doc: &'static str, null_means: f64, out: &mut Vec<Field>) {
+        out.push(Field {
+            optional: true,
+            ..field(name, Kind::Text, doc, null_means)
+        });
+    }
+    fn push(&self, out: &mut Vec<Value>) {
+        out.push(match self {
+            Approach::Auto => Value::Missing,
+            other => Value::Text(other.name()),
+        });
+    }
+}
+
+#[cfg(feature = "serde")]
+mod names {
+    //! Objectives and approaches (de)serialise as their names, parsed with the
+    //! messages of `parse` (an approach left to the polygon as none).
+    use super::{Approach, Objective};
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    impl Serialize for Objective {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            s.serialize_str(self.name())
+        }
+    }
+
+    impl<'de> Deserialize<'de> for Objective {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            let name = String::deserialize(d)?;
+            Objective::parse(&name).map_err(serde::de::Error::custom)
+        }
+    }
+
+    impl Serialize for Approach {
+        fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            match self {
+                Approach::Auto => s.serialize_none(),
+                other => s.serialize_some(other.name()),
+            }
+        }
+    }
+
+    impl<'de> Deserialize<'de> for Approach {
+        fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            match Option::<String>::deserialize(d)? {
+                None => Ok(Approach::Auto),
+                Some(name) => Approach::parse(&name).map_err(serde::de::Error::custom),
+            }
+        }
+    }
 }
 
 impl Default for SolveOptions {

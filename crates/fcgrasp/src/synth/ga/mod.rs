@@ -12,32 +12,31 @@ use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use std::sync::atomic::{AtomicBool, Ordering};
 
-/// Settings of one GA run.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GaConfig {
-    /// Individuals per generation (>= 2; default 100).
-    pub population: usize,
-    /// Generations after the initial one (default 100, as in the paper).
-    pub generations: usize,
-    /// Probability that a selected pair is recombined (default 0.9).
-    pub crossover_rate: f64,
-    /// Per-gene mutation probability (default 0.3).
-    pub mutation_rate: f64,
-    /// Largest mutation step, in perimeter units (default 0.1).
-    pub mutation_scale: f64,
-    /// Best individuals copied unchanged into the next generation (default 2).
-    pub elite: usize,
-    /// Tournament size (default 3; drawn with replacement).
-    pub tournament: usize,
-    /// Share of each new generation drawn uniformly at random instead of bred
-    /// ("random immigrants"), which keeps the search from settling on one local
-    /// optimum; `None` means 0.1 here and the objective's default in
-    /// [`solve`](crate::synth::solve).
-    pub immigrant_rate: Option<f64>,
-    /// Stop when the best fitness has not improved for this many generations.
-    pub stall_generations: Option<usize>,
-    /// Seed of the `Pcg64Mcg` generator.
-    pub seed: u64,
+crate::record! {
+    /// Settings of one GA run.
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    pub struct GaConfig {
+        /// Individuals per generation (at least 2).
+        pub population: usize,
+        /// Generations after the initial one (the paper: 100).
+        pub generations: usize,
+        /// Probability that a selected pair is recombined.
+        pub crossover_rate: f64,
+        /// Probability that a gene mutates.
+        pub mutation_rate: f64,
+        /// Largest mutation step, as a fraction of the perimeter.
+        pub mutation_scale: f64,
+        /// Best individuals copied unchanged into the next generation (None: 2, or population - 1 if smaller).
+        pub elite: Option<usize>,
+        /// Tournament size (drawn with replacement).
+        pub tournament: usize,
+        /// Share of each generation drawn at random ("immigrants"; None: 0.1 for the paper's fitness, 0.3 for epsilon).
+        pub immigrant_rate: Option<f64>,
+        /// Stop after this many generations without improvement (None: run every generation).
+        pub stall_generations: Option<usize>,
+        /// Seed of the Pcg64Mcg generator: the same seed gives the same run on every machine.
+        pub seed: u64,
+    }
 }
 
 impl Default for GaConfig {
@@ -48,7 +47,7 @@ impl Default for GaConfig {
             crossover_rate: 0.9,
             mutation_rate: 0.3,
             mutation_scale: 0.1,
-            elite: 2,
+            elite: None,
             tournament: 3,
             immigrant_rate: None,
             stall_generations: None,
@@ -58,6 +57,21 @@ impl Default for GaConfig {
 }
 
 impl GaConfig {
+    /// The number of elites: [`GaConfig::elite`], or by default 2 (at most
+    /// `population - 1`).
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::synth::ga::GaConfig;
+    /// assert_eq!(GaConfig::default().elite(), 2);
+    /// assert_eq!(GaConfig { population: 2, ..GaConfig::default() }.elite(), 1);
+    /// assert_eq!(GaConfig { elite: Some(5), ..GaConfig::default() }.elite(), 5);
+    /// ```
+    pub fn elite(&self) -> usize {
+        self.elite
+            .unwrap_or_else(|| 2.min(self.population.saturating_sub(1)))
+    }
+
     /// Checks every setting.
     ///
     /// # Errors
@@ -106,12 +120,13 @@ impl GaConfig {
                 format!("must lie in (0, 1], got {}", self.mutation_scale),
             ));
         }
-        if self.elite >= self.population {
+        if self.elite() >= self.population {
             return Err(Error::argument(
                 "elite",
                 format!(
                     "must be smaller than the population ({}), got {}",
-                    self.population, self.elite
+                    self.population,
+                    self.elite()
                 ),
             ));
         }
@@ -215,6 +230,7 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
         return Err(Error::argument("fingers", "must be at least 1"));
     }
     let size = config.population;
+    let elite = config.elite();
     let levels = operators::step_levels(config.mutation_scale, knots);
     let mut rng = Pcg64Mcg::seed_from_u64(config.seed);
     let mut population: Vec<f64> = (0..size * genes).map(|_| rng.random::<f64>()).collect();
@@ -242,20 +258,20 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
             return Err(Error::Cancelled);
         }
         // Only the `elite` best need ordering.
-        if config.elite > 0 {
-            order.select_nth_unstable_by(config.elite - 1, |&a, &b| {
+        if elite > 0 {
+            order.select_nth_unstable_by(elite - 1, |&a, &b| {
                 scores[a].total_cmp(&scores[b]).then(a.cmp(&b))
             });
-            order[..config.elite].sort_by(|&a, &b| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)));
+            order[..elite].sort_by(|&a, &b| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)));
         }
-        for (slot, &i) in order.iter().take(config.elite).enumerate() {
+        for (slot, &i) in order.iter().take(elite).enumerate() {
             next[slot * genes..(slot + 1) * genes]
                 .copy_from_slice(&population[i * genes..(i + 1) * genes]);
             next_scores[slot] = scores[i];
         }
-        let mut filled = config.elite;
+        let mut filled = elite;
         let immigrants =
-            ((size - config.elite) as f64 * config.immigrant_rate.unwrap_or(0.1)).round() as usize;
+            ((size - elite) as f64 * config.immigrant_rate.unwrap_or(0.1)).round() as usize;
         for _ in 0..immigrants {
             let child = &mut next[filled * genes..(filled + 1) * genes];
             child.iter_mut().for_each(|g| *g = rng.random::<f64>());
@@ -293,10 +309,10 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
             }
         }
         // The elites keep their fitness; the new individuals are evaluated together.
-        let fresh = &mut next_scores[config.elite..];
-        evaluate(&next[config.elite * genes..], fresh);
+        let fresh = &mut next_scores[elite..];
+        evaluate(&next[elite * genes..], fresh);
         fresh.iter_mut().for_each(|value| *value = score(*value));
-        evaluations += size - config.elite;
+        evaluations += size - elite;
         std::mem::swap(&mut population, &mut next);
         std::mem::swap(&mut scores, &mut next_scores);
         let row = summary(&scores);

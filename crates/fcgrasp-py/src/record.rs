@@ -1,0 +1,225 @@
+//! Record columns as Python objects: the field tables, the getters (numpy arrays),
+//! `to_dict` (plain JSON values) and the properties installed on the result classes,
+//! all read from the core's `Record` declarations.
+
+use fcgrasp::record::{Field, Kind, Value};
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList, PyTuple, PyType};
+use pyo3::IntoPyObjectExt;
+
+/// The field table as a tuple of `(name, kind, optional, null_means, doc)` tuples.
+pub fn field_table<'py>(py: Python<'py>, fields: &[Field]) -> PyResult<Bound<'py, PyTuple>> {
+    let rows = fields
+        .iter()
+        .map(|f| (f.name, f.kind.name(), f.optional, f.null_means, f.doc).into_bound_py_any(py))
+        .collect::<PyResult<Vec<_>>>()?;
+    PyTuple::new(py, rows)
+}
+
+fn points_array<'py>(py: Python<'py>, rows: &[[f64; 2]]) -> PyResult<Bound<'py, PyAny>> {
+    let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+    Ok(PyArray1::from_vec(py, flat)
+        .reshape([rows.len(), 2])?
+        .into_any())
+}
+
+/// The getter's value: numbers as Python numbers, lists as numpy arrays. A missing
+/// `points` column (no equilibrium forces) is a `(rows, 2)` array of NaN, any other
+/// missing value `None`; a nested record is its `to_dict`.
+pub fn to_python<'py>(
+    py: Python<'py>,
+    field: &Field,
+    value: &Value,
+    rows: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match value {
+        Value::Bool(x) => x.into_bound_py_any(py)?,
+        Value::Count(x) => x.into_bound_py_any(py)?,
+        Value::Seed(x) => x.into_bound_py_any(py)?,
+        Value::Float(x) => x.into_bound_py_any(py)?,
+        Value::Text(x) => x.into_bound_py_any(py)?,
+        Value::Points(x) => points_array(py, x)?,
+        Value::Floats(x) => PyArray1::from_slice(py, x).into_any(),
+        Value::Indices(x) => {
+            PyArray1::from_vec(py, x.iter().map(|&i| i as i64).collect()).into_any()
+        }
+        Value::Flags(x) => PyArray1::from_slice(py, x).into_any(),
+        Value::Point(x) => PyArray1::from_slice(py, x).into_any(),
+        Value::Record(_) => to_json(py, field, value)?,
+        Value::Missing if field.kind == Kind::Points => {
+            points_array(py, &vec![[f64::NAN, f64::NAN]; rows])?
+        }
+        Value::Missing => py.None().into_bound(py),
+    })
+}
+
+fn finite<'py>(py: Python<'py>, x: f64) -> PyResult<Bound<'py, PyAny>> {
+    if x.is_finite() {
+        x.into_bound_py_any(py)
+    } else {
+        Ok(py.None().into_bound(py))
+    }
+}
+
+fn json_rows<'py>(py: Python<'py>, rows: &[[f64; 2]]) -> PyResult<Bound<'py, PyAny>> {
+    let items = rows
+        .iter()
+        .map(|r| Ok(PyList::new(py, [finite(py, r[0])?, finite(py, r[1])?])?.into_any()))
+        .collect::<PyResult<Vec<_>>>()?;
+    Ok(PyList::new(py, items)?.into_any())
+}
+
+fn json_floats<'py>(py: Python<'py>, xs: &[f64]) -> PyResult<Bound<'py, PyAny>> {
+    let items = xs
+        .iter()
+        .map(|&x| finite(py, x))
+        .collect::<PyResult<Vec<_>>>()?;
+    Ok(PyList::new(py, items)?.into_any())
+}
+
+/// The value in `to_dict`: JSON-ready (lists, numbers, strings, None); every
+/// non-finite real is None.
+pub fn to_json<'py>(py: Python<'py>, field: &Field, value: &Value) -> PyResult<Bound<'py, PyAny>> {
+    Ok(match value {
+        Value::Float(x) => finite(py, *x)?,
+        Value::Points(x) => json_rows(py, x)?,
+        Value::Floats(x) => json_floats(py, x)?,
+        Value::Point(x) => json_floats(py, x)?,
+        Value::Indices(x) => PyList::new(py, x)?.into_any(),
+        Value::Flags(x) => PyList::new(py, x)?.into_any(),
+        Value::Record(values) => {
+            let nested = field.nested.map(|f| f()).unwrap_or_default();
+            dict(py, &nested, values)?.into_any()
+        }
+        Value::Missing => py.None().into_bound(py),
+        other => to_python(py, field, other, 0)?,
+    })
+}
+
+/// `to_dict` of a record: one key per column, in order.
+pub fn dict<'py>(
+    py: Python<'py>,
+    fields: &[Field],
+    values: &[Value],
+) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    for (field, value) in fields.iter().zip(values) {
+        d.set_item(field.name, to_json(py, field, value)?)?;
+    }
+    Ok(d)
+}
+
+/// Installs one read-only property on `class` for each column of `fields` from
+/// `first` on, with the column's doc; `column(obj, index)` gives the value of column
+/// `index` of the instance `obj`.
+pub fn install_properties(
+    class: &Bound<'_, PyType>,
+    fields: &[Field],
+    first: usize,
+    column: fn(&Bound<'_, PyAny>, usize) -> PyResult<Py<PyAny>>,
+) -> PyResult<()> {
+    let py = class.py();
+    let property = py.import("builtins")?.getattr("property")?;
+    for (index, field) in fields.iter().enumerate().skip(first) {
+        let getter = pyo3::types::PyCFunction::new_closure(
+            py,
+            None,
+            None,
+            move |args: &Bound<'_, PyTuple>, _kwargs: Option<&Bound<'_, PyDict>>| {
+                column(&args.get_item(0)?, index)
+            },
+        )?;
+        let doc = format!("{} ({})", field.doc, field.kind.name());
+        class.setattr(
+            field.name,
+            property.call1((getter, py.None(), py.None(), doc))?,
+        )?;
+    }
+    Ok(())
+}
+
+/// A core value as plain Python data (dicts, lists, numbers), through serde:
+/// the pickled state of a result, exact to the bit.
+pub fn state<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
+    Ok(pythonize::pythonize(py, value)?)
+}
+
+/// What `__reduce__` returns for a result: the restoring function of `_core` and
+/// its arguments, the polygon's vertices and the result's state.
+pub type Reduced<'py> = (Bound<'py, PyAny>, (Bound<'py, PyAny>, Bound<'py, PyAny>));
+
+/// `__reduce__` of a result on a polygon with `vertices`, rebuilt by `_core.<restore>`.
+pub fn reduce<'py, T: serde::Serialize>(
+    py: Python<'py>,
+    restore: &str,
+    vertices: &[[f64; 2]],
+    value: &T,
+) -> PyResult<Reduced<'py>> {
+    let restore = py.import("fcgrasp._core")?.getattr(restore)?;
+    Ok((restore, (state(py, &vertices)?, state(py, value)?)))
+}
+
+/// A core value back from [`state`]'s data.
+pub fn from_state<T: serde::de::DeserializeOwned>(state: &Bound<'_, PyAny>) -> PyResult<T> {
+    deserialize(state).map_err(|err| {
+        pyo3::exceptions::PyValueError::new_err(format!("not a pickled fcgrasp object: {err}"))
+    })
+}
+
+/// Deserialises `data`; the error names the path of the field at fault
+/// (`analysis.mu: invalid type ...`).
+fn deserialize<T: serde::de::DeserializeOwned>(data: &Bound<'_, PyAny>) -> Result<T, String> {
+    let mut input = pythonize::Depythonizer::from_object(data);
+    serde_path_to_error::deserialize(&mut input).map_err(|err| {
+        let path = err.path().to_string();
+        let inner = err.into_inner().to_string();
+        // The core's own messages name their argument already.
+        if path == "." || inner.starts_with("invalid argument") {
+            inner
+        } else {
+            format!("{path}: {inner}")
+        }
+    })
+}
+
+/// Settings given by keyword over the core's defaults: each key must be a column
+/// of `T` (a `TypeError` names the closest one otherwise); the core's checks of
+/// the values come after, in `validate`.
+pub fn settings_over_defaults<T>(py: Python<'_>, given: Option<&Bound<'_, PyDict>>) -> PyResult<T>
+where
+    T: Default + serde::Serialize + serde::de::DeserializeOwned + fcgrasp::record::Record,
+{
+    let merged = state(py, &T::default())?.cast_into::<PyDict>()?;
+    if let Some(given) = given {
+        for (key, value) in given.iter() {
+            let name: String = key.extract()?;
+            if !merged.contains(&name)? {
+                let fields = T::fields();
+                let names: Vec<&str> = fields.iter().map(|f| f.name).collect();
+                let hint = fcgrasp::record::closest(&name, &fields)
+                    .map(|n| format!("did you mean `{n}`? "))
+                    .unwrap_or_default();
+                return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                    "unknown option `{name}`; {hint}the options are {}",
+                    names.join(", ")
+                )));
+            }
+            merged.set_item(key, value)?;
+        }
+    }
+    deserialize(merged.as_any())
+        .map_err(|message| crate::error::exception(py, "InvalidArgumentError", message))
+}
+
+/// Issues a `DeprecationWarning` with `message`.
+pub fn deprecated(py: Python<'_>, message: &str) -> PyResult<()> {
+    let message = std::ffi::CString::new(message)
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))?;
+    PyErr::warn(
+        py,
+        &py.get_type::<pyo3::exceptions::PyDeprecationWarning>(),
+        &message,
+        1,
+    )
+}

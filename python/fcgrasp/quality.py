@@ -1,0 +1,77 @@
+"""Required friction and the full analysis of a grasp: equilibrium forces, focus, the paper's stability measures and Q1–Q3."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from . import _core
+from ._coerce import contact_array, core_polygon, real
+from .closure import DEFAULT_MU, FloatResult, _batch
+from .record import coerce_settings, fields_of
+from .errors import InvalidContactError
+
+__all__ = ["required_friction", "analyze", "GraspAnalysis"]
+
+GraspAnalysis = _core.GraspAnalysis
+
+#: The settings the analysis takes (the quality ones among the run's settings).
+SETTINGS = fields_of("QualityOptions")
+
+
+def required_friction(vertices: Any, contacts: Any, mu: float = 0.3) -> FloatResult:
+    """The least friction coefficient at which the contacts admit an equilibrium
+    (``inf`` if none up to 1e6). ``mu`` is accepted (and checked) for a signature
+    uniform with the other tests; the answer does not depend on it.
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> round(fcgrasp.required_friction(square, [[0.25, 0], [0.75, 1]]), 9)
+    0.5
+    """
+    polygon = core_polygon(vertices)
+    batch, single = _batch(contacts)
+    out = _core.required_friction(polygon, batch, real(mu, "mu"))
+    return float(out[0]) if single else out
+
+
+def analyze(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, **options: Any) -> GraspAnalysis:
+    """Analyse one grasp: every measure of docs/conventions.md §3 and §4.
+
+    Parameters
+    ----------
+    vertices : array-like (n, 2) or Polygon
+    contacts : array-like (k, 2), 1 <= k <= 16, points on the boundary
+    mu : float
+        Friction coefficient (>= 0).
+    **options
+        The analysis settings, as in :func:`fcgrasp.solve` (left out: the default):
+        ``static_penalty`` and ``dynamic_penalty`` (the paper's ``U_s`` and ``U_d``
+        in ``paper_fitness``), ``margin_threshold`` (Q1's ``lambda`` as a fraction
+        of the edge length), ``finger_extension`` (Q3's ``eta``; None: ``rho``),
+        ``finger_length`` and ``finger_width`` (the finger of the ``approachable``
+        check, see :func:`fcgrasp.approachable`; default: unlimited length, zero
+        width).
+
+    Returns
+    -------
+    GraspAnalysis
+        Immutable; one attribute per column (``fcgrasp.record.fields_of(GraspAnalysis)``
+        lists them with their docs), and ``to_dict()``. ``approachable`` (k,) says
+        per contact whether the finger can come in along the outward normal (always
+        True on a convex polygon).
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> a = fcgrasp.analyze(square, [[0.5, 0], [0.5, 1]], mu=0.3)
+    >>> a.force_closure, a.paper_fitness, a.edges.tolist()
+    (True, 0.0, [0, 2])
+    """
+    polygon = core_polygon(vertices)
+    arr = contact_array(contacts)
+    if arr.ndim != 2:
+        raise InvalidContactError(f"analyze takes one grasp: contacts of shape (k, 2), got shape {arr.shape}")
+    return _core.analyze(polygon, arr, real(mu, "mu"), **coerce_settings(SETTINGS, options))
