@@ -297,7 +297,7 @@ def _add_ga_arguments(p: argparse.ArgumentParser, seed_default: Optional[int] = 
         if f.name == "seed":
             continue
         default = defaults[f.name]
-        shown = "none" if default is None else default
+        shown = "unset" if default is None else default
         ga.add_argument(
             "--" + f.name.replace("_", "-"), dest=f.name, type=types[f.kind], default=None,
             metavar=f.kind.upper(), help=f"{f.doc} (default {shown})",
