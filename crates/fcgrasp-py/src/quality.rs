@@ -4,9 +4,9 @@
 use crate::closure::batch_of;
 use crate::error::IntoPyResult;
 use crate::geometry::PyPolygon;
-use crate::record::{self, settings_over_defaults};
-use fcgrasp::record::{Field, Record, Value};
-use fcgrasp::{batch, quality, Analysis, PolygonFrame, QualityOptions};
+use crate::record::{self, settings_over_defaults, Framed};
+use fcgrasp::record::Field;
+use fcgrasp::{batch, quality, Analysis, QualityOptions};
 use numpy::{PyArray1, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyType};
@@ -40,11 +40,7 @@ pub fn required_friction<'py>(
 /// The columns of a `GraspAnalysis`: the polygon's frame, then the analysis.
 pub fn analysis_fields() -> &'static [Field] {
     static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(|| {
-        let mut fields = PolygonFrame::fields();
-        fields.extend(Analysis::fields());
-        fields
-    })
+    FIELDS.get_or_init(Framed::<Analysis>::fields)
 }
 
 /// Full analysis of one grasp; `options` are the quality settings over the core's
@@ -76,27 +72,15 @@ pub fn analyze(
 /// [`analysis_fields`], installed when the module loads.
 #[pyclass(name = "GraspAnalysis", module = "fcgrasp._core", frozen)]
 pub struct PyGraspAnalysis {
-    pub inner: Analysis,
-    pub(crate) frame: PolygonFrame,
-    values: OnceLock<Vec<Value>>,
+    pub(crate) data: Framed<Analysis>,
 }
 
 impl PyGraspAnalysis {
     /// Wraps an analysis of a grasp on `polygon`.
     pub fn new(inner: Analysis, polygon: &fcgrasp::Polygon) -> Self {
         PyGraspAnalysis {
-            inner,
-            frame: PolygonFrame::of(polygon),
-            values: OnceLock::new(),
+            data: Framed::new(inner, polygon),
         }
-    }
-
-    fn values(&self) -> &[Value] {
-        self.values.get_or_init(|| {
-            let mut values = self.frame.values();
-            values.extend(self.inner.values());
-            values
-        })
     }
 
     /// Column `index` of a `GraspAnalysis` (the installed properties' getter).
@@ -106,8 +90,8 @@ impl PyGraspAnalysis {
         record::to_python(
             obj.py(),
             field,
-            &this.values()[index],
-            this.inner.contacts.len(),
+            &this.data.values()[index],
+            this.data.inner.contacts.len(),
         )
         .map(Bound::unbind)
     }
@@ -118,14 +102,14 @@ impl PyGraspAnalysis {
     /// A JSON-serialisable dict of every column; values that are not finite (no
     /// focus, no equilibrium at any friction) become `None`.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        record::dict(py, analysis_fields(), self.values())
+        record::dict(py, analysis_fields(), self.data.values())
     }
 
     /// Deprecated name of `paper_fitness`.
     #[getter]
     fn fitness(&self, py: Python<'_>) -> PyResult<f64> {
         record::deprecated(py, "GraspAnalysis.fitness is deprecated; use paper_fitness")?;
-        Ok(self.inner.paper_fitness)
+        Ok(self.data.inner.paper_fitness)
     }
 
     /// Pickle support: the polygon's vertices and the analysis, field by field.
@@ -134,13 +118,13 @@ impl PyGraspAnalysis {
         record::reduce(
             slf.py(),
             "_restore_analysis",
-            &this.frame.vertices,
-            &this.inner,
+            &this.data.frame.vertices,
+            &this.data.inner,
         )
     }
 
     fn __repr__(&self) -> String {
-        let a = &self.inner;
+        let a = &self.data.inner;
         format!(
             "GraspAnalysis(n_fingers={}, mu={}, force_closure={}, equilibrium={}, epsilon={}, required_friction={}, paper_fitness={})",
             a.contacts.len(),

@@ -2,11 +2,50 @@
 //! `to_dict` (plain JSON values) and the properties installed on the result classes,
 //! all read from the core's `Record` declarations.
 
-use fcgrasp::record::{Field, Kind, Value};
+use fcgrasp::record::{Field, Kind, Record, Value};
+use fcgrasp::{Polygon, PolygonFrame};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple, PyType};
 use pyo3::IntoPyObjectExt;
+use std::sync::OnceLock;
+
+/// A result on a polygon, as the Python classes hold it: the polygon's frame and the
+/// core's record, whose columns follow one another, and their values, made once.
+pub struct Framed<T> {
+    /// The core's result.
+    pub inner: T,
+    /// The polygon's vertices, centroid and `rho`.
+    pub frame: PolygonFrame,
+    values: OnceLock<Vec<Value>>,
+}
+
+impl<T: Record> Framed<T> {
+    /// `inner`, a result on `polygon`.
+    pub fn new(inner: T, polygon: &Polygon) -> Self {
+        Framed {
+            inner,
+            frame: PolygonFrame::of(polygon),
+            values: OnceLock::new(),
+        }
+    }
+
+    /// The columns: the frame's, then the record's.
+    pub fn fields() -> Vec<Field> {
+        let mut fields = PolygonFrame::fields();
+        fields.extend(T::fields());
+        fields
+    }
+
+    /// One value per column of [`Framed::fields`].
+    pub fn values(&self) -> &[Value] {
+        self.values.get_or_init(|| {
+            let mut values = self.frame.values();
+            values.extend(self.inner.values());
+            values
+        })
+    }
+}
 
 /// The field table as a tuple of `(name, kind, optional, null_means, doc)` tuples.
 pub fn field_table<'py>(py: Python<'py>, fields: &[Field]) -> PyResult<Bound<'py, PyTuple>> {

@@ -5,8 +5,8 @@ use crate::error::IntoPyResult;
 use crate::geometry::PyPolygon;
 use crate::interrupt::run_interruptible;
 use crate::quality::PyGraspAnalysis;
-use crate::record::{self, settings_over_defaults};
-use fcgrasp::record::{Field, Record, Value};
+use crate::record::{self, settings_over_defaults, Framed};
+use fcgrasp::record::{Field, Record};
 use fcgrasp::synth::{self, Control, Evaluation};
 use fcgrasp::{Polygon, PolygonFrame, Solution, SolveOptions};
 use pyo3::prelude::*;
@@ -17,11 +17,7 @@ use std::sync::OnceLock;
 /// (the grasp's analysis in line, the run's own fields and its settings).
 pub fn solution_fields() -> &'static [Field] {
     static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(|| {
-        let mut fields = PolygonFrame::fields();
-        fields.extend(Solution::fields());
-        fields
-    })
+    FIELDS.get_or_init(Framed::<Solution>::fields)
 }
 
 /// The columns of `SolveSettings`.
@@ -33,38 +29,26 @@ pub fn settings_fields() -> &'static [Field] {
 /// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
 #[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
 pub struct PySolution {
-    pub(crate) inner: Solution,
-    pub(crate) polygon: Polygon,
-    frame: PolygonFrame,
-    values: OnceLock<Vec<Value>>,
+    data: Framed<Solution>,
+    polygon: Polygon,
 }
 
 impl PySolution {
     fn new(inner: Solution, polygon: Polygon) -> Self {
         PySolution {
-            frame: PolygonFrame::of(&polygon),
-            inner,
+            data: Framed::new(inner, &polygon),
             polygon,
-            values: OnceLock::new(),
         }
-    }
-
-    fn values(&self) -> &[Value] {
-        self.values.get_or_init(|| {
-            let mut values = self.frame.values();
-            values.extend(self.inner.values());
-            values
-        })
     }
 
     /// Column `index` of a `Solution` (the installed properties' getter).
     pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
         let this = obj.cast::<PySolution>()?.get();
-        let rows = this.inner.analysis.contacts.len();
+        let rows = this.data.inner.analysis.contacts.len();
         record::to_python(
             obj.py(),
             &solution_fields()[index],
-            &this.values()[index],
+            &this.data.values()[index],
             rows,
         )
         .map(Bound::unbind)
@@ -76,12 +60,12 @@ impl PySolution {
     /// The analysis of the grasp found.
     #[getter]
     fn analysis(&self) -> PyGraspAnalysis {
-        PyGraspAnalysis::new(self.inner.analysis.clone(), &self.polygon)
+        PyGraspAnalysis::new(self.data.inner.analysis.clone(), &self.polygon)
     }
 
     /// A JSON-serialisable dict of every column (non-finite numbers become `None`).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        record::dict(py, solution_fields(), self.values())
+        record::dict(py, solution_fields(), self.data.values())
     }
 
     /// Pickle support: the polygon's vertices and the solution, field by field.
@@ -90,18 +74,18 @@ impl PySolution {
         record::reduce(
             slf.py(),
             "_restore_solution",
-            &this.frame.vertices,
-            &this.inner,
+            &this.data.frame.vertices,
+            &this.data.inner,
         )
     }
 
     fn __repr__(&self) -> String {
         format!(
             "Solution(objective={:?}, fitness={}, generations={}, seed={})",
-            self.inner.settings.objective.name(),
-            fcgrasp::error::short(self.inner.fitness),
-            self.inner.generations,
-            self.inner.seed
+            self.data.inner.settings.objective.name(),
+            fcgrasp::error::short(self.data.inner.fitness),
+            self.data.inner.generations,
+            self.data.inner.seed
         )
     }
 }
