@@ -44,6 +44,7 @@ def test_the_stubs_list_the_cores_columns_in_order():
     assert own == ["fitness", "history", "generations", "evaluations", "seed", "elapsed_s", "settings"]
     assert [n for n in _stub_properties("Solution") if n != "analysis"] == own
     assert _stub_properties("SolveSettings") == _names("SolveSettings")
+    assert _stub_properties("ThreeForceEquilibrium") == _names("ThreeForceEquilibrium")
 
 
 def test_a_solution_holds_the_analysis_columns_then_its_own():
@@ -88,7 +89,7 @@ def test_a_solve_result_read_back_gives_every_column_as_the_live_result_does():
 
 
 def test_every_column_has_a_doc_and_the_properties_carry_it():
-    for record in ("GraspAnalysis", "Solution", "SolveSettings", "QualityOptions"):
+    for record in ("GraspAnalysis", "Solution", "SolveSettings", "QualitySettings", "ThreeForceEquilibrium"):
         for field in fields_of(record):
             assert len(field.doc) > 10, (record, field.name)
     for field in fields_of("GraspAnalysis"):
@@ -159,3 +160,62 @@ def test_old_names_still_work_and_say_they_are_deprecated():
     from fcgrasp.solve import solve as old_solve
 
     assert old_analyze is fcgrasp.analyze and old_solve is fcgrasp.solve
+
+
+def test_the_defaults_are_the_papers_and_the_documented_ones():
+    # The paper: 3 fingers, mu = 0.3, 100 generations, U_s = 1, U_d = 0.5; Q1's lambda
+    # 0.1 of the edge; the GA operators as docs/algorithms.md describes them.
+    assert _core.SolveSettings().to_dict() == {
+        "fingers": 3, "mu": 0.3, "objective": "paper", "static_penalty": 1.0, "dynamic_penalty": 0.5,
+        "margin_threshold": 0.1, "finger_extension": None, "finger_length": None, "finger_width": 0.0,
+        "population": 100, "generations": 100, "crossover_rate": 0.9, "mutation_rate": 0.3,
+        "mutation_scale": 0.1, "elite": None, "tournament": 3, "immigrant_rate": None,
+        "stall_generations": None, "approach": None,
+    }
+
+
+def test_the_settings_reported_can_be_passed_back_to_repeat_the_run():
+    first = fcgrasp.solve(SQUARE, seed=4, generations=8, finger_width=0.05)
+    again = fcgrasp.solve(SQUARE, seed=first.seed, **first.settings)
+    assert again.contacts.tolist() == first.contacts.tolist() and again.history.tolist() == first.history.tolist()
+
+
+@pytest.mark.parametrize(("name", "value"), [("fingers", True), ("mu", False), ("objective", True)])
+def test_the_core_refuses_a_bool_for_a_number_or_a_name(name, value):
+    with pytest.raises(TypeError, match=name):
+        _core.SolveSettings(**{name: value})
+
+
+@pytest.mark.parametrize(("name", "value"), [("population", -1), ("finger_width", "wide"), ("elite", 2.5)])
+def test_a_bad_value_for_the_core_names_its_setting(name, value):
+    with pytest.raises((fcgrasp.InvalidArgumentError, TypeError), match=f"`{name}`"):
+        _core.SolveSettings(**{name: value})
+
+
+def test_a_flag_reaches_the_run():
+    out = subprocess.run(
+        [sys.executable, "-m", "fcgrasp", "solve", "square", "--seed", "1", "--generations", "3",
+         "--finger-width", "0.1", "--approach", "normal", "--json"],
+        capture_output=True, text=True, check=True,
+    ).stdout
+    import json
+
+    settings = json.loads(out)["settings"]
+    assert (settings["finger_width"], settings["approach"], settings["generations"]) == (0.1, "normal", 3)
+
+
+def test_an_analysis_saved_before_paper_fitness_was_named_reads_back():
+    data = fcgrasp.analyze(SQUARE, [[0.5, 0], [0.5, 1]]).to_dict()
+    data["fitness"] = data.pop("paper_fitness")
+    assert ResultRecord(data).paper_fitness == 0.0
+
+
+def test_the_three_force_record_matches_its_hand_derived_case():
+    # Concurrent forces at the square's centre: rank 2, a positive equilibrium.
+    r = fcgrasp.three_force_equilibrium(
+        [[0, 0], [2, 0], [2, 2], [0, 2]], [[1, 0], [0, 1.5], [2, 1.5]], [[0, 1], [1, -0.5], [-1, -0.5]]
+    )
+    d = r.to_dict()
+    assert list(d) == _names("ThreeForceEquilibrium")
+    assert (d["rank"], d["equilibrium"], d["origin_in_interior"], d["edges"]) == (2, True, True, [0, 3, 1])
+    assert r.wrenches.shape == (3, 3) and r.directions.shape == (3, 2)

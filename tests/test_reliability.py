@@ -69,32 +69,57 @@ def test_sigint_stops_solve_many_even_when_the_suite_was_started_with_sigint_ign
     _interrupt_long_solve_many(preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_IGN))
 
 
-def test_ctrl_c_during_the_first_array_call_is_a_keyboard_interrupt_not_a_panic():
-    # The numpy crate reads numpy's version (Python code) the first time it touches an
-    # array; fcgrasp does that when it is imported, so a Ctrl-C in the first call of a
-    # process meets no lazy initialisation (it used to become a PanicException).
-    script = textwrap.dedent(
-        """
-        import os, signal, sys
-        signal.signal(signal.SIGINT, signal.default_int_handler)
-        import fcgrasp
-        def hook(frame, event, arg):
-            if event == "call" and frame.f_code.co_filename.endswith(os.path.join("numpy", "lib", "_version.py")):
-                sys.setprofile(None)
-                signal.raise_signal(signal.SIGINT)
-        sys.setprofile(hook)
-        try:
-            fcgrasp.solve_many([fcgrasp.shapes.get("circle")] * 3, seed=1, generations=2, population=4)
+_NUMPY_VERSION_HOOK = textwrap.dedent(
+    """
+    import os, signal, sys
+    signal.signal(signal.SIGINT, signal.default_int_handler)
+    fired = []
+    def hook(frame, event, arg):
+        # Ctrl-C the moment numpy's version is read: the numpy crate does that the
+        # first time it touches an array, and panicked when it failed.
+        if event == "call" and frame.f_code.co_filename.endswith(os.path.join("numpy", "lib", "_version.py")):
+            fired.append(frame.f_code.co_name)
             sys.setprofile(None)
-            print("finished")
-        except KeyboardInterrupt:
-            print("interrupted")
-        except BaseException as err:
-            print("other", type(err).__name__)
+            signal.raise_signal(signal.SIGINT)
+    """
+)
+
+
+def _run_child(script: str) -> str:
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
+    return out.stdout.strip() + out.stderr
+
+
+def test_the_first_array_call_of_a_process_reads_no_numpy_version():
+    # fcgrasp initialises the numpy crate when it is imported, so a Ctrl-C during a
+    # process's first call cannot land in that initialisation.
+    script = _NUMPY_VERSION_HOOK + textwrap.dedent(
+        """
+        import fcgrasp
+        sys.setprofile(hook)
+        fcgrasp.solve_many([fcgrasp.shapes.get("circle")] * 3, seed=1, generations=2, population=4)
+        sys.setprofile(None)
+        print("finished", fired)
         """
     )
-    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=60)
-    assert out.stdout.strip() in ("finished", "interrupted"), out.stdout + out.stderr
+    assert _run_child(script).startswith("finished []")
+
+
+def test_ctrl_c_while_fcgrasp_is_imported_is_an_exception_not_a_panic():
+    script = _NUMPY_VERSION_HOOK + textwrap.dedent(
+        """
+        sys.setprofile(hook)
+        try:
+            import fcgrasp
+            print("imported", bool(fired))
+        except BaseException as err:
+            print(type(err).__name__, bool(fired))
+        """
+    )
+    out = _run_child(script)
+    assert "PanicException" not in out and "panicked" not in out, out
+    # The interrupt arrived (the hook fired) and surfaced as an ordinary exception.
+    assert out.split()[:2] in (["KeyboardInterrupt", "True"], ["ImportError", "True"]), out
 
 
 def _rss_bytes() -> int:

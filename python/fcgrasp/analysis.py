@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .closure import epsilon, is_equilibrium, is_force_closure, wrenches
+from .closure import BoolResult, FloatResult, epsilon, is_equilibrium, is_force_closure, wrenches  # noqa: F401
 from .quality import GraspAnalysis, analyze, required_friction
 
 __all__ = ["wrenches", "is_force_closure", "is_equilibrium", "epsilon", "required_friction", "analyze", "GraspAnalysis"]

@@ -65,7 +65,7 @@ def _ga_options(args: argparse.Namespace) -> dict[str, Any]:
     """The settings given on the command line (the rest: the core's defaults), and the seed."""
     from .synth import SETTINGS
 
-    given = {f.name: getattr(args, f.name) for f in SETTINGS if f.name != "seed"}
+    given = {f.name: getattr(args, f.name) for f in SETTINGS}
     return {**{name: value for name, value in given.items() if value is not None}, "seed": args.seed}
 
 
@@ -292,16 +292,16 @@ def _add_ga_arguments(p: argparse.ArgumentParser, seed_default: Optional[int] = 
 
     ga = p.add_argument_group("genetic algorithm and finger (every setting of fcgrasp.solve)")
     defaults = _core.SolveSettings().to_dict()
-    types = {"count": int, "float": float, "text": str}
+    types = {"count": int, "seed": int, "float": float, "text": str}
     for f in SETTINGS:
-        if f.name == "seed":
-            continue
         default = defaults[f.name]
         shown = "unset" if default is None else default
-        ga.add_argument(
-            "--" + f.name.replace("_", "-"), dest=f.name, type=types[f.kind], default=None,
-            metavar=f.kind.upper(), help=f"{f.doc} (default {shown})",
-        )
+        flag = "--" + f.name.replace("_", "-")
+        help = f"{f.doc} (default {shown})"
+        if f.kind == "bool":
+            ga.add_argument(flag, dest=f.name, action=argparse.BooleanOptionalAction, default=None, help=help)
+        else:
+            ga.add_argument(flag, dest=f.name, type=types[f.kind], default=None, metavar=f.kind.upper(), help=help)
     ga.add_argument(
         "--seed", type=int, default=seed_default,
         help="seed for a reproducible run" + (f" (default {seed_default})" if seed_default is not None else ""),

@@ -130,7 +130,11 @@ class ResultRecord:
     live object has them.
 
     ``None`` in the JSON (a non-finite number) becomes ``nan`` again, except
-    ``required_friction`` which becomes ``inf`` (no friction admits an equilibrium);
+    ``required_friction`` which becomes ``inf`` (no friction admits an equilibrium;
+    what each column's null means is in its field table, ``fcgrasp.record.fields_of``).
+    JSON cannot tell the two apart, so a ``q2`` or ``q3`` that was ``inf`` (a
+    degenerate force arrangement, or ``mu = 0`` with a focus) also comes back as
+    ``nan``;
     ``forces`` that were ``None`` become a ``(k, 2)`` array of ``nan``; ``focus``
     stays ``None`` or is a ``(2,)`` array. Keys that are not result fields (such as
     the ``index``, ``line``, ``name``, ``error`` and ``run_seed`` that ``fcgrasp batch``
@@ -169,6 +173,8 @@ class ResultRecord:
             fields[key] = value if column is None else from_json(column, value, rows)
         if "forces" not in fields:
             fields["forces"] = from_json(columns["forces"], None, rows)
+        if "paper_fitness" not in fields and "history" not in fields and "fitness" in fields:
+            fields["paper_fitness"] = fields["fitness"]  # an analysis written before the rename
         fields.setdefault("n_fingers", len(fields["contacts"]))
         fields.setdefault("focus", None)
         object.__setattr__(self, "_data", json.loads(json.dumps(data)))

@@ -15,10 +15,10 @@ __all__ = ["required_friction", "analyze", "GraspAnalysis"]
 GraspAnalysis = _core.GraspAnalysis
 
 #: The settings the analysis takes (the quality ones among the run's settings).
-SETTINGS = fields_of("QualityOptions")
+SETTINGS = fields_of("QualitySettings")
 
 
-def required_friction(vertices: Any, contacts: Any, mu: float = 0.3) -> FloatResult:
+def required_friction(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> FloatResult:
     """The least friction coefficient at which the contacts admit an equilibrium
     (``inf`` if none up to 1e6). ``mu`` is accepted (and checked) for a signature
     uniform with the other tests; the answer does not depend on it.

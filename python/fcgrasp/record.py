@@ -36,7 +36,7 @@ class Field(NamedTuple):
 
 def fields_of(record: str) -> tuple[Field, ...]:
     """The columns of one of the core's records (``"GraspAnalysis"``,
-    ``"Solution"``, ``"SolveSettings"``, ``"QualityOptions"``, ``"NguyenGrasp"``,
+    ``"Solution"``, ``"SolveSettings"``, ``"QualitySettings"``,
     ``"ThreeForceEquilibrium"``), in order.
 
     Examples
@@ -79,6 +79,8 @@ def from_json(field: Field, value: Any, rows: int) -> Any:
         return np.array([[_float(x, math.nan) for x in row] for row in value], dtype=float).reshape(-1, 2)
     if kind in ("floats", "point"):
         return np.array([_float(x, math.nan) for x in value], dtype=float)
+    if kind == "matrix":
+        return np.array([[_float(x, math.nan) for x in row] for row in value], dtype=float)
     if kind == "indices":
         return np.array(value, dtype=np.int64)
     if kind == "flags":
@@ -90,8 +92,10 @@ def _count(value: Any, name: str) -> int:
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer, got {type(value).__name__}")
     value = int(value)
-    if not 0 <= value < 2**64:
+    if value < 0:
         raise InvalidArgumentError(f"invalid argument `{name}`: must be a non-negative integer, got {value}")
+    if value >= 2**64:
+        raise InvalidArgumentError(f"invalid argument `{name}`: must be below 2**64, got {value}")
     return value
 
 
@@ -171,6 +175,7 @@ def parquet_type(pa: Any, field: Optional[Field]) -> Any:
         "float": f64,
         "text": pa.string(),
         "points": pa.list_(pa.list_(f64)),
+        "matrix": pa.list_(pa.list_(f64)),
         "floats": pa.list_(f64),
         "point": pa.list_(f64),
         "indices": pa.list_(pa.int64()),

@@ -1,12 +1,15 @@
 //! The three-force equilibrium analysis: the `ThreeForceEquilibrium` class and `three_force_equilibrium`.
 
 use crate::error::IntoPyResult;
-use crate::geometry::{array_of, points_of, py_bool, PyPolygon};
+use crate::geometry::{points_of, py_bool, PyPolygon};
+use crate::record;
 use fcgrasp::equilibrium::{self, ThreeForceEquilibrium};
 use fcgrasp::grasp::contacts_at_points;
-use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray2};
+use fcgrasp::record::{Field, Record};
+use numpy::PyReadonlyArray2;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyType};
+use std::sync::OnceLock;
 
 /// The equilibrium analysis of three forces (immutable).
 #[pyclass(name = "ThreeForceEquilibrium", module = "fcgrasp._core", frozen)]
@@ -14,80 +17,31 @@ pub struct PyThreeForceEquilibrium {
     inner: ThreeForceEquilibrium,
 }
 
+impl PyThreeForceEquilibrium {
+    /// Column `index` (the installed properties' getter).
+    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
+        let this = obj.cast::<PyThreeForceEquilibrium>()?.get();
+        let values = this.inner.values();
+        record::to_python(obj.py(), &fields()[index], &values[index], 3).map(Bound::unbind)
+    }
+}
+
+/// The columns of a `ThreeForceEquilibrium`, from the core's declaration.
+pub fn fields() -> &'static [Field] {
+    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+    FIELDS.get_or_init(ThreeForceEquilibrium::fields)
+}
+
+/// Installs the columns' properties on `ThreeForceEquilibrium`.
+pub fn install(class: &Bound<'_, PyType>) -> PyResult<()> {
+    record::install_properties(class, fields(), 0, PyThreeForceEquilibrium::column)
+}
+
 #[pymethods]
 impl PyThreeForceEquilibrium {
-    #[getter]
-    fn rank(&self) -> usize {
-        self.inner.rank
-    }
-    #[getter]
-    fn conv_meets_lin(&self) -> bool {
-        self.inner.conv_meets_lin
-    }
-    #[getter]
-    fn origin_in_interior(&self) -> bool {
-        self.inner.origin_in_interior
-    }
-    #[getter]
-    fn equilibrium(&self) -> bool {
-        self.inner.magnitudes.is_some()
-    }
-    #[getter]
-    fn magnitudes<'py>(&self, py: Python<'py>) -> Option<Bound<'py, PyArray1<f64>>> {
-        self.inner
-            .magnitudes
-            .map(|m| PyArray1::from_vec(py, m.to_vec()))
-    }
-    #[getter]
-    fn contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array_of(
-            py,
-            self.inner.contacts.iter().map(|c| [c.point.x, c.point.y]),
-        )
-    }
-    #[getter]
-    fn directions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array_of(py, self.inner.directions.iter().map(|d| [d.x, d.y]))
-    }
-    #[getter]
-    fn wrenches<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let w = &self.inner.wrenches;
-        let flat: Vec<f64> = (0..3)
-            .flat_map(|row| w.iter().map(move |x| x[row]))
-            .collect();
-        PyArray1::from_vec(py, flat).reshape([3, 3])
-    }
-
-    /// A JSON-serialisable dict of every field.
+    /// A JSON-serialisable dict of every column.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        let r = &self.inner;
-        let d = PyDict::new(py);
-        d.set_item("rank", r.rank)?;
-        d.set_item("conv_meets_lin", r.conv_meets_lin)?;
-        d.set_item("origin_in_interior", r.origin_in_interior)?;
-        d.set_item("equilibrium", r.magnitudes.is_some())?;
-        d.set_item("magnitudes", r.magnitudes.map(|m| m.to_vec()))?;
-        d.set_item(
-            "contacts",
-            r.contacts
-                .iter()
-                .map(|c| vec![c.point.x, c.point.y])
-                .collect::<Vec<_>>(),
-        )?;
-        d.set_item(
-            "directions",
-            r.directions
-                .iter()
-                .map(|v| vec![v.x, v.y])
-                .collect::<Vec<_>>(),
-        )?;
-        d.set_item(
-            "wrenches",
-            (0..3)
-                .map(|row| r.wrenches.iter().map(|w| w[row]).collect::<Vec<_>>())
-                .collect::<Vec<_>>(),
-        )?;
-        Ok(d)
+        record::dict(py, fields(), &self.inner.values())
     }
 
     fn __repr__(&self) -> String {

@@ -28,10 +28,11 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "GraspAnalysis" => quality::analysis_fields().to_vec(),
         "Solution" => synth::solution_fields().to_vec(),
         "SolveSettings" => synth::settings_fields().to_vec(),
-        "QualityOptions" => fcgrasp::QualityOptions::fields(),
+        "QualitySettings" => fcgrasp::QualitySettings::fields(),
+        "ThreeForceEquilibrium" => equilibrium::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\" or \"QualityOptions\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\" or \"ThreeForceEquilibrium\""
             )))
         }
     };
@@ -70,13 +71,22 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     quality::install(&py.get_type::<quality::PyGraspAnalysis>())?;
+    equilibrium::install(&py.get_type::<equilibrium::PyThreeForceEquilibrium>())?;
     synth::install(
         &py.get_type::<synth::PySolution>(),
         &py.get_type::<synth::PySolveSettings>(),
     )?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
-    // an array; doing it now keeps a Ctrl-C in a process's first call from landing
-    // there, where it would turn into a panic.
-    numpy::PyArray1::<f64>::zeros(py, 0, false);
+    // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
+    // panic out of a process's first call; during the import it becomes an ImportError.
+    py.import("numpy")?;
+    let warm_up = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        numpy::PyArray1::<f64>::zeros(py, 0, false);
+    }));
+    if warm_up.is_err() {
+        return Err(pyo3::exceptions::PyImportError::new_err(
+            "fcgrasp: numpy's C API could not be initialised (interrupted?); import fcgrasp again",
+        ));
+    }
     Ok(())
 }

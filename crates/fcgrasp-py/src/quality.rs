@@ -6,7 +6,7 @@ use crate::error::IntoPyResult;
 use crate::geometry::PyPolygon;
 use crate::record::{self, settings_over_defaults, Framed};
 use fcgrasp::record::Field;
-use fcgrasp::{batch, quality, Analysis, QualityOptions};
+use fcgrasp::{batch, quality, Analysis, QualitySettings};
 use numpy::{PyArray1, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyType};
@@ -55,7 +55,7 @@ pub fn analyze(
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyGraspAnalysis> {
     let points = crate::geometry::points_of(&contacts)?;
-    let options: QualityOptions = settings_over_defaults(py, options)?;
+    let options: QualitySettings = settings_over_defaults(py, options)?;
     let inner = &polygon.inner;
     let analysis = py
         .detach(|| {

@@ -85,6 +85,13 @@ pub fn to_python<'py>(
         }
         Value::Flags(x) => PyArray1::from_slice(py, x).into_any(),
         Value::Point(x) => PyArray1::from_slice(py, x).into_any(),
+        Value::Matrix(rows) => {
+            let columns = rows.first().map_or(0, Vec::len);
+            let flat: Vec<f64> = rows.iter().flatten().copied().collect();
+            PyArray1::from_vec(py, flat)
+                .reshape([rows.len(), columns])?
+                .into_any()
+        }
         Value::Record(_) => to_json(py, field, value)?,
         Value::Missing if field.kind == Kind::Points => {
             points_array(py, &vec![[f64::NAN, f64::NAN]; rows])?
@@ -125,6 +132,13 @@ pub fn to_json<'py>(py: Python<'py>, field: &Field, value: &Value) -> PyResult<B
         Value::Points(x) => json_rows(py, x)?,
         Value::Floats(x) => json_floats(py, x)?,
         Value::Point(x) => json_floats(py, x)?,
+        Value::Matrix(rows) => {
+            let items = rows
+                .iter()
+                .map(|row| json_floats(py, row))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyList::new(py, items)?.into_any()
+        }
         Value::Indices(x) => PyList::new(py, x)?.into_any(),
         Value::Flags(x) => PyList::new(py, x)?.into_any(),
         Value::Record(values) => {
@@ -229,12 +243,13 @@ pub fn settings_over_defaults<T>(py: Python<'_>, given: Option<&Bound<'_, PyDict
 where
     T: Default + serde::Serialize + serde::de::DeserializeOwned + fcgrasp::record::Record,
 {
-    let merged = state(py, &T::default())?.cast_into::<PyDict>()?;
+    let defaults = state(py, &T::default())?.cast_into::<PyDict>()?;
+    let merged = defaults.copy()?;
+    let fields = T::fields();
     if let Some(given) = given {
         for (key, value) in given.iter() {
             let name: String = key.extract()?;
-            if !merged.contains(&name)? {
-                let fields = T::fields();
+            let Some(field) = fields.iter().find(|f| f.name == name) else {
                 let names: Vec<&str> = fields.iter().map(|f| f.name).collect();
                 let hint = fcgrasp::record::closest(&name, &fields)
                     .map(|n| format!("did you mean `{n}`? "))
@@ -243,12 +258,40 @@ where
                     "unknown option `{name}`; {hint}the options are {}",
                     names.join(", ")
                 )));
+            };
+            // A bool is an int to Python, but never a count or a real here.
+            if value.is_instance_of::<pyo3::types::PyBool>() && field.kind != Kind::Bool {
+                return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                    "{name} must be {}, got bool",
+                    if field.kind == Kind::Text {
+                        "a string"
+                    } else {
+                        "a number"
+                    }
+                )));
             }
             merged.set_item(key, value)?;
         }
     }
-    deserialize(merged.as_any())
-        .map_err(|message| crate::error::exception(py, "InvalidArgumentError", message))
+    deserialize(merged.as_any()).map_err(|message| {
+        // A setting in a flattened group loses its path in serde: find it by trying
+        // the given settings one at a time over the defaults.
+        let culprit = given.and_then(|given| {
+            given.iter().find_map(|(key, value)| {
+                let alone = defaults.copy().ok()?;
+                alone.set_item(&key, value).ok()?;
+                deserialize::<T>(alone.as_any())
+                    .err()
+                    .map(|err| (key.to_string(), err))
+            })
+        });
+        let message = match culprit {
+            Some((_, err)) if err.starts_with("invalid argument") => err,
+            Some((name, err)) => format!("invalid argument `{name}`: {err}"),
+            None => message,
+        };
+        crate::error::exception(py, "InvalidArgumentError", message)
+    })
 }
 
 /// Issues a `DeprecationWarning` with `message`.

@@ -8,7 +8,7 @@ use crate::quality::PyGraspAnalysis;
 use crate::record::{self, settings_over_defaults, Framed};
 use fcgrasp::record::{Field, Record};
 use fcgrasp::synth::{self, Control, Evaluation};
-use fcgrasp::{Polygon, PolygonFrame, Solution, SolveOptions};
+use fcgrasp::{Polygon, PolygonFrame, Solution, SolveSettings};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyType};
 use std::sync::OnceLock;
@@ -23,7 +23,7 @@ pub fn solution_fields() -> &'static [Field] {
 /// The columns of `SolveSettings`.
 pub fn settings_fields() -> &'static [Field] {
     static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(SolveOptions::fields)
+    FIELDS.get_or_init(SolveSettings::fields)
 }
 
 /// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
@@ -107,7 +107,7 @@ pub fn _restore_solution(
 #[pyclass(name = "SolveSettings", module = "fcgrasp._core", frozen)]
 #[derive(Clone)]
 pub struct PySolveSettings {
-    pub(crate) options: SolveOptions,
+    pub(crate) options: SolveSettings,
 }
 
 impl PySolveSettings {
@@ -124,7 +124,7 @@ impl PySolveSettings {
     #[new]
     #[pyo3(signature = (**options))]
     fn new(py: Python<'_>, options: Option<&Bound<'_, PyDict>>) -> PyResult<Self> {
-        let options: SolveOptions = settings_over_defaults(py, options)?;
+        let options: SolveSettings = settings_over_defaults(py, options)?;
         options.validate().py(py)?;
         Ok(PySolveSettings { options })
     }
@@ -157,7 +157,7 @@ impl PySolveSettings {
 /// Rebuilds `SolveSettings` from their pickled state (checked again).
 #[pyfunction]
 pub fn _restore_settings(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<PySolveSettings> {
-    let options: SolveOptions = record::from_state(state)?;
+    let options: SolveSettings = record::from_state(state)?;
     options.validate().py(py)?;
     Ok(PySolveSettings { options })
 }

@@ -22,7 +22,7 @@ use fcgrasp::closure::{epsilon, is_equilibrium, is_force_closure, signed_epsilon
 use fcgrasp::grasp::contacts_at_points;
 use fcgrasp::grasp::{push_primitive_wrenches, WrenchFrame};
 use fcgrasp::quality::required_friction;
-use fcgrasp::{analyze, primitive_wrenches, Contact, Polygon, QualityOptions};
+use fcgrasp::{analyze, primitive_wrenches, Contact, Polygon, QualitySettings};
 use nalgebra::Vector3;
 
 const MU: f64 = 0.3;
@@ -200,7 +200,7 @@ fn benches(c: &mut Criterion) {
         required_friction(&fx.polygon, &g.contacts)
     });
 
-    let options = QualityOptions::default();
+    let options = QualitySettings::default();
     for (label, grasp) in [("fc", fc.first()), ("not_fc", not_fc.first())] {
         let Some(grasp) = grasp else { continue };
         c.bench_function(&format!("analyze/{label}"), |b| {

@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use fcgrasp::synth::GaConfig;
-use fcgrasp::{solve, Control, Polygon, SolveOptions};
+use fcgrasp::{solve, Control, Polygon, SolveSettings};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -18,8 +18,8 @@ fn regular(n: usize) -> Polygon {
     Polygon::new(&v).expect("a regular polygon is valid")
 }
 
-fn options(fingers: usize, population: usize, generations: usize) -> SolveOptions {
-    SolveOptions {
+fn options(fingers: usize, population: usize, generations: usize) -> SolveSettings {
+    SolveSettings {
         fingers,
         ga: GaConfig {
             population,
@@ -27,7 +27,7 @@ fn options(fingers: usize, population: usize, generations: usize) -> SolveOption
             seed: 1,
             ..GaConfig::default()
         },
-        ..SolveOptions::default()
+        ..SolveSettings::default()
     }
 }
 

@@ -31,25 +31,27 @@ pub const RANK_TOLERANCE: f64 = 1e-10;
 /// Relative size under which a component of the null vector counts as zero.
 pub const COMPONENT_TOLERANCE: f64 = 1e-9;
 
-/// What the three-force analysis reports.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ThreeForceEquilibrium {
-    /// The contacts, in the caller's order.
-    pub contacts: Vec<Contact>,
-    /// The unit force directions.
-    pub directions: [Vector2<f64>; 3],
-    /// The wrenches of the unit forces (the columns of `A`).
-    pub wrenches: [Vector3<f64>; 3],
-    /// Numerical rank of `A` (1, 2 or 3).
-    pub rank: usize,
-    /// `conv(w1, w2)` meets the line `lin(w3)`.
-    pub conv_meets_lin: bool,
-    /// The origin lies in the relative interior of `conv(w1, w2, w3)`: an
-    /// equilibrium with every magnitude positive.
-    pub origin_in_interior: bool,
-    /// Non-negative magnitudes summing to 1 with `A f = 0`, when they exist (every
-    /// one positive whenever `origin_in_interior`).
-    pub magnitudes: Option<[f64; 3]>,
+crate::record! {
+    /// What the three-force analysis reports.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct ThreeForceEquilibrium {
+        /// The contacts, in the caller's order.
+        pub contacts: Vec<Contact>,
+        /// The unit force directions (3, 2).
+        pub directions: [Vector2<f64>; 3],
+        /// The wrench matrix A (3, 3): column i is the wrench of unit force i.
+        pub wrenches: [Vector3<f64>; 3],
+        /// Numerical rank of A (1, 2 or 3); 2 when the lines of action meet in one point.
+        pub rank: usize,
+        /// Whether conv(w1, w2) meets the line lin(w3).
+        pub conv_meets_lin: bool,
+        /// Whether the origin lies in the relative interior of conv(w1, w2, w3): an equilibrium with every magnitude positive.
+        pub origin_in_interior: bool,
+        /// Whether non-negative magnitudes, not all zero, balance the three forces.
+        pub equilibrium: bool,
+        /// Magnitudes (3,) >= 0 summing to 1 that balance, when they exist (all positive whenever origin_in_interior).
+        pub magnitudes: Option<[f64; 3]>,
+    }
 }
 
 /// Zeroes components within `COMPONENT_TOLERANCE` of the largest and returns the
@@ -196,6 +198,7 @@ pub fn three_force_equilibrium(
         rank,
         conv_meets_lin,
         origin_in_interior,
+        equilibrium: magnitudes.is_some(),
         magnitudes,
     })
 }

@@ -20,12 +20,12 @@
 //!
 //! # Example
 //! ```
-//! use fcgrasp::{analyze, grasp::contacts_at_points, Polygon, QualityOptions};
+//! use fcgrasp::{analyze, grasp::contacts_at_points, Polygon, QualitySettings};
 //! let h = 3f64.sqrt() / 2.0;
 //! let triangle = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap();
 //! let mids = [[0.5, 0.0], [0.75, h / 2.0], [0.25, h / 2.0]];
 //! let contacts = contacts_at_points(&triangle, &mids).unwrap();
-//! let grasp = analyze(&triangle, &contacts, 0.3, &QualityOptions::default()).unwrap();
+//! let grasp = analyze(&triangle, &contacts, 0.3, &QualitySettings::default()).unwrap();
 //! assert!(grasp.force_closure);
 //! assert!(grasp.epsilon > 0.0);
 //! ```
@@ -52,5 +52,5 @@ pub(crate) mod test_support;
 pub use error::{Error, Result};
 pub use geometry::{Polygon, PolygonFrame};
 pub use grasp::{primitive_wrenches, Contact, WrenchFrame};
-pub use quality::{analyze, Analysis, QualityOptions};
-pub use synth::{solve, solve_many, Approach, Control, Objective, Solution, SolveOptions};
+pub use quality::{analyze, Analysis, QualitySettings};
+pub use synth::{solve, solve_many, Approach, Control, Objective, Solution, SolveSettings};

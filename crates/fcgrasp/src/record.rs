@@ -14,8 +14,7 @@
 //! `Deserialize`, under the same names (a field's public name when it has one), so
 //! that a record pickles and a settings dict deserialises without another list.
 
-use crate::grasp::contact::Contact;
-use nalgebra::{Point2, Vector2};
+use nalgebra::{Point2, Vector2, Vector3};
 
 /// What a column holds, as the bindings present it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,6 +39,8 @@ pub enum Kind {
     Flags,
     /// One point `(2,)`.
     Point,
+    /// A matrix `(rows, columns)` of reals.
+    Matrix,
     /// A nested record (its columns are the record's own).
     Record,
 }
@@ -63,6 +64,7 @@ impl Kind {
             Kind::Indices => "indices",
             Kind::Flags => "flags",
             Kind::Point => "point",
+            Kind::Matrix => "matrix",
             Kind::Record => "record",
         }
     }
@@ -110,6 +112,8 @@ pub enum Value {
     Flags(Vec<bool>),
     /// [`Kind::Point`].
     Point([f64; 2]),
+    /// [`Kind::Matrix`], by rows.
+    Matrix(Vec<Vec<f64>>),
     /// [`Kind::Record`]: the nested record's values, in its column order.
     Record(Vec<Value>),
     /// An optional column without a value.
@@ -199,63 +203,21 @@ scalar_column!(Vec<Point2<f64>>, Points, |x| Value::Points(
 scalar_column!([f64; 2], Point, |x| Value::Point(*x));
 scalar_column!(Point2<f64>, Point, |x| Value::Point([x.x, x.y]));
 scalar_column!(Vector2<f64>, Point, |x| Value::Point([x.x, x.y]));
-
-/// A list of contacts shows as six columns: `n_fingers` and, per contact, the
-/// point, the edge, `t`, `s` and the inward normal (the tangent follows from the
-/// edge and is not shown).
-impl Column for Vec<Contact> {
-    fn describe(name: &'static str, _doc: &'static str, _null_means: f64, out: &mut Vec<Field>) {
-        let nan = f64::NAN;
-        out.extend([
-            field(
-                "n_fingers",
-                Kind::Count,
-                "Number of fingers (contacts) k.",
-                nan,
-            ),
-            field(
-                name,
-                Kind::Points,
-                "Contact points (k, 2), in the polygon's units.",
-                nan,
-            ),
-            field(
-                "edges",
-                Kind::Indices,
-                "Edge of each contact (k,), in the caller's vertex order.",
-                nan,
-            ),
-            field(
-                "t",
-                Kind::Floats,
-                "Parameter of each contact along its edge (k,), in (0, 1).",
-                nan,
-            ),
-            field(
-                "s",
-                Kind::Floats,
-                "Perimeter coordinate of each contact (k,), in [0, 1).",
-                nan,
-            ),
-            field(
-                "normals",
-                Kind::Points,
-                "Unit inward normal at each contact (k, 2).",
-                nan,
-            ),
-        ]);
-    }
-    fn push(&self, out: &mut Vec<Value>) {
-        out.extend([
-            Value::Count(self.len()),
-            Value::Points(self.iter().map(|c| [c.point.x, c.point.y]).collect()),
-            Value::Indices(self.iter().map(|c| c.edge).collect()),
-            Value::Floats(self.iter().map(|c| c.t).collect()),
-            Value::Floats(self.iter().map(|c| c.s).collect()),
-            Value::Points(self.iter().map(|c| [c.normal.x, c.normal.y]).collect()),
-        ]);
-    }
-}
+scalar_column!([f64; 3], Floats, |x| Value::Floats(x.to_vec()));
+scalar_column!([f64; 4], Floats, |x| Value::Floats(x.to_vec()));
+scalar_column!([usize; 4], Indices, |x| Value::Indices(x.to_vec()));
+scalar_column!([Vector2<f64>; 3], Points, |x| Value::Points(
+    x.iter().map(|v| [v.x, v.y]).collect()
+));
+scalar_column!([Point2<f64>; 4], Points, |x| Value::Points(
+    x.iter().map(|p| [p.x, p.y]).collect()
+));
+// Vectors of 3 as the columns of a 3 x 3 matrix (the wrench matrix).
+scalar_column!([Vector3<f64>; 3], Matrix, |x| Value::Matrix(
+    (0..3)
+        .map(|row| x.iter().map(|w| w[row]).collect())
+        .collect()
+));
 
 /// The column name closest to a misspelt `name`, to suggest in an error: one within
 /// a third of its length in edit distance, or else the column whose doc begins
@@ -317,8 +279,9 @@ fn edit_distance(a: &str, b: &str) -> usize {
 /// `=> "public_name"` (its column and serde name when it differs from the Rust
 /// name), `=> flatten` (the nested record's columns in line, and in line in serde:
 /// the settings groups, given as flat keywords), `=> inline` (in line in the table,
-/// nested in serde, so that a deserialisation error keeps the field's path) or
-/// `=> null_is_inf` (a null real read back means `inf`). Struct attributes pass through; with the
+/// nested in serde, so that a deserialisation error keeps the field's path),
+/// `=> skip` (not a column, not serialised: set by the code, such as the seed a run
+/// is given) or `=> null_is_inf` (a null real read back means `inf`). Struct attributes pass through; with the
 /// cargo feature `serde` it also derives `Serialize` and `Deserialize`.
 ///
 /// # Example
@@ -401,6 +364,10 @@ macro_rules! record {
         $crate::record!(@struct $head
             [$($done)* $($doc)* #[cfg_attr(feature = "serde", serde(flatten))] pub $field: $ty,] $($rest)*);
     };
+    (@struct $head:tt [$($done:tt)*] [$($doc:tt)*] $field:ident $ty:ty [skip] $($rest:tt)*) => {
+        $crate::record!(@struct $head
+            [$($done)* $($doc)* #[cfg_attr(feature = "serde", serde(skip))] pub $field: $ty,] $($rest)*);
+    };
     (@struct $head:tt [$($done:tt)*] [$($doc:tt)*] $field:ident $ty:ty [inline] $($rest:tt)*) => {
         $crate::record!(@struct $head [$($done)* $($doc)* pub $field: $ty,] $($rest)*);
     };
@@ -415,6 +382,7 @@ macro_rules! record {
     (@describe $out:ident, $field:ident, $ty:ty, $doc:expr, flatten) => {
         $out.extend(<$ty as $crate::record::Record>::fields());
     };
+    (@describe $out:ident, $field:ident, $ty:ty, $doc:expr, skip) => {};
     (@describe $out:ident, $field:ident, $ty:ty, $doc:expr, inline) => {
         $out.extend(<$ty as $crate::record::Record>::fields());
     };
@@ -431,6 +399,7 @@ macro_rules! record {
     (@push $out:ident, $value:expr, $ty:ty, flatten) => {
         $out.extend($crate::record::Record::values(&$value));
     };
+    (@push $out:ident, $value:expr, $ty:ty, skip) => {};
     (@push $out:ident, $value:expr, $ty:ty, inline) => {
         $out.extend($crate::record::Record::values(&$value));
     };

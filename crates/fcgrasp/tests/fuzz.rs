@@ -3,7 +3,7 @@
 //! the answers are consistent. `PROPTEST_CASES` sets the number of cases (`make fuzz`).
 
 use fcgrasp::closure::{epsilon, is_equilibrium, is_force_closure, min_norm_point, signed_epsilon};
-use fcgrasp::{analyze, grasp::contacts_at_points, Contact, Polygon, QualityOptions};
+use fcgrasp::{analyze, grasp::contacts_at_points, Contact, Polygon, QualitySettings};
 use nalgebra::Vector3;
 use proptest::prelude::*;
 
@@ -93,7 +93,7 @@ proptest! {
             [q.x, q.y]
         }).collect();
         if let Ok(cs) = contacts_at_points(&p, &points) {
-            let a = analyze(&p, &cs, mu, &QualityOptions::default()).expect("valid arguments");
+            let a = analyze(&p, &cs, mu, &QualitySettings::default()).expect("valid arguments");
             prop_assert!(!a.force_closure || a.equilibrium);
             prop_assert!(a.required_friction >= 0.0);
         }

@@ -2,6 +2,7 @@
 
 use crate::error::{short, Error, Result};
 use crate::geometry::Polygon;
+use crate::record;
 use nalgebra::{Point2, Vector2};
 
 /// Contacts closer than this fraction of the edge length to a vertex have no normal.
@@ -212,6 +213,68 @@ pub fn contacts_at_points_into(
         out.push(Contact::at_point(polygon, i, p)?);
     }
     Ok(())
+}
+
+/// A list of contacts shows as six columns: `n_fingers` and, per contact, the
+/// point, the edge, `t`, `s` and the inward normal (the tangent follows from the
+/// edge and is not shown).
+impl record::Column for Vec<Contact> {
+    fn describe(
+        name: &'static str,
+        _doc: &'static str,
+        _null_means: f64,
+        out: &mut Vec<record::Field>,
+    ) {
+        let nan = f64::NAN;
+        out.extend([
+            record::field(
+                "n_fingers",
+                record::Kind::Count,
+                "Number of fingers (contacts) k.",
+                nan,
+            ),
+            record::field(
+                name,
+                record::Kind::Points,
+                "Contact points (k, 2), in the polygon's units.",
+                nan,
+            ),
+            record::field(
+                "edges",
+                record::Kind::Indices,
+                "Edge of each contact (k,), in the caller's vertex order.",
+                nan,
+            ),
+            record::field(
+                "t",
+                record::Kind::Floats,
+                "Parameter of each contact along its edge (k,), in (0, 1).",
+                nan,
+            ),
+            record::field(
+                "s",
+                record::Kind::Floats,
+                "Perimeter coordinate of each contact (k,), in [0, 1).",
+                nan,
+            ),
+            record::field(
+                "normals",
+                record::Kind::Points,
+                "Unit inward normal at each contact (k, 2).",
+                nan,
+            ),
+        ]);
+    }
+    fn push(&self, out: &mut Vec<record::Value>) {
+        out.extend([
+            record::Value::Count(self.len()),
+            record::Value::Points(self.iter().map(|c| [c.point.x, c.point.y]).collect()),
+            record::Value::Indices(self.iter().map(|c| c.edge).collect()),
+            record::Value::Floats(self.iter().map(|c| c.t).collect()),
+            record::Value::Floats(self.iter().map(|c| c.s).collect()),
+            record::Value::Points(self.iter().map(|c| [c.normal.x, c.normal.y]).collect()),
+        ]);
+    }
 }
 
 #[cfg(test)]

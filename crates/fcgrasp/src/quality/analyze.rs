@@ -2,7 +2,7 @@
 
 use super::friction::required_friction;
 use super::measures::{
-    fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualityOptions,
+    fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualitySettings,
 };
 use crate::approach;
 use crate::closure::{self, closure_and_equilibrium};
@@ -86,17 +86,17 @@ pub fn check_finger_count(k: usize) -> Result<()> {
 ///
 /// # Example
 /// ```
-/// use fcgrasp::{analyze, grasp::contacts_at_points, Polygon, QualityOptions};
+/// use fcgrasp::{analyze, grasp::contacts_at_points, Polygon, QualitySettings};
 /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
 /// let cs = contacts_at_points(&square, &[[0.5, 0.0], [0.5, 1.0]]).unwrap();
-/// let a = analyze(&square, &cs, 0.3, &QualityOptions::default()).unwrap();
+/// let a = analyze(&square, &cs, 0.3, &QualitySettings::default()).unwrap();
 /// assert!(a.force_closure && a.paper_fitness == 0.0);
 /// ```
 pub fn analyze(
     polygon: &Polygon,
     contacts: &[Contact],
     mu: f64,
-    options: &QualityOptions,
+    options: &QualitySettings,
 ) -> Result<Analysis> {
     check_mu(mu)?;
     options.validate()?;
@@ -173,7 +173,7 @@ mod tests {
     fn analyse(vertices: &[[f64; 2]], points: &[[f64; 2]], mu: f64) -> Analysis {
         let p = Polygon::new(vertices).unwrap();
         let cs = contacts_at_points(&p, points).unwrap();
-        analyze(&p, &cs, mu, &QualityOptions::default()).unwrap()
+        analyze(&p, &cs, mu, &QualitySettings::default()).unwrap()
     }
 
     fn equilateral() -> Vec<[f64; 2]> {
@@ -289,7 +289,7 @@ mod tests {
         let cs: Vec<_> = (0..17)
             .map(|i| Contact::on_edge(&p, 0, (i as f64 + 0.5) / 17.0).unwrap())
             .collect();
-        let err = analyze(&p, &cs, 0.3, &QualityOptions::default()).unwrap_err();
+        let err = analyze(&p, &cs, 0.3, &QualitySettings::default()).unwrap_err();
         assert!(
             err.to_string().contains("1 to 16 contacts, got 17"),
             "{err}"

@@ -7,7 +7,7 @@ use nalgebra::{Matrix2, Point2, Vector2};
 crate::record! {
     /// Settings of the paper's fitness and of the empirical measures (docs/conventions.md §4).
     #[derive(Debug, Clone, Copy, PartialEq)]
-    pub struct QualityOptions {
+    pub struct QualitySettings {
         /// The paper's static penalty U_s for each failed static test.
         pub static_penalty: f64,
         /// The paper's dynamic penalty U_d on the mean grasping margin.
@@ -22,9 +22,9 @@ crate::record! {
     }
 }
 
-impl Default for QualityOptions {
+impl Default for QualitySettings {
     fn default() -> Self {
-        QualityOptions {
+        QualitySettings {
             static_penalty: 1.0,
             dynamic_penalty: 0.5,
             margin_threshold: 0.1,
@@ -34,7 +34,7 @@ impl Default for QualityOptions {
     }
 }
 
-impl QualityOptions {
+impl QualitySettings {
     /// Checks every setting.
     ///
     /// # Errors
@@ -168,15 +168,15 @@ pub fn q2_force_arrangement(forces: &[Vector2<f64>]) -> f64 {
 ///
 /// # Example
 /// ```
-/// use fcgrasp::{quality::fitness_from_tests, QualityOptions};
-/// let o = QualityOptions::default();
+/// use fcgrasp::{quality::fitness_from_tests, QualitySettings};
+/// let o = QualitySettings::default();
 /// assert_eq!(fitness_from_tests(true, false, 0.5, &o), 1.25);
 /// ```
 pub fn fitness_from_tests(
     equilibrium: bool,
     force_closure: bool,
     mean_margin: f64,
-    options: &QualityOptions,
+    options: &QualitySettings,
 ) -> f64 {
     let mut f = options.dynamic_penalty * mean_margin;
     if !equilibrium {

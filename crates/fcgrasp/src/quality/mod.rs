@@ -7,5 +7,5 @@ mod measures;
 pub use analyze::{analyze, check_finger_count, Analysis, MAX_FINGERS};
 pub use friction::{required_friction, MAX_REQUIRED_FRICTION};
 pub use measures::{
-    fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualityOptions,
+    fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualitySettings,
 };

@@ -1,7 +1,7 @@
 //! The evaluation of a generation: the contact of a gene, the evaluator and its per-thread buffers, and the generation-time estimate.
 
 use super::objective::{approach_penalty, objective_value};
-use super::options::SolveOptions;
+use super::options::SolveSettings;
 use crate::approach::blocked_count;
 use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
@@ -37,7 +37,7 @@ pub fn contact_for_gene(polygon: &Polygon, s: f64) -> Contact {
 pub(super) struct Evaluator<'a> {
     polygon: &'a Polygon,
     frame: WrenchFrame,
-    options: SolveOptions,
+    options: SolveSettings,
     /// Penalty per blocked finger, 0 without the approach check.
     blocked_penalty: f64,
 }
@@ -60,7 +60,7 @@ pub(super) const PARALLEL_EVALUATION_MIN: usize = 16;
 pub(super) const PARALLEL_GENERATION_TIME: Duration = Duration::from_micros(60);
 
 impl<'a> Evaluator<'a> {
-    pub(super) fn new(polygon: &'a Polygon, options: SolveOptions) -> Self {
+    pub(super) fn new(polygon: &'a Polygon, options: SolveSettings) -> Self {
         Evaluator {
             polygon,
             frame: WrenchFrame::of(polygon),
@@ -117,7 +117,7 @@ impl<'a> Evaluator<'a> {
 /// The time one generation's evaluation is likely to take, from a few individuals
 /// with their fingers spread evenly over the boundary, like the grasps a run settles
 /// on (a measurement: it does not touch the search).
-pub(super) fn generation_time(polygon: &Polygon, options: &SolveOptions) -> Duration {
+pub(super) fn generation_time(polygon: &Polygon, options: &SolveSettings) -> Duration {
     const SAMPLE: usize = 8;
     let evaluator = Evaluator::new(polygon, *options);
     let genes = options.fingers;

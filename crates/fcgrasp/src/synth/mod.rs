@@ -20,7 +20,7 @@ use evaluator::{
     generation_time, Evaluator, Scratch, PARALLEL_EVALUATION_MIN, PARALLEL_GENERATION_TIME,
 };
 pub use ga::GaConfig;
-pub use options::{Approach, Objective, SolveOptions};
+pub use options::{Approach, Objective, SolveSettings};
 use rayon::prelude::*;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -44,7 +44,7 @@ crate::record! {
         /// Wall time of the run, in seconds.
         pub elapsed_s: f64,
         /// Every setting of the run, with the defaults it resolved: the immigrant rate, the elite and the approach used on this polygon.
-        pub settings: SolveOptions,
+        pub settings: SolveSettings,
     }
 }
 
@@ -110,17 +110,17 @@ impl<'a> Control<'a> {
 /// depends only on the values.
 ///
 /// # Errors
-/// [`Error::InvalidArgument`] for invalid options (see [`SolveOptions::validate`]);
+/// [`Error::InvalidArgument`] for invalid options (see [`SolveSettings::validate`]);
 /// [`Error::Cancelled`] once `control.cancel` is set.
 ///
 /// # Example
 /// ```
-/// use fcgrasp::synth::{solve, Control, Evaluation, SolveOptions};
+/// use fcgrasp::synth::{solve, Control, Evaluation, SolveSettings};
 /// use fcgrasp::{Error, Polygon};
 /// use std::sync::atomic::AtomicBool;
 /// let h = 3f64.sqrt() / 2.0;
 /// let triangle = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap();
-/// let mut options = SolveOptions::default();
+/// let mut options = SolveSettings::default();
 /// options.ga.seed = 1;
 /// let found = solve(&triangle, &options, &Control::default()).unwrap();
 /// assert!(found.analysis.force_closure);
@@ -128,7 +128,7 @@ impl<'a> Control<'a> {
 ///
 /// // 8 fingers: long enough generations for a partner thread (when a core is spare).
 /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-/// let mut options = SolveOptions { fingers: 8, ..SolveOptions::default() };
+/// let mut options = SolveSettings { fingers: 8, ..SolveSettings::default() };
 /// options.ga.generations = 20;
 /// let sequential = Control::default().with_evaluation(Evaluation::Sequential);
 /// let one = solve(&square, &options, &sequential).unwrap();
@@ -139,7 +139,11 @@ impl<'a> Control<'a> {
 /// let err = solve(&square, &options, &Control::cancellable(&stop)).unwrap_err();
 /// assert_eq!(err, Error::Cancelled);
 /// ```
-pub fn solve(polygon: &Polygon, options: &SolveOptions, control: &Control<'_>) -> Result<Solution> {
+pub fn solve(
+    polygon: &Polygon,
+    options: &SolveSettings,
+    control: &Control<'_>,
+) -> Result<Solution> {
     let parallel = control.evaluation == Evaluation::Parallel
         && options.validate().is_ok()
         && options.ga.population - options.ga.elite() >= PARALLEL_EVALUATION_MIN
@@ -149,7 +153,7 @@ pub fn solve(polygon: &Polygon, options: &SolveOptions, control: &Control<'_>) -
 
 fn synthesize(
     polygon: &Polygon,
-    options: &SolveOptions,
+    options: &SolveSettings,
     cancel: Option<&AtomicBool>,
     parallel: bool,
 ) -> Result<Solution> {
@@ -230,10 +234,10 @@ pub fn derive_seed(base: u64, index: u64) -> u64 {
 ///
 /// # Example
 /// ```
-/// use fcgrasp::synth::{solve, solve_many, Control, GaConfig, SolveOptions};
+/// use fcgrasp::synth::{solve, solve_many, Control, GaConfig, SolveSettings};
 /// use fcgrasp::Polygon;
 /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-/// let options = SolveOptions { ga: GaConfig { generations: 10, ..Default::default() }, ..Default::default() };
+/// let options = SolveSettings { ga: GaConfig { generations: 10, ..Default::default() }, ..Default::default() };
 /// let control = Control::default();
 /// let many = solve_many(&[square.clone(), square.clone()], &options, &[3, 4], &control).unwrap();
 /// let mut one = options;
@@ -243,7 +247,7 @@ pub fn derive_seed(base: u64, index: u64) -> u64 {
 /// ```
 pub fn solve_many(
     polygons: &[Polygon],
-    options: &SolveOptions,
+    options: &SolveSettings,
     seeds: &[u64],
     control: &Control<'_>,
 ) -> Result<Vec<Solution>> {
@@ -280,18 +284,18 @@ mod tests {
     use crate::test_support::{regular, u_shape};
 
     /// [`solve`] with the default control.
-    fn solve_plain(polygon: &Polygon, options: &SolveOptions) -> Result<Solution> {
+    fn solve_plain(polygon: &Polygon, options: &SolveSettings) -> Result<Solution> {
         solve(polygon, options, &Control::default())
     }
 
     #[test]
     fn paper_objective_reaches_midpoints_on_a_square() {
-        let options = SolveOptions {
+        let options = SolveSettings {
             ga: GaConfig {
                 seed: 9,
                 ..GaConfig::default()
             },
-            ..SolveOptions::default()
+            ..SolveSettings::default()
         };
         let found = solve_plain(&regular(4), &options).unwrap();
         assert!(found.analysis.force_closure);
@@ -301,13 +305,13 @@ mod tests {
 
     #[test]
     fn epsilon_objective_finds_force_closure() {
-        let options = SolveOptions {
+        let options = SolveSettings {
             objective: Objective::Epsilon,
             ga: GaConfig {
                 seed: 2,
                 ..GaConfig::default()
             },
-            ..SolveOptions::default()
+            ..SolveSettings::default()
         };
         let found = solve_plain(&regular(6), &options).unwrap();
         assert!(found.analysis.force_closure);
@@ -316,9 +320,9 @@ mod tests {
 
     #[test]
     fn frictionless_with_three_fingers_is_rejected() {
-        let options = SolveOptions {
+        let options = SolveSettings {
             mu: 0.0,
-            ..SolveOptions::default()
+            ..SolveSettings::default()
         };
         let err = solve_plain(&regular(4), &options).unwrap_err();
         assert!(
@@ -329,15 +333,15 @@ mod tests {
 
     #[test]
     fn frictionless_four_fingers_find_force_closure_on_a_square() {
-        let options = SolveOptions {
+        let options = SolveSettings {
             mu: 0.0,
             fingers: 4,
-            ..SolveOptions::default()
+            ..SolveSettings::default()
         };
         for seed in 0..5 {
             let found = solve_plain(
                 &regular(4),
-                &SolveOptions {
+                &SolveSettings {
                     ga: GaConfig {
                         seed,
                         ..GaConfig::default()
@@ -355,12 +359,12 @@ mod tests {
         // The inner walls of the slot (edges 3 and 5) face each other: blocked.
         let u = u_shape();
         for seed in 0..5 {
-            let options = SolveOptions {
+            let options = SolveSettings {
                 ga: GaConfig {
                     seed,
                     ..GaConfig::default()
                 },
-                ..SolveOptions::default()
+                ..SolveSettings::default()
             };
             let found = solve_plain(&u, &options).unwrap();
             assert_eq!(found.settings.approach, Approach::Normal);
@@ -386,11 +390,11 @@ mod tests {
         for polygon in [regular(7), u_shape()] {
             for objective in [Objective::Paper, Objective::Epsilon] {
                 for approach in [Approach::Off, Approach::Normal] {
-                    let mut options = SolveOptions {
+                    let mut options = SolveSettings {
                         objective,
                         approach,
                         fingers: 10,
-                        ..SolveOptions::default()
+                        ..SolveSettings::default()
                     };
                     options.ga.seed = 5;
                     options.ga.population = 150;

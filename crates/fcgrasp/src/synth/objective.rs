@@ -1,12 +1,12 @@
 //! The objective of one individual: the paper's fitness or minus the signed epsilon, and the penalty per blocked finger.
 
-use super::options::{Approach, Objective, SolveOptions};
+use super::options::{Approach, Objective, SolveSettings};
 use crate::closure::{closure_and_equilibrium, signed_epsilon};
 use crate::geometry::Polygon;
 use crate::quality::fitness_from_tests;
 use nalgebra::Vector3;
 
-impl SolveOptions {
+impl SolveSettings {
     /// The penalty the GA adds per contact the finger cannot reach: more than the
     /// objective's whole range (`2 U_s + U_d` for the paper's fitness, `2 √2 √(1 +
     /// mu²)` bounds minus the signed epsilon), plus 1, so that a grasp with fewer
@@ -14,7 +14,7 @@ impl SolveOptions {
     ///
     /// # Example
     /// ```
-    /// assert_eq!(fcgrasp::SolveOptions::default().blocked_finger_penalty(), 3.5);
+    /// assert_eq!(fcgrasp::SolveSettings::default().blocked_finger_penalty(), 3.5);
     /// ```
     pub fn blocked_finger_penalty(&self) -> f64 {
         let range = match self.objective {
@@ -25,9 +25,9 @@ impl SolveOptions {
     }
 }
 
-/// The penalty per blocked finger on `polygon`: [`SolveOptions::blocked_finger_penalty`]
+/// The penalty per blocked finger on `polygon`: [`SolveSettings::blocked_finger_penalty`]
 /// when the approach check is on there, 0 without it.
-pub(super) fn approach_penalty(polygon: &Polygon, options: &SolveOptions) -> f64 {
+pub(super) fn approach_penalty(polygon: &Polygon, options: &SolveSettings) -> f64 {
     match options.approach.resolve(polygon) {
         Approach::Normal => options.blocked_finger_penalty(),
         _ => 0.0,
@@ -39,7 +39,7 @@ pub(super) fn approach_penalty(polygon: &Polygon, options: &SolveOptions) -> f64
 /// `margin`.
 #[inline]
 pub(super) fn objective_value(
-    options: &SolveOptions,
+    options: &SolveSettings,
     wrenches: &[Vector3<f64>],
     margin: f64,
     fingers: usize,

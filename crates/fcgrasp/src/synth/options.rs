@@ -3,7 +3,7 @@
 use super::ga::GaConfig;
 use crate::error::{check_mu, Error, Result};
 use crate::geometry::Polygon;
-use crate::quality::{QualityOptions, MAX_FINGERS};
+use crate::quality::{QualitySettings, MAX_FINGERS};
 use crate::record::{field, Column, Field, Kind, Value};
 
 /// What the GA minimises.
@@ -70,7 +70,7 @@ pub enum Approach {
     /// `Normal` on non-convex polygons, `Off` on convex ones (where every contact is
     /// approachable anyway).
     Auto,
-    /// Penalise each contact that the finger of [`QualityOptions::finger`] cannot
+    /// Penalise each contact that the finger of [`QualitySettings::finger`] cannot
     /// reach (see [`crate::approach`]), so that returned grasps are approachable
     /// whenever the GA finds such a grasp.
     Normal,
@@ -97,7 +97,7 @@ impl Approach {
             "none" => Ok(Approach::Off),
             other => Err(Error::argument(
                 "approach",
-                format!("unknown approach {other:?}; expected \"normal\", \"none\" or None (normal on non-convex polygons)"),
+                format!("unknown approach {other:?}; expected \"normal\", \"none\", or \"auto\" or None (normal on non-convex polygons)"),
             )),
         }
     }
@@ -125,7 +125,7 @@ crate::record! {
     /// Settings of a synthesis run: every option of `solve`, under the name the
     /// Python keyword and the CLI flag use.
     #[derive(Debug, Clone, Copy, PartialEq)]
-    pub struct SolveOptions {
+    pub struct SolveSettings {
         /// Number of fingers, 2 to 16 (at least 4 without friction).
         pub fingers: usize,
         /// Friction coefficient mu (>= 0).
@@ -133,7 +133,7 @@ crate::record! {
         /// What the GA minimises: "paper" (the paper's three stability measures) or "epsilon" (maximise epsilon).
         pub objective: Objective,
         /// Penalties and empirical-measure settings.
-        pub quality: QualityOptions => flatten,
+        pub quality: QualitySettings => flatten,
         /// GA settings, including the seed.
         pub ga: GaConfig => flatten,
         /// The approach check: "normal" (fingers must reach their contacts along the outward normal), "none", or None ("normal" on non-convex polygons).
@@ -206,20 +206,20 @@ mod names {
     }
 }
 
-impl Default for SolveOptions {
+impl Default for SolveSettings {
     fn default() -> Self {
-        SolveOptions {
+        SolveSettings {
             fingers: 3,
             mu: 0.3,
             objective: Objective::Paper,
-            quality: QualityOptions::default(),
+            quality: QualitySettings::default(),
             ga: GaConfig::default(),
             approach: Approach::Auto,
         }
     }
 }
 
-impl SolveOptions {
+impl SolveSettings {
     /// Checks every setting.
     ///
     /// # Errors

@@ -34,8 +34,10 @@ crate::record! {
         pub immigrant_rate: Option<f64>,
         /// Stop after this many generations without improvement (None: run every generation).
         pub stall_generations: Option<usize>,
-        /// Seed of the Pcg64Mcg generator: the same seed gives the same run on every machine.
-        pub seed: u64,
+        /// Seed of the Pcg64Mcg generator: the same seed gives the same run on every
+        /// machine. Not a setting: each run is given its seed (`solve`'s argument, or
+        /// `derive_seed` per shape), reported as the solution's `seed`.
+        pub seed: u64 => skip,
     }
 }
 
