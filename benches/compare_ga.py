@@ -100,7 +100,7 @@ def parse_args() -> argparse.Namespace:
 
 
 class Boundary:
-    """Polygon quantities of SPEC section 2 and the gene -> contact map, vectorised."""
+    """Polygon quantities of docs/conventions.md §2 and the gene -> contact map, vectorised."""
 
     def __init__(self, vertices: np.ndarray) -> None:
         v = np.asarray(vertices, dtype=float)
@@ -158,7 +158,7 @@ def scipy_equilibrium(w: np.ndarray) -> bool:
 
 
 class PaperFitness:
-    """The paper's fitness (SPEC section 4) of a population; counts its SciPy calls."""
+    """The paper's fitness (docs/conventions.md §4) of a population; counts its SciPy calls."""
 
     def __init__(self, boundary: Boundary, mu: float) -> None:
         self.boundary = boundary

@@ -8,7 +8,7 @@ Times force closure and the Ferrari-Canny epsilon of random 3-finger grasps
   ``fcgrasp.epsilon(vertices, contacts, mu)`` on the whole (B, 3, 2) batch
   (Rust, rayon, GIL released);
 * SciPy: a Python loop that, per grasp, finds each contact's edge, builds the 3 x 6
-  primitive wrench matrix in numpy (SPEC section 3) and calls
+  primitive wrench matrix in numpy (docs/conventions.md §3) and calls
   ``scipy.spatial.ConvexHull``. It is timed on a subsample and its per-grasp time
   extrapolated.
 
@@ -103,7 +103,7 @@ def random_perimeter_coordinates(rng: np.random.Generator, vertices: np.ndarray,
 
 
 class Frame:
-    """Polygon quantities of SPEC section 2, computed once (like fcgrasp's Polygon)."""
+    """Polygon quantities of docs/conventions.md §2, computed once (like fcgrasp's Polygon)."""
 
     def __init__(self, vertices: np.ndarray) -> None:
         v = np.asarray(vertices, dtype=float)

@@ -68,8 +68,8 @@ pub fn analyze(
     Ok(PyGraspAnalysis::new(analysis, inner))
 }
 
-/// The analysis of one grasp (immutable); one property per column of
-/// [`analysis_fields`], installed when the module loads.
+/// The analysis of one grasp (immutable): one read-only property per column of
+/// `fcgrasp.record.fields_of("GraspAnalysis")`, each with its doc line, and `to_dict()`.
 #[pyclass(name = "GraspAnalysis", module = "fcgrasp._core", frozen)]
 pub struct PyGraspAnalysis {
     pub(crate) data: Framed<Analysis>,
