@@ -302,8 +302,5 @@ def three_force_equilibrium(
     polygon: Polygon, contacts: npt.NDArray[np.float64], directions: npt.NDArray[np.float64]
 ) -> ThreeForceEquilibrium: ...
 def approachable(
-    polygon: Polygon,
-    contacts: npt.NDArray[np.float64],
-    finger_length: Optional[float] = None,
-    finger_width: float = 0.0,
+    polygon: Polygon, contacts: npt.NDArray[np.float64], **finger: Any
 ) -> npt.NDArray[np.bool_]: ...

@@ -7,25 +7,21 @@ from typing import Any, Optional
 import numpy as np
 
 from . import _core
-from ._coerce import contact_array, core_polygon, real
+from ._coerce import contact_array, core_polygon
+from .record import coerce_settings, fields_of
 
 __all__ = ["approachable"]
 
 
-def finger(finger_length: Any, finger_width: Any) -> tuple[Optional[float], float]:
-    """Checked finger length (None: unlimited) and width, as floats."""
-    length = None if finger_length is None else real(finger_length, "finger_length")
-    return length, real(finger_width, "finger_width")
-
-
 def approachable(
-    vertices: Any, contacts: Any, finger_length: Optional[float] = None, finger_width: float = 0.0
+    vertices: Any, contacts: Any, finger_length: Optional[float] = None, finger_width: Optional[float] = None
 ) -> np.ndarray:
     """Per contact, whether a finger can come in along the outward normal.
 
     The finger is a rod of width ``finger_width`` (centred on the contact, along
     the edge) sliding in along ``-n`` from ``finger_length`` away (None: from
-    infinity). The contact is approachable when no other part of the boundary lies
+    infinity); ``finger_width`` None is the core's default, 0. The contact is
+    approachable when no other part of the boundary lies
     in the region the finger sweeps: outward distance in ``(0, finger_length]``,
     offset along the edge at most ``finger_width / 2``. Width 0 is a parry ray cast
     from just outside the contact; a positive width clips every edge against the
@@ -52,5 +48,5 @@ def approachable(
     arr = contact_array(contacts)
     if arr.ndim != 2:
         raise TypeError("approachable takes one grasp: contacts of shape (k, 2)")
-    length, width = finger(finger_length, finger_width)
-    return _core.approachable(polygon, arr, length, width)
+    finger = coerce_settings(fields_of("QualitySettings"), {"finger_length": finger_length, "finger_width": finger_width})
+    return _core.approachable(polygon, arr, **finger)
