@@ -11,6 +11,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 import fcgrasp
 from fcgrasp import _core
@@ -219,3 +221,21 @@ def test_the_three_force_record_matches_its_hand_derived_case():
     assert list(d) == _names("ThreeForceEquilibrium")
     assert (d["rank"], d["equilibrium"], d["origin_in_interior"], d["edges"]) == (2, True, True, [0, 3, 1])
     assert r.wrenches.shape == (3, 3) and r.directions.shape == (3, 2)
+
+
+_ANY_VALUE = st.one_of(
+    st.none(), st.booleans(), st.integers(min_value=-(2**70), max_value=2**70),
+    st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8), st.lists(st.integers(), max_size=2),
+)
+
+
+@given(st.dictionaries(st.sampled_from([f.name for f in SETTINGS] + ["seed", "friction"]), _ANY_VALUE, max_size=4))
+def test_any_settings_are_accepted_or_refused_with_a_named_error(options):
+    # Straight to the core (no Python coercion): whatever arrives, the answer is
+    # settings or a TypeError / InvalidArgumentError (a ValueError), never a panic.
+    try:
+        settings = _core.SolveSettings(**options)
+    except (TypeError, ValueError) as err:
+        assert str(err)
+    else:
+        assert set(settings.to_dict()) == {f.name for f in SETTINGS}
