@@ -161,7 +161,7 @@ def _settings(**options: Any) -> Any:
 def _options_doc() -> str:
     defaults = _core.SolveSettings().to_dict()
     return "\n".join(
-        f"        ``{f.name}`` ({defaults[f.name]!r}): {f.doc}" for f in SETTINGS
+        f"        * ``{f.name}`` ({defaults[f.name]!r}): {f.doc}" for f in SETTINGS
     )
 
 
