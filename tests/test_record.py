@@ -47,6 +47,7 @@ def test_the_stubs_list_the_cores_columns_in_order():
     assert [n for n in _stub_properties("Solution") if n != "analysis"] == own
     assert _stub_properties("SolveSettings") == _names("SolveSettings")
     assert _stub_properties("ThreeForceEquilibrium") == _names("ThreeForceEquilibrium")
+    assert _stub_properties("NguyenGrasp") == _names("NguyenGrasp")
 
 
 def test_a_solution_holds_the_analysis_columns_then_its_own():
@@ -91,7 +92,7 @@ def test_a_solve_result_read_back_gives_every_column_as_the_live_result_does():
 
 
 def test_every_column_has_a_doc_and_the_properties_carry_it():
-    for record in ("GraspAnalysis", "Solution", "SolveSettings", "QualitySettings", "ThreeForceEquilibrium"):
+    for record in ("GraspAnalysis", "Solution", "SolveSettings", "QualitySettings", "ThreeForceEquilibrium", "NguyenGrasp"):
         for field in fields_of(record):
             assert len(field.doc) > 10, (record, field.name)
     for field in fields_of("GraspAnalysis"):
@@ -239,3 +240,19 @@ def test_any_settings_are_accepted_or_refused_with_a_named_error(options):
         assert str(err)
     else:
         assert set(settings.to_dict()) == {f.name for f in SETTINGS}
+
+
+def test_nguyen_grasps_keep_their_view_and_pickle():
+    # The unit square, bottom and right against top and left: the pinwheel of
+    # docs/algorithms.md, contacts (3/4, 0), (1, 1/4), (1/4, 1), (0, 3/4).
+    g = fcgrasp.nguyen_grasp(SQUARE, [0, 1, 2, 3], pairing="given")
+    d = g.to_dict()
+    assert list(d) == _names("NguyenGrasp")
+    assert (d["ok"], d["failed_step"], d["reason"], d["pairing"]) == (True, None, None, [[0, 1], [2, 3]])
+    assert g.pairing == ((0, 1), (2, 3)) and g.normals.shape == (4, 2) and g.sector12_directions.shape == (2, 2)
+    np.testing.assert_allclose(g.contacts, [[0.75, 0], [1, 0.25], [0.25, 1], [0, 0.75]], atol=1e-5)
+    copy = pickle.loads(pickle.dumps(g))
+    assert copy.to_dict() == d and bool(copy)
+    bad = fcgrasp.nguyen_grasp(SQUARE, [0, 2, 1, 3], pairing="given")
+    assert (bad.ok, bad.failed_step, bad.contacts, bad.t) == (False, 1, None, None)
+    assert bad.to_dict()["reason"].startswith("step 1:")

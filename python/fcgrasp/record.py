@@ -15,8 +15,9 @@ __all__ = ["Field", "fields_of", "from_json", "coerce_setting", "coerce_settings
 
 class Field(NamedTuple):
     """One column of a record: its name, kind, whether it may be missing, what a
-    JSON null stands for when read back (NaN, or inf for ``required_friction``) and
-    its one-line doc.
+    JSON null stands for when read back (NaN, or inf for ``required_friction``), its
+    one-line doc, and whether a missing value reads as ``(k, 2)`` rows of NaN
+    (``forces`` without an equilibrium).
 
     Examples
     --------
@@ -32,12 +33,13 @@ class Field(NamedTuple):
     optional: bool
     null_means: float
     doc: str
+    missing_as_rows: bool = False
 
 
 def fields_of(record: str) -> tuple[Field, ...]:
     """The columns of one of the core's records (``"GraspAnalysis"``,
     ``"Solution"``, ``"SolveSettings"``, ``"QualitySettings"``,
-    ``"ThreeForceEquilibrium"``), in order.
+    ``"ThreeForceEquilibrium"``, ``"NguyenGrasp"``), in order.
 
     Examples
     --------
@@ -57,20 +59,21 @@ def _float(x: Any, null_means: float) -> float:
 
 def from_json(field: Field, value: Any, rows: int) -> Any:
     """A JSON value of ``field`` as the live object gives it: numpy arrays for
-    lists, ``null_means`` for a null real, a ``(rows, 2)`` array of NaN for missing
-    points (no equilibrium forces), None for any other missing value.
+    lists, ``null_means`` for a null real, a ``(rows, 2)`` array of NaN for a column
+    whose missing value reads so (no equilibrium forces), None for any other missing
+    value.
 
     Examples
     --------
     >>> from fcgrasp.record import Field, from_json
-    >>> from_json(Field("forces", "points", True, float("nan"), ""), None, 2).shape
+    >>> from_json(Field("forces", "points", True, float("nan"), "", True), None, 2).shape
     (2, 2)
     >>> from_json(Field("required_friction", "float", False, float("inf"), ""), None, 2)
     inf
     """
     kind = field.kind
     if value is None:
-        if kind == "points" and field.optional:
+        if field.missing_as_rows:
             return np.full((rows, 2), math.nan)
         if kind == "float":
             return field.null_means
@@ -81,6 +84,8 @@ def from_json(field: Field, value: Any, rows: int) -> Any:
         return np.array([_float(x, math.nan) for x in value], dtype=float)
     if kind == "matrix":
         return np.array([[_float(x, math.nan) for x in row] for row in value], dtype=float)
+    if kind == "pairs":
+        return tuple(tuple(int(i) for i in pair) for pair in value)
     if kind == "indices":
         return np.array(value, dtype=np.int64)
     if kind == "flags":
@@ -179,5 +184,6 @@ def parquet_type(pa: Any, field: Optional[Field]) -> Any:
         "floats": pa.list_(f64),
         "point": pa.list_(f64),
         "indices": pa.list_(pa.int64()),
+        "pairs": pa.list_(pa.list_(pa.int64())),
         "flags": pa.list_(pa.bool_()),
     }.get(field.kind)

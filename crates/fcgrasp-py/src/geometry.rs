@@ -32,11 +32,6 @@ pub fn array_of<'py>(
     PyArray1::from_vec(py, flat).reshape([rows, 2])
 }
 
-/// `Some(x)` when `x` is finite (a missing value for Python otherwise).
-pub fn finite(x: f64) -> Option<f64> {
-    x.is_finite().then_some(x)
-}
-
 /// Python's spelling of a flag, for `__repr__`.
 pub fn py_bool(b: bool) -> &'static str {
     if b {

@@ -20,7 +20,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 /// The columns of one of the core's records, as `(name, kind, optional, null_means,
-/// doc)` tuples: what every Python list of fields (the result records, the batch
+/// doc, missing_as_rows)` tuples: what every Python list of fields (the result records, the batch
 /// columns, the settings keywords and CLI flags) is derived from.
 #[pyfunction]
 fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTuple>> {
@@ -30,9 +30,10 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "SolveSettings" => synth::settings_fields().to_vec(),
         "QualitySettings" => fcgrasp::QualitySettings::fields(),
         "ThreeForceEquilibrium" => equilibrium::fields().to_vec(),
+        "NguyenGrasp" => nguyen::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\" or \"ThreeForceEquilibrium\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\" or \"NguyenGrasp\""
             )))
         }
     };
@@ -59,6 +60,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(quality::_restore_analysis, m)?)?;
     m.add_function(wrap_pyfunction!(synth::_restore_solution, m)?)?;
     m.add_function(wrap_pyfunction!(synth::_restore_settings, m)?)?;
+    m.add_function(wrap_pyfunction!(nguyen::_restore_nguyen, m)?)?;
     m.add_function(wrap_pyfunction!(record_fields, m)?)?;
     m.add_function(wrap_pyfunction!(imaging::decode_image, m)?)?;
     m.add_function(wrap_pyfunction!(imaging::outline, m)?)?;
@@ -72,6 +74,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     quality::install(&py.get_type::<quality::PyGraspAnalysis>())?;
     equilibrium::install(&py.get_type::<equilibrium::PyThreeForceEquilibrium>())?;
+    nguyen::install(&py.get_type::<nguyen::PyNguyenGrasp>())?;
     synth::install(
         &py.get_type::<synth::PySolution>(),
         &py.get_type::<synth::PySolveSettings>(),

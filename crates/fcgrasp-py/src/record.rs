@@ -47,11 +47,22 @@ impl<T: Record> Framed<T> {
     }
 }
 
-/// The field table as a tuple of `(name, kind, optional, null_means, doc)` tuples.
+/// The field table as a tuple of `(name, kind, optional, null_means, doc,
+/// missing_as_rows)` tuples.
 pub fn field_table<'py>(py: Python<'py>, fields: &[Field]) -> PyResult<Bound<'py, PyTuple>> {
     let rows = fields
         .iter()
-        .map(|f| (f.name, f.kind.name(), f.optional, f.null_means, f.doc).into_bound_py_any(py))
+        .map(|f| {
+            let row = (
+                f.name,
+                f.kind.name(),
+                f.optional,
+                f.null_means,
+                f.doc,
+                f.missing_as_rows,
+            );
+            row.into_bound_py_any(py)
+        })
         .collect::<PyResult<Vec<_>>>()?;
     PyTuple::new(py, rows)
 }
@@ -64,8 +75,8 @@ fn points_array<'py>(py: Python<'py>, rows: &[[f64; 2]]) -> PyResult<Bound<'py, 
 }
 
 /// The getter's value: numbers as Python numbers, lists as numpy arrays. A missing
-/// `points` column (no equilibrium forces) is a `(rows, 2)` array of NaN, any other
-/// missing value `None`; a nested record is its `to_dict`.
+/// value is `None`, or a `(rows, 2)` array of NaN for a column marked so (no
+/// equilibrium forces); a nested record is its `to_dict`.
 pub fn to_python<'py>(
     py: Python<'py>,
     field: &Field,
@@ -92,8 +103,15 @@ pub fn to_python<'py>(
                 .reshape([rows.len(), columns])?
                 .into_any()
         }
+        Value::Pairs(pairs) => {
+            let tuples = pairs
+                .iter()
+                .map(|p| PyTuple::new(py, p))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyTuple::new(py, tuples)?.into_any()
+        }
         Value::Record(_) => to_json(py, field, value)?,
-        Value::Missing if field.kind == Kind::Points => {
+        Value::Missing if field.missing_as_rows => {
             points_array(py, &vec![[f64::NAN, f64::NAN]; rows])?
         }
         Value::Missing => py.None().into_bound(py),
@@ -140,6 +158,13 @@ pub fn to_json<'py>(py: Python<'py>, field: &Field, value: &Value) -> PyResult<B
             PyList::new(py, items)?.into_any()
         }
         Value::Indices(x) => PyList::new(py, x)?.into_any(),
+        Value::Pairs(pairs) => {
+            let lists = pairs
+                .iter()
+                .map(|p| PyList::new(py, p))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyList::new(py, lists)?.into_any()
+        }
         Value::Flags(x) => PyList::new(py, x)?.into_any(),
         Value::Record(values) => {
             let nested = field.nested.map(|f| f()).unwrap_or_default();

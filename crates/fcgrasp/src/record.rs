@@ -41,6 +41,8 @@ pub enum Kind {
     Point,
     /// A matrix `(rows, columns)` of reals.
     Matrix,
+    /// Pairs of edge indices (Nguyen's pairing `((e1, e2), (e3, e4))`).
+    Pairs,
     /// A nested record (its columns are the record's own).
     Record,
 }
@@ -65,6 +67,7 @@ impl Kind {
             Kind::Flags => "flags",
             Kind::Point => "point",
             Kind::Matrix => "matrix",
+            Kind::Pairs => "pairs",
             Kind::Record => "record",
         }
     }
@@ -85,6 +88,9 @@ pub struct Field {
     pub null_means: f64,
     /// One line: what it is, its unit and which way is better.
     pub doc: &'static str,
+    /// For a [`Kind::Points`] column: a missing value shows as `(k, 2)` rows of NaN
+    /// (no equilibrium forces: a force per finger, none known), not as None.
+    pub missing_as_rows: bool,
     /// For a [`Kind::Record`] column, the nested record's columns.
     pub nested: Option<fn() -> Vec<Field>>,
 }
@@ -101,7 +107,7 @@ pub enum Value {
     /// [`Kind::Float`].
     Float(f64),
     /// [`Kind::Text`].
-    Text(&'static str),
+    Text(String),
     /// [`Kind::Points`].
     Points(Vec<[f64; 2]>),
     /// [`Kind::Floats`].
@@ -114,6 +120,8 @@ pub enum Value {
     Point([f64; 2]),
     /// [`Kind::Matrix`], by rows.
     Matrix(Vec<Vec<f64>>),
+    /// [`Kind::Pairs`].
+    Pairs(Vec<[usize; 2]>),
     /// [`Kind::Record`]: the nested record's values, in its column order.
     Record(Vec<Value>),
     /// An optional column without a value.
@@ -144,6 +152,7 @@ pub fn field(name: &'static str, kind: Kind, doc: &'static str, null_means: f64)
         optional: false,
         null_means,
         doc,
+        missing_as_rows: false,
         nested: None,
     }
 }
@@ -207,6 +216,14 @@ scalar_column!([f64; 3], Floats, |x| Value::Floats(x.to_vec()));
 scalar_column!([f64; 4], Floats, |x| Value::Floats(x.to_vec()));
 scalar_column!([usize; 4], Indices, |x| Value::Indices(x.to_vec()));
 scalar_column!([Vector2<f64>; 3], Points, |x| Value::Points(
+    x.iter().map(|v| [v.x, v.y]).collect()
+));
+scalar_column!([[usize; 2]; 2], Pairs, |x| Value::Pairs(x.to_vec()));
+scalar_column!(String, Text, |x| Value::Text(x.clone()));
+scalar_column!([Vector2<f64>; 4], Points, |x| Value::Points(
+    x.iter().map(|v| [v.x, v.y]).collect()
+));
+scalar_column!([Vector2<f64>; 2], Points, |x| Value::Points(
     x.iter().map(|v| [v.x, v.y]).collect()
 ));
 scalar_column!([Point2<f64>; 4], Points, |x| Value::Points(
@@ -281,7 +298,8 @@ fn edit_distance(a: &str, b: &str) -> usize {
 /// the settings groups, given as flat keywords), `=> inline` (in line in the table,
 /// nested in serde, so that a deserialisation error keeps the field's path),
 /// `=> skip` (not a column, not serialised: set by the code, such as the seed a run
-/// is given) or `=> null_is_inf` (a null real read back means `inf`). Struct attributes pass through; with the
+/// is given), `=> nan_rows` (a missing `(k, 2)` value shows as rows of NaN) or
+/// `=> null_is_inf` (a null real read back means `inf`). Struct attributes pass through; with the
 /// cargo feature `serde` it also derives `Serialize` and `Deserialize`.
 ///
 /// # Example
@@ -364,6 +382,9 @@ macro_rules! record {
         $crate::record!(@struct $head
             [$($done)* $($doc)* #[cfg_attr(feature = "serde", serde(flatten))] pub $field: $ty,] $($rest)*);
     };
+    (@struct $head:tt [$($done:tt)*] [$($doc:tt)*] $field:ident $ty:ty [nan_rows] $($rest:tt)*) => {
+        $crate::record!(@struct $head [$($done)* $($doc)* pub $field: $ty,] $($rest)*);
+    };
     (@struct $head:tt [$($done:tt)*] [$($doc:tt)*] $field:ident $ty:ty [skip] $($rest:tt)*) => {
         $crate::record!(@struct $head
             [$($done)* $($doc)* #[cfg_attr(feature = "serde", serde(skip))] pub $field: $ty,] $($rest)*);
@@ -383,6 +404,12 @@ macro_rules! record {
         $out.extend(<$ty as $crate::record::Record>::fields());
     };
     (@describe $out:ident, $field:ident, $ty:ty, $doc:expr, skip) => {};
+    (@describe $out:ident, $field:ident, $ty:ty, $doc:expr, nan_rows) => {
+        <$ty as $crate::record::Column>::describe(stringify!($field), $doc, f64::NAN, &mut $out);
+        if let Some(last) = $out.last_mut() {
+            last.missing_as_rows = true;
+        }
+    };
     (@describe $out:ident, $field:ident, $ty:ty, $doc:expr, inline) => {
         $out.extend(<$ty as $crate::record::Record>::fields());
     };

@@ -277,6 +277,42 @@ impl record::Column for Vec<Contact> {
     }
 }
 
+/// An optional list of contacts (a construction that may not reach its contacts)
+/// shows as two columns: the points and their `t`.
+impl record::Column for Option<Vec<Contact>> {
+    fn describe(
+        name: &'static str,
+        doc: &'static str,
+        null_means: f64,
+        out: &mut Vec<record::Field>,
+    ) {
+        out.extend([
+            record::Field {
+                optional: true,
+                ..record::field(name, record::Kind::Points, doc, null_means)
+            },
+            record::Field {
+                optional: true,
+                ..record::field(
+                    "t",
+                    record::Kind::Floats,
+                    "Parameter of each contact along its edge, in (0, 1).",
+                    null_means,
+                )
+            },
+        ]);
+    }
+    fn push(&self, out: &mut Vec<record::Value>) {
+        match self {
+            None => out.extend([record::Value::Missing, record::Value::Missing]),
+            Some(contacts) => out.extend([
+                record::Value::Points(contacts.iter().map(|c| [c.point.x, c.point.y]).collect()),
+                record::Value::Floats(contacts.iter().map(|c| c.t).collect()),
+            ]),
+        }
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {

@@ -7,6 +7,7 @@ use crate::geometry::points::{area_centroid, clip_half_plane, convex_hull, signe
 use crate::geometry::Polygon;
 use crate::grasp::contact::Contact;
 use crate::grasp::wrench::primitive_wrenches;
+use crate::record::{self, field, Field, Kind, Value};
 use nalgebra::{Matrix3, Point2, Vector2};
 
 /// Intersections in step 4 smaller than this fraction of `rho^2` count as empty.
@@ -25,37 +26,85 @@ fn centroid(p: &[Point2<f64>]) -> Point2<f64> {
     }
 }
 
-/// The result of the construction on one pairing of four edges.
-#[derive(Debug, Clone, PartialEq)]
-pub struct NguyenGrasp {
-    /// The edges in construction order: `e1, e2` paired against `e3, e4`.
-    pub edges: [usize; 4],
-    /// Sector `C12` (step 1), when the normals of `e1, e2` are not parallel.
-    pub sector12: Option<Sector>,
-    /// Sector `C34` (step 1).
-    pub sector34: Option<Sector>,
-    /// The counter-overlap `C = C12 ∩ -C34` (step 2).
-    pub sector: Option<Sector>,
-    /// Parallelogram `Π12` (step 3), counter-clockwise.
-    pub parallelogram12: Option<[Point2<f64>; 4]>,
-    /// Parallelogram `Π34` (step 3).
-    pub parallelogram34: Option<[Point2<f64>; 4]>,
-    /// The chosen `P12` (step 4).
-    pub p12: Option<Point2<f64>>,
-    /// The chosen `P34` (step 4).
-    pub p34: Option<Point2<f64>>,
-    /// The depth of the choice (see the module docs), NaN when step 4 was not reached.
-    pub depth: f64,
-    /// The contacts on `e1 .. e4` (step 5).
-    pub contacts: Option<Vec<Contact>>,
-    /// Normal force magnitudes (positive, summing to 1) that balance, when found.
-    pub magnitudes: Option<[f64; 4]>,
-    /// The exact frictionless test's verdict on the contacts (step 6).
-    pub force_closure: bool,
-    /// Ferrari–Canny epsilon of the contacts at `mu = 0` (0 when not force closure).
-    pub epsilon: f64,
-    /// The step that failed (1 to 6) and why; `None` when the construction succeeded.
-    pub failure: Option<(u8, String)>,
+crate::record! {
+    /// The result of the construction on one pairing of four edges.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct NguyenGrasp {
+        /// The step that failed (1 to 6) and why; `None` when the construction succeeded.
+        pub failure: Option<(u8, String)>,
+        /// The edges in construction order e1, e2, e3, e4: e1, e2 paired against e3, e4.
+        pub edges: [usize; 4],
+        /// The pairing ((e1, e2), (e3, e4)).
+        pub pairing: [[usize; 2]; 2],
+        /// The inward normals of e1 .. e4 (4, 2).
+        pub normals: [Vector2<f64>; 4],
+        /// Sector C12 (step 1), when the normals of e1, e2 are not parallel.
+        pub sector12: Option<Sector>,
+        /// Sector C34 (step 1), when the normals of e3, e4 are not parallel.
+        pub sector34: Option<Sector>,
+        /// The counter-overlap C = C12 ∩ -C34 (step 2).
+        pub sector: Option<Sector>,
+        /// Parallelogram Π12 (step 3), counter-clockwise (4, 2).
+        pub parallelogram12: Option<[Point2<f64>; 4]>,
+        /// Parallelogram Π34 (step 3), counter-clockwise (4, 2).
+        pub parallelogram34: Option<[Point2<f64>; 4]>,
+        /// The chosen P12 (step 4).
+        pub p12: Option<Point2<f64>>,
+        /// The chosen P34 (step 4).
+        pub p34: Option<Point2<f64>>,
+        /// The depth of the choice, 1 at the ideal and 0 where the construction breaks down (NaN when step 4 was not reached); higher is better.
+        pub depth: f64,
+        /// The contacts on e1 .. e4 (step 5).
+        pub contacts: Option<Vec<Contact>>,
+        /// Normal force magnitudes (4,), positive and summing to 1, that balance, when found.
+        pub magnitudes: Option<[f64; 4]>,
+        /// The exact frictionless test's verdict on the contacts (step 6).
+        pub force_closure: bool,
+        /// Ferrari–Canny epsilon of the contacts at mu = 0 (0 when not force closure); higher is better.
+        pub epsilon: f64,
+    }
+}
+
+/// A construction's failure shows as three columns: `ok`, `failed_step` and `reason`.
+impl record::Column for Option<(u8, String)> {
+    fn describe(_name: &'static str, _doc: &'static str, null_means: f64, out: &mut Vec<Field>) {
+        out.extend([
+            field(
+                "ok",
+                Kind::Bool,
+                "Whether the construction succeeded: a verified force-closure grasp.",
+                null_means,
+            ),
+            Field {
+                optional: true,
+                ..field(
+                    "failed_step",
+                    Kind::Count,
+                    "The step that failed, 1 to 6 (None on success).",
+                    null_means,
+                )
+            },
+            Field {
+                optional: true,
+                ..field(
+                    "reason",
+                    Kind::Text,
+                    "Why, naming the step and the edges (None on success).",
+                    null_means,
+                )
+            },
+        ]);
+    }
+    fn push(&self, out: &mut Vec<Value>) {
+        match self {
+            None => out.extend([Value::Bool(true), Value::Missing, Value::Missing]),
+            Some((step, reason)) => out.extend([
+                Value::Bool(false),
+                Value::Count(usize::from(*step)),
+                Value::Text(reason.clone()),
+            ]),
+        }
+    }
 }
 
 impl NguyenGrasp {
@@ -64,9 +113,11 @@ impl NguyenGrasp {
         self.failure.is_none()
     }
 
-    fn empty(edges: [usize; 4]) -> NguyenGrasp {
+    fn empty(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
         NguyenGrasp {
             edges,
+            pairing: [[edges[0], edges[1]], [edges[2], edges[3]]],
+            normals: edges.map(|e| polygon.inward_normal(e)),
             sector12: None,
             sector34: None,
             sector: None,
@@ -106,7 +157,7 @@ impl NguyenGrasp {
 /// assert_eq!(g.failure.unwrap().0, 1);
 /// ```
 pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
-    let mut g = NguyenGrasp::empty(edges);
+    let mut g = NguyenGrasp::empty(polygon, edges);
     let n = edges.map(|e| polygon.inward_normal(e));
     // Step 1.
     g.sector12 = Sector::between(n[0], n[1]);

@@ -2,6 +2,7 @@
 
 use crate::geometry::points::{clip_half_plane, signed_area};
 use crate::geometry::Polygon;
+use crate::record::{self, field, Field, Kind, Value};
 use nalgebra::{Point2, Vector2};
 use std::f64::consts::{PI, TAU};
 
@@ -11,6 +12,7 @@ pub const SECTOR_TOLERANCE: f64 = 1e-12;
 
 /// A sector of directions: the angles `start ..= start + width`, `0 < width < pi`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Sector {
     /// Angle of the first bounding ray, in `(-pi, pi]`.
     pub start: f64,
@@ -174,4 +176,45 @@ pub(super) fn in_cone(region: &[Point2<f64>], sector: &Sector, negate: bool) -> 
         return k;
     }
     clip_half_plane(&k, Vector2::new(hi.y, -hi.x), 0.0)
+}
+
+/// The column beside a sector's angle interval that holds its bounding directions.
+fn directions_column(name: &'static str) -> &'static str {
+    match name {
+        "sector12" => "sector12_directions",
+        "sector34" => "sector34_directions",
+        "sector" => "sector_directions",
+        _ => "directions",
+    }
+}
+
+/// A sector shows as two columns: its angle interval `[start, end]` in radians
+/// (counter-clockwise), and `<name>_directions`, its two bounding unit vectors.
+impl record::Column for Option<Sector> {
+    fn describe(name: &'static str, doc: &'static str, null_means: f64, out: &mut Vec<Field>) {
+        out.extend([
+            Field {
+                optional: true,
+                ..field(name, Kind::Floats, doc, null_means)
+            },
+            Field {
+                optional: true,
+                ..field(
+                    directions_column(name),
+                    Kind::Points,
+                    "The sector's two bounding unit vectors (2, 2).",
+                    null_means,
+                )
+            },
+        ]);
+    }
+    fn push(&self, out: &mut Vec<Value>) {
+        match self {
+            None => out.extend([Value::Missing, Value::Missing]),
+            Some(s) => out.extend([
+                Value::Floats(vec![s.start, s.end()]),
+                Value::Points(s.directions().iter().map(|d| [d.x, d.y]).collect()),
+            ]),
+        }
+    }
 }

@@ -36,7 +36,7 @@ crate::record! {
         /// Least friction coefficient at which an equilibrium exists (inf if none); lower is better.
         pub required_friction: f64 => null_is_inf,
         /// Equilibrium forces at the required friction (k, 2), normal parts summing to 1 (NaN without an equilibrium).
-        pub forces: Option<Vec<Vector2<f64>>>,
+        pub forces: Option<Vec<Vector2<f64>>> => nan_rows,
         /// Where the lines of action of the equilibrium forces meet (None when they are parallel).
         pub focus: Option<Point2<f64>>,
         /// Distance from the focus to the centroid over rho (NaN without a focus); lower is better.

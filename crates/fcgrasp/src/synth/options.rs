@@ -147,7 +147,7 @@ impl Column for Objective {
         out.push(field(name, Kind::Text, doc, null_means));
     }
     fn push(&self, out: &mut Vec<Value>) {
-        out.push(Value::Text(self.name()));
+        out.push(Value::Text(self.name().to_string()));
     }
 }
 
@@ -162,7 +162,7 @@ impl Column for Approach {
     fn push(&self, out: &mut Vec<Value>) {
         out.push(match self {
             Approach::Auto => Value::Missing,
-            other => Value::Text(other.name()),
+            other => Value::Text(other.name().to_string()),
         });
     }
 }
