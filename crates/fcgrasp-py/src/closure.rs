@@ -40,13 +40,27 @@ where
     T: numpy::Element + Send,
     F: Fn(&[nalgebra::Vector3<f64>]) -> T + Sync + Send,
 {
-    let (points, fingers) = batch_of(&contacts)?;
+    batch_values(py, &contacts, |points, fingers| {
+        batch::evaluate(&polygon.inner, points, fingers, mu, measure)
+    })
+}
+
+/// One value per grasp of a `(B, k, 2)` batch, computed by `evaluate(points,
+/// fingers)` with the GIL released (an empty array for `k = 0`).
+pub fn batch_values<'py, T, E>(
+    py: Python<'py>,
+    contacts: &PyReadonlyArray3<'_, f64>,
+    evaluate: E,
+) -> PyResult<Bound<'py, PyArray1<T>>>
+where
+    T: numpy::Element + Send,
+    E: FnOnce(&[[f64; 2]], usize) -> fcgrasp::Result<Vec<T>> + Send,
+{
+    let (points, fingers) = batch_of(contacts)?;
     if fingers == 0 {
         return Ok(PyArray1::from_vec(py, Vec::new()));
     }
-    let values = py
-        .detach(|| batch::evaluate(&polygon.inner, &points, fingers, mu, measure))
-        .py(py)?;
+    let values = py.detach(|| evaluate(&points, fingers)).py(py)?;
     Ok(PyArray1::from_vec(py, values))
 }
 

@@ -2,13 +2,14 @@
 
 use crate::error::IntoPyResult;
 use crate::geometry::{points_of, py_bool, PyPolygon};
-use crate::record;
+use crate::record::RecordClass;
 use fcgrasp::equilibrium::{self, ThreeForceEquilibrium};
 use fcgrasp::grasp::contacts_at_points;
-use fcgrasp::record::{Field, Record};
+use fcgrasp::record::{Field, Record, Value};
 use numpy::PyReadonlyArray2;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyType};
+use pyo3::types::PyDict;
+use std::borrow::Cow;
 use std::sync::OnceLock;
 
 /// The equilibrium analysis of three forces (immutable).
@@ -17,31 +18,24 @@ pub struct PyThreeForceEquilibrium {
     inner: ThreeForceEquilibrium,
 }
 
-impl PyThreeForceEquilibrium {
-    /// Column `index` (the installed properties' getter).
-    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
-        let this = obj.cast::<PyThreeForceEquilibrium>()?.get();
-        let values = this.inner.values();
-        record::to_python(obj.py(), &fields()[index], &values[index], 3).map(Bound::unbind)
+impl RecordClass for PyThreeForceEquilibrium {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(ThreeForceEquilibrium::fields)
     }
-}
-
-/// The columns of a `ThreeForceEquilibrium`, from the core's declaration.
-pub fn fields() -> &'static [Field] {
-    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(ThreeForceEquilibrium::fields)
-}
-
-/// Installs the columns' properties on `ThreeForceEquilibrium`.
-pub fn install(class: &Bound<'_, PyType>) -> PyResult<()> {
-    record::install_properties(class, fields(), 0, PyThreeForceEquilibrium::column)
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Owned(self.inner.values())
+    }
+    fn rows(&self) -> usize {
+        3
+    }
 }
 
 #[pymethods]
 impl PyThreeForceEquilibrium {
     /// A JSON-serialisable dict of every column.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        record::dict(py, fields(), &self.inner.values())
+        self.record_dict(py)
     }
 
     fn __repr__(&self) -> String {

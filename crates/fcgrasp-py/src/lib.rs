@@ -18,6 +18,7 @@ mod synth;
 use fcgrasp::record::Record;
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
+use record::RecordClass;
 
 /// The columns of one of the core's records, as `(name, kind, optional, null_means,
 /// doc, missing_as_rows)` tuples: what every Python list of fields (the result records, the batch
@@ -25,12 +26,12 @@ use pyo3::types::PyTuple;
 #[pyfunction]
 fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTuple>> {
     let fields = match record {
-        "GraspAnalysis" => quality::analysis_fields().to_vec(),
-        "Solution" => synth::solution_fields().to_vec(),
-        "SolveSettings" => synth::settings_fields().to_vec(),
+        "GraspAnalysis" => quality::PyGraspAnalysis::fields().to_vec(),
+        "Solution" => synth::PySolution::fields().to_vec(),
+        "SolveSettings" => synth::PySolveSettings::fields().to_vec(),
         "QualitySettings" => fcgrasp::QualitySettings::fields(),
-        "ThreeForceEquilibrium" => equilibrium::fields().to_vec(),
-        "NguyenGrasp" => nguyen::fields().to_vec(),
+        "ThreeForceEquilibrium" => equilibrium::PyThreeForceEquilibrium::fields().to_vec(),
+        "NguyenGrasp" => nguyen::PyNguyenGrasp::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
                 "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\" or \"NguyenGrasp\""
@@ -72,13 +73,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(approach::approachable, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
-    quality::install(&py.get_type::<quality::PyGraspAnalysis>())?;
-    equilibrium::install(&py.get_type::<equilibrium::PyThreeForceEquilibrium>())?;
-    nguyen::install(&py.get_type::<nguyen::PyNguyenGrasp>())?;
-    synth::install(
-        &py.get_type::<synth::PySolution>(),
-        &py.get_type::<synth::PySolveSettings>(),
-    )?;
+    record::install::<quality::PyGraspAnalysis>(py, 0)?;
+    // A solution's grasp columns are the analysis's (`Solution.analysis`); its own follow.
+    let own = fcgrasp::PolygonFrame::fields().len() + fcgrasp::Analysis::fields().len();
+    record::install::<synth::PySolution>(py, own)?;
+    record::install::<synth::PySolveSettings>(py, 0)?;
+    record::install::<equilibrium::PyThreeForceEquilibrium>(py, 0)?;
+    record::install::<nguyen::PyNguyenGrasp>(py, 0)?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
     // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
     // panic out of a process's first call; during the import it becomes an ImportError.

@@ -2,11 +2,12 @@
 
 use crate::error::{to_py_err, IntoPyResult};
 use crate::geometry::{py_bool, PyPolygon};
-use crate::record;
+use crate::record::{self, RecordClass};
 use fcgrasp::nguyen::{self, NguyenGrasp};
-use fcgrasp::record::{Field, Record};
+use fcgrasp::record::{Field, Record, Value};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyType};
+use pyo3::types::PyDict;
+use std::borrow::Cow;
 use std::sync::OnceLock;
 
 /// The result of Nguyen's construction on four edges (immutable): one read-only
@@ -20,24 +21,19 @@ impl PyNguyenGrasp {
     fn new(inner: NguyenGrasp) -> Self {
         PyNguyenGrasp { inner }
     }
+}
 
-    /// Column `index` (the installed properties' getter).
-    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
-        let this = obj.cast::<PyNguyenGrasp>()?.get();
-        let values = this.inner.values();
-        record::to_python(obj.py(), &fields()[index], &values[index], 4).map(Bound::unbind)
+impl RecordClass for PyNguyenGrasp {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(NguyenGrasp::fields)
     }
-}
-
-/// The columns of a `NguyenGrasp`, from the core's declaration.
-pub fn fields() -> &'static [Field] {
-    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(NguyenGrasp::fields)
-}
-
-/// Installs the columns' properties on `NguyenGrasp`.
-pub fn install(class: &Bound<'_, PyType>) -> PyResult<()> {
-    record::install_properties(class, fields(), 0, PyNguyenGrasp::column)
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Owned(self.inner.values())
+    }
+    fn rows(&self) -> usize {
+        4
+    }
 }
 
 #[pymethods]
@@ -48,7 +44,7 @@ impl PyNguyenGrasp {
 
     /// A JSON-serialisable dict of every column (missing parts and NaN become None).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        record::dict(py, fields(), &self.inner.values())
+        self.record_dict(py)
     }
 
     /// Pickle support: the construction, field by field.

@@ -1,15 +1,16 @@
 //! The batched required friction, and `analyze` with its `GraspAnalysis` result
 //! class, whose columns come from the core's `Analysis` declaration.
 
-use crate::closure::batch_of;
+use crate::closure::batch_values;
 use crate::error::IntoPyResult;
 use crate::geometry::PyPolygon;
-use crate::record::{self, settings_over_defaults, Framed};
-use fcgrasp::record::Field;
+use crate::record::{self, settings_over_defaults, Framed, RecordClass};
+use fcgrasp::record::{Field, Value};
 use fcgrasp::{batch, quality, Analysis, QualitySettings};
 use numpy::{PyArray1, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyType};
+use pyo3::types::PyDict;
+use std::borrow::Cow;
 use std::sync::OnceLock;
 
 /// Required friction of each grasp in a `(B, k, 2)` batch; `mu` is checked like
@@ -22,25 +23,12 @@ pub fn required_friction<'py>(
     mu: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
     fcgrasp::error::check_mu(mu).py(py)?;
-    let (points, fingers) = batch_of(&contacts)?;
-    if fingers == 0 {
-        return Ok(PyArray1::from_vec(py, Vec::new()));
-    }
     let inner = &polygon.inner;
-    let values = py
-        .detach(|| {
-            batch::evaluate_contacts(inner, &points, fingers, |c| {
-                quality::required_friction(inner, c).0
-            })
+    batch_values(py, &contacts, |points, fingers| {
+        batch::evaluate_contacts(inner, points, fingers, |c| {
+            quality::required_friction(inner, c).0
         })
-        .py(py)?;
-    Ok(PyArray1::from_vec(py, values))
-}
-
-/// The columns of a `GraspAnalysis`: the polygon's frame, then the analysis.
-pub fn analysis_fields() -> &'static [Field] {
-    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(Framed::<Analysis>::fields)
+    })
 }
 
 /// Full analysis of one grasp; `options` are the quality settings over the core's
@@ -82,18 +70,19 @@ impl PyGraspAnalysis {
             data: Framed::new(inner, polygon),
         }
     }
+}
 
-    /// Column `index` of a `GraspAnalysis` (the installed properties' getter).
-    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
-        let this = obj.cast::<PyGraspAnalysis>()?.get();
-        let field = &analysis_fields()[index];
-        record::to_python(
-            obj.py(),
-            field,
-            &this.data.values()[index],
-            this.data.inner.contacts.len(),
-        )
-        .map(Bound::unbind)
+/// The columns of a `GraspAnalysis`: the polygon's frame, then the analysis.
+impl RecordClass for PyGraspAnalysis {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(Framed::<Analysis>::fields)
+    }
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Borrowed(self.data.values())
+    }
+    fn rows(&self) -> usize {
+        self.data.inner.contacts.len()
     }
 }
 
@@ -102,7 +91,7 @@ impl PyGraspAnalysis {
     /// A JSON-serialisable dict of every column; values that are not finite (no
     /// focus, no equilibrium at any friction) become `None`.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        record::dict(py, analysis_fields(), self.data.values())
+        self.record_dict(py)
     }
 
     /// Deprecated name of `paper_fitness`.
@@ -151,9 +140,4 @@ pub fn _restore_analysis(
         record::from_state(analysis)?,
         &polygon,
     ))
-}
-
-/// Installs the columns' properties on `GraspAnalysis`.
-pub fn install(class: &Bound<'_, PyType>) -> PyResult<()> {
-    record::install_properties(class, analysis_fields(), 0, PyGraspAnalysis::column)
 }

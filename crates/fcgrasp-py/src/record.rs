@@ -8,6 +8,7 @@ use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyTuple, PyType};
 use pyo3::IntoPyObjectExt;
+use pyo3::PyClass;
 use std::sync::OnceLock;
 
 /// A result on a polygon, as the Python classes hold it: the polygon's frame and the
@@ -188,10 +189,42 @@ pub fn dict<'py>(
     Ok(d)
 }
 
-/// Installs one read-only property on `class` for each column of `fields` from
-/// `first` on, with the column's doc; `column(obj, index)` gives the value of column
-/// `index` of the instance `obj`.
-pub fn install_properties(
+/// A Python class whose columns are a core record's: its properties and `to_dict`
+/// come from [`RecordClass::fields`] and [`RecordClass::values`].
+pub trait RecordClass: PyClass<Frozen = pyo3::pyclass::boolean_struct::True> + Sync {
+    /// The columns, in order.
+    fn fields() -> &'static [Field];
+    /// One value per column.
+    fn values(&self) -> std::borrow::Cow<'_, [Value]>;
+    /// The rows of a missing `(k, 2)` column shown as NaN (the number of contacts).
+    fn rows(&self) -> usize {
+        0
+    }
+    /// `to_dict`: one JSON-ready value per column.
+    fn record_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        dict(py, Self::fields(), &self.values())
+    }
+}
+
+/// The value of column `index` of the instance `obj` (the properties' getter).
+fn column<C: RecordClass>(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
+    let this = obj.cast::<C>()?.get();
+    to_python(
+        obj.py(),
+        &C::fields()[index],
+        &this.values()[index],
+        this.rows(),
+    )
+    .map(Bound::unbind)
+}
+
+/// Installs one read-only property on the class `C` for each of its columns from
+/// `first` on, with the column's doc.
+pub fn install<C: RecordClass>(py: Python<'_>, first: usize) -> PyResult<()> {
+    install_properties(&py.get_type::<C>(), C::fields(), first, column::<C>)
+}
+
+fn install_properties(
     class: &Bound<'_, PyType>,
     fields: &[Field],
     first: usize,

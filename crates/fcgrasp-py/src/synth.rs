@@ -5,26 +5,14 @@ use crate::error::IntoPyResult;
 use crate::geometry::PyPolygon;
 use crate::interrupt::run_interruptible;
 use crate::quality::PyGraspAnalysis;
-use crate::record::{self, settings_over_defaults, Framed};
-use fcgrasp::record::{Field, Record};
+use crate::record::{self, settings_over_defaults, Framed, RecordClass};
+use fcgrasp::record::{Field, Record, Value};
 use fcgrasp::synth::{self, Control, Evaluation};
-use fcgrasp::{Polygon, PolygonFrame, Solution, SolveSettings};
+use fcgrasp::{Polygon, Solution, SolveSettings};
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyType};
+use pyo3::types::PyDict;
+use std::borrow::Cow;
 use std::sync::OnceLock;
-
-/// The columns of a `Solution`: the polygon's frame, then the core's `Solution`
-/// (the grasp's analysis in line, the run's own fields and its settings).
-pub fn solution_fields() -> &'static [Field] {
-    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(Framed::<Solution>::fields)
-}
-
-/// The columns of `SolveSettings`.
-pub fn settings_fields() -> &'static [Field] {
-    static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
-    FIELDS.get_or_init(SolveSettings::fields)
-}
 
 /// The GA's outputs for one shape; `fcgrasp.GraspResult` wraps it.
 #[pyclass(name = "Solution", module = "fcgrasp._core", frozen)]
@@ -40,18 +28,20 @@ impl PySolution {
             polygon,
         }
     }
+}
 
-    /// Column `index` of a `Solution` (the installed properties' getter).
-    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
-        let this = obj.cast::<PySolution>()?.get();
-        let rows = this.data.inner.analysis.contacts.len();
-        record::to_python(
-            obj.py(),
-            &solution_fields()[index],
-            &this.data.values()[index],
-            rows,
-        )
-        .map(Bound::unbind)
+/// The columns of a `Solution`: the polygon's frame, then the core's `Solution`
+/// (the grasp's analysis in line, the run's own fields and its settings).
+impl RecordClass for PySolution {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(Framed::<Solution>::fields)
+    }
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Borrowed(self.data.values())
+    }
+    fn rows(&self) -> usize {
+        self.data.inner.analysis.contacts.len()
     }
 }
 
@@ -65,7 +55,7 @@ impl PySolution {
 
     /// A JSON-serialisable dict of every column (non-finite numbers become `None`).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        record::dict(py, solution_fields(), self.data.values())
+        self.record_dict(py)
     }
 
     /// Pickle support: the polygon's vertices and the solution, field by field.
@@ -110,12 +100,14 @@ pub struct PySolveSettings {
     pub(crate) options: SolveSettings,
 }
 
-impl PySolveSettings {
-    /// Setting `index` of a `SolveSettings` (the installed properties' getter).
-    pub fn column(obj: &Bound<'_, PyAny>, index: usize) -> PyResult<Py<PyAny>> {
-        let this = obj.cast::<PySolveSettings>()?.get();
-        let values = this.options.values();
-        record::to_python(obj.py(), &settings_fields()[index], &values[index], 0).map(Bound::unbind)
+/// The columns of `SolveSettings`: every setting.
+impl RecordClass for PySolveSettings {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(SolveSettings::fields)
+    }
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Owned(self.options.values())
     }
 }
 
@@ -132,7 +124,7 @@ impl PySolveSettings {
     /// Every setting as a dict (a setting left to the run, such as the approach on
     /// an unknown polygon, is `None`).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        record::dict(py, settings_fields(), &self.options.values())
+        self.record_dict(py)
     }
 
     /// Pickle support: `SolveSettings(**settings)`.
@@ -234,12 +226,4 @@ pub fn solve_many(
 #[pyfunction]
 pub fn derive_seed(base: u64, index: u64) -> u64 {
     synth::derive_seed(base, index)
-}
-
-/// Installs the columns' properties on `Solution` and `SolveSettings`.
-pub fn install(solution: &Bound<'_, PyType>, settings: &Bound<'_, PyType>) -> PyResult<()> {
-    // The grasp's columns are the analysis's (`Solution.analysis`); the run's own follow.
-    let own = PolygonFrame::fields().len() + fcgrasp::Analysis::fields().len();
-    record::install_properties(solution, solution_fields(), own, PySolution::column)?;
-    record::install_properties(settings, settings_fields(), 0, PySolveSettings::column)
 }
