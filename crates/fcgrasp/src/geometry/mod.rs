@@ -3,6 +3,7 @@
 pub mod points;
 mod polygon;
 mod project;
+mod sweep;
 mod validate;
 
 pub use polygon::{Polygon, PolygonFrame};

@@ -84,7 +84,7 @@ impl Polygon {
                 o <= 0.0
             }
         });
-        let boundary = Boundary::new(&pts, ccw, centroid, rho)?;
+        let boundary = Boundary::new(&pts, ccw, centroid, rho);
         let inverse_perimeter = 1.0 / cumulative[n];
         Ok(Polygon {
             vertices: pts,

@@ -1,9 +1,9 @@
 //! Projection onto a polygon's boundary: the edges' frames, the direct scan of a few edges and parry's polyline for many.
 
-use crate::error::{Error, Result};
 use nalgebra::{Point2, Vector2};
 use parry2d_f64::query::PointQueryWithLocation;
 use parry2d_f64::shape::{Polyline, SegmentPointLocation};
+use std::sync::OnceLock;
 
 /// Up to this many edges `project` scans them; above, it uses parry's polyline tree.
 pub const DIRECT_PROJECTION_LIMIT: usize = 16;
@@ -184,8 +184,11 @@ pub struct BoundaryProjection {
 pub(super) struct Boundary {
     /// Per edge: start vertex, edge vector, unit direction, unit inward normal, length.
     edges: Vec<EdgeFrame>,
-    /// parry's polyline of the boundary, in centred coordinates in units of rho.
-    index: Polyline,
+    /// parry's polyline of the boundary, in centred coordinates in units of rho, built
+    /// on first use (most polygons never need it: few edges are scanned directly, and
+    /// contacts given as edges and parameters need no projection); `None` inside when
+    /// parry could not build it, and then every edge is searched.
+    index: OnceLock<Option<Polyline>>,
     /// The edges laid out for `project`'s scan (`None` with many edges, or with an
     /// edge whose square underflows: then parry's tree is used).
     scan: Option<Box<EdgeScan>>,
@@ -196,28 +199,8 @@ pub(super) struct Boundary {
 impl Boundary {
     /// The boundary of the validated polygon `pts` (counter-clockwise when `ccw`) with
     /// area centroid `centroid` and torque scale `rho`.
-    ///
-    /// # Errors
-    /// [`Error::InvalidPolygon`] when parry cannot index the boundary.
-    pub(super) fn new(
-        pts: &[Point2<f64>],
-        ccw: bool,
-        centroid: Point2<f64>,
-        rho: f64,
-    ) -> Result<Boundary> {
+    pub(super) fn new(pts: &[Point2<f64>], ccw: bool, centroid: Point2<f64>, rho: f64) -> Boundary {
         let n = pts.len();
-        // The projection index is built on centred coordinates in units of rho, where
-        // every coordinate is at most 1 in magnitude whatever the caller's scale.
-        let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
-        let unit: Vec<Point2<f64>> = pts
-            .iter()
-            .map(|p| Point2::from((p - centroid) / rho))
-            .collect();
-        let index = std::panic::catch_unwind(move || Polyline::new(unit, Some(indices))).map_err(|_| {
-            Error::InvalidPolygon(
-                "the boundary could not be indexed for projection; the coordinates are too extreme".into(),
-            )
-        })?;
         let edges: Vec<EdgeFrame> = (0..n)
             .map(|i| {
                 let delta = pts[(i + 1) % n] - pts[i];
@@ -242,17 +225,17 @@ impl Boundary {
         // The scan needs edges whose squares do not underflow (`EdgeScan::of` checks
         // their number).
         let scannable = edges.iter().all(|f: &EdgeFrame| f.length2 > 1e-290);
-        Ok(Boundary {
+        Boundary {
             scan: if scannable {
                 EdgeScan::of(&edges, centroid)
             } else {
                 None
             },
             edges,
-            index,
+            index: OnceLock::new(),
             centroid,
             rho,
-        })
+        }
     }
 
     /// The frame of edge `i` (taken modulo the number of edges).
@@ -305,6 +288,38 @@ impl Boundary {
         }
     }
 
+    /// parry's polyline of the boundary, built on first use. The index is built on
+    /// centred coordinates in units of rho, where every coordinate is at most 1 in
+    /// magnitude whatever the caller's scale.
+    fn index(&self) -> Option<&Polyline> {
+        self.index
+            .get_or_init(|| {
+                let n = self.edges.len();
+                let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
+                let unit: Vec<Point2<f64>> = self
+                    .edges
+                    .iter()
+                    .map(|f| Point2::from((f.start - self.centroid) / self.rho))
+                    .collect();
+                std::panic::catch_unwind(move || Polyline::new(unit, Some(indices))).ok()
+            })
+            .as_ref()
+    }
+
+    /// The edge nearest `p` by a search of every edge (the lowest index on a tie), and
+    /// its parameter: the fallback when parry's index could not be built.
+    fn nearest_by_search(&self, p: Point2<f64>) -> (usize, f64) {
+        let mut best = (0, 0.0, f64::INFINITY);
+        for (edge, f) in self.edges.iter().enumerate() {
+            let t = f.parameter(p - f.start);
+            let distance = length(p - (f.start + f.delta * t));
+            if distance < best.2 {
+                best = (edge, t, distance);
+            }
+        }
+        (best.0, best.1)
+    }
+
     /// The edge, parameter and point of the boundary nearest `p`; `None` for a point
     /// more than `1e100 rho` from the centroid (or not finite).
     #[inline]
@@ -319,11 +334,10 @@ impl Boundary {
             let edge = scan.nearest(offset);
             let f = self.frame(edge);
             (edge, f.parameter(p - f.start))
-        } else {
+        } else if let Some(index) = self.index() {
             let local = Point2::from(offset / self.rho);
-            let (_, (segment, location)) = self
-                .index
-                .project_local_point_and_get_location(&local, false);
+            let (_, (segment, location)) =
+                index.project_local_point_and_get_location(&local, false);
             // parry picks the edge; the parameter is recomputed in the caller's
             // coordinates, so that e.g. an exact midpoint gives t = 0.5 exactly.
             let edge = segment as usize;
@@ -334,6 +348,8 @@ impl Boundary {
                 SegmentPointLocation::OnEdge(_) => f.parameter(p - f.start),
             };
             (edge, t)
+        } else {
+            self.nearest_by_search(p)
         };
         let f = self.frame(edge);
         Some((edge, t, f.start + f.delta * t))
@@ -347,11 +363,23 @@ impl Boundary {
         max_distance: f64,
     ) -> Option<f64> {
         use parry2d_f64::query::{Ray, RayCast};
+        use parry2d_f64::shape::Segment;
         // The index lives in centred coordinates in units of rho.
         let local = Point2::from((origin - self.centroid) / self.rho);
-        self.index
-            .cast_local_ray(&Ray::new(local, direction), max_distance / self.rho, false)
-            .map(|toi| toi * self.rho)
+        let ray = Ray::new(local, direction);
+        let max_toi = max_distance / self.rho;
+        let toi = match self.index() {
+            Some(index) => index.cast_local_ray(&ray, max_toi, false),
+            None => self
+                .edges
+                .iter()
+                .filter_map(|f| {
+                    let a = Point2::from((f.start - self.centroid) / self.rho);
+                    Segment::new(a, a + f.delta / self.rho).cast_local_ray(&ray, max_toi, false)
+                })
+                .min_by(f64::total_cmp),
+        };
+        toi.map(|toi| toi * self.rho)
     }
 }
 

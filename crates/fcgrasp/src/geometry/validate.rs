@@ -1,6 +1,7 @@
 //! The validation of a simple polygon's vertex list, in named steps, each naming the vertex or edges at fault.
 
 use super::points::{orient, twice_signed_area};
+use super::sweep::first_touching_pair;
 use crate::error::{short, Error, Result};
 use nalgebra::Point2;
 
@@ -189,30 +190,8 @@ fn all_collinear(pts: &[Point2<f64>]) -> bool {
     (1..n).all(|i| orient(&pts[0], &pts[far], &pts[i]) == 0.0)
 }
 
-/// Whether `q`, known to be collinear with segment `a b`, lies within its bounding box.
-fn within_box(a: &Point2<f64>, b: &Point2<f64>, q: &Point2<f64>) -> bool {
-    q.x >= a.x.min(b.x) && q.x <= a.x.max(b.x) && q.y >= a.y.min(b.y) && q.y <= a.y.max(b.y)
-}
-
-/// Exact test whether closed segments `a b` and `c d` share any point.
-fn segments_touch(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>, d: &Point2<f64>) -> bool {
-    let d1 = orient(a, b, c);
-    let d2 = orient(a, b, d);
-    let d3 = orient(c, d, a);
-    let d4 = orient(c, d, b);
-    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
-        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
-    {
-        return true;
-    }
-    (d1 == 0.0 && within_box(a, b, c))
-        || (d2 == 0.0 && within_box(a, b, d))
-        || (d3 == 0.0 && within_box(c, d, a))
-        || (d4 == 0.0 && within_box(c, d, b))
-}
-
 /// Rejects edges that fold back at a vertex, then touching or crossing edges with a
-/// sweep over the edges' x-extents.
+/// Shamos–Hoey sweep (`sweep.rs`), O(n log n).
 fn check_simple(pts: &[Point2<f64>]) -> Result<()> {
     let n = pts.len();
     for i in 0..n {
@@ -224,34 +203,10 @@ fn check_simple(pts: &[Point2<f64>]) -> Result<()> {
             )));
         }
     }
-    let edge = |i: usize| (&pts[i], &pts[(i + 1) % n]);
-    let mut order: Vec<usize> = (0..n).collect();
-    let min_x = |i: usize| pts[i].x.min(pts[(i + 1) % n].x);
-    let max_x = |i: usize| pts[i].x.max(pts[(i + 1) % n].x);
-    order.sort_by(|&a, &b| {
-        min_x(a)
-            .partial_cmp(&min_x(b))
-            .unwrap_or(std::cmp::Ordering::Equal)
-    });
-    let mut active: Vec<usize> = Vec::new();
-    for &i in &order {
-        let x = min_x(i);
-        active.retain(|&j| max_x(j) >= x);
-        let (a, b) = edge(i);
-        for &j in &active {
-            let adjacent = (i + 1) % n == j || (j + 1) % n == i;
-            if adjacent {
-                continue;
-            }
-            let (c, d) = edge(j);
-            if segments_touch(a, b, c, d) {
-                let (e1, e2) = (i.min(j), i.max(j));
-                return Err(Error::InvalidPolygon(format!(
-                    "edges {e1} and {e2} intersect; the polygon must be simple (no crossing or touching edges)"
-                )));
-            }
-        }
-        active.push(i);
+    if let Some((e1, e2)) = first_touching_pair(pts) {
+        return Err(Error::InvalidPolygon(format!(
+            "edges {e1} and {e2} intersect; the polygon must be simple (no crossing or touching edges)"
+        )));
     }
     Ok(())
 }
