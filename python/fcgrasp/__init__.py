@@ -26,6 +26,7 @@ from .errors import (
 )
 from . import batch, io, record, shapes
 from .imaging import ImageOutline, image_outline, polygon_from_image, read_image
+from .imaging import image_outlines, polygons_from_image
 from .approach import approachable
 from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
 from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps

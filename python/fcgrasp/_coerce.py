@@ -37,6 +37,12 @@ def core_polygon(vertices: Any) -> _core.Polygon:
         return compiled
     exterior = getattr(vertices, "exterior", None)
     if exterior is not None and hasattr(exterior, "coords"):
+        interiors = list(getattr(vertices, "interiors", None) or ())
+        if interiors:
+            raise InvalidPolygonError(
+                f"the polygon has {len(interiors)} interior ring(s) (holes), which fcgrasp.Polygon cannot "
+                "represent; dropping them would misstate its area and centroid"
+            )
         vertices = list(exterior.coords)
     arr = _float_array(vertices, "vertices", InvalidPolygonError)
     if arr.ndim != 2 or arr.shape[1] != 2:

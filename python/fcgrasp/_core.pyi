@@ -33,6 +33,7 @@ __all__ = [
     "is_equilibrium",
     "is_force_closure",
     "outline",
+    "outlines",
     "required_friction",
     "wrenches",
 ]
@@ -217,6 +218,18 @@ def outline(
     max_vertices: Optional[int] = None,
     invert: bool = False,
 ) -> tuple[npt.NDArray[np.float64], float, float, int]: ...
+def outlines(
+    pixels: npt.NDArray[np.uint8],
+    min_area: int,
+    holes: bool,
+    threshold: Optional[float] = None,
+    tolerance: Optional[float] = None,
+    max_vertices: Optional[int] = None,
+    invert: bool = False,
+) -> tuple[
+    float,
+    list[tuple[npt.NDArray[np.float64], list[npt.NDArray[np.float64]], int, float, int]],
+]: ...
 
 @final
 class NguyenGrasp:

@@ -132,9 +132,69 @@ def _image(args: argparse.Namespace) -> int:
     path = Path(args.shape)
     if not path.exists():
         raise FileNotFoundError(f"no such image: {args.shape}")
+    if getattr(args, "all", False):
+        return _image_parts(args)
+    if getattr(args, "min_area", None) is not None:
+        raise FcgraspError("--min-area applies with --all only")
     outline = image_outline(path, **_image_options(args))
     result = solve(outline.vertices, **_ga_options(args))
     return _report(result, args, outline)
+
+
+def _parts_of_image(path: str, args: argparse.Namespace) -> list[Any]:
+    """The outlines of every part of the image ``path`` (``--min-area`` and the
+    image options), largest first."""
+    from .imaging import DEFAULT_MIN_AREA, image_outlines
+
+    min_area = DEFAULT_MIN_AREA if args.min_area is None else args.min_area
+    return image_outlines(path, min_area=min_area, holes=True, **_image_options(args))
+
+
+def _hole_note(index: int, outline: Any) -> str:
+    n = len(outline.holes)
+    return (
+        f"part {index} has {n} hole{'s' if n > 1 else ''}: grasped as a solid part (fcgrasp.Polygon has no holes)"
+        if n
+        else ""
+    )
+
+
+def _image_parts(args: argparse.Namespace) -> int:
+    """``fcgrasp image PHOTO --all``: grasp every part, draw them on one picture."""
+    from .io import save_results
+    from .synth import solve_many
+
+    parts = _parts_of_image(args.shape, args)
+    results = solve_many([p.vertices for p in parts], **_ga_options(args))
+    records = [
+        dict(part=i, pixels=p.pixels, holes=len(p.holes), **r.to_dict()) for i, (p, r) in enumerate(zip(parts, results))
+    ]
+    if args.json:
+        print(json.dumps(records, indent=2))
+    else:
+        h, w = parts[0].image.shape
+        print(f"{args.shape}: {w} x {h} pixels, threshold {parts[0].threshold:g}, {len(parts)} parts\n")
+        for i, (part, result) in enumerate(zip(parts, results)):
+            print(f"part {i}: {part.pixels} pixels, {len(part.vertices)} vertices within {part.tolerance:.3g} px")
+            print(_table(result) + "\n")
+    for i, part in enumerate(parts):
+        if part.holes:
+            print(f"fcgrasp: note: {_hole_note(i, part)}", file=sys.stderr)
+    if args.out:
+        save_results(records, args.out)
+        if not args.json:
+            print(f"results written to {args.out}")
+    if args.plot:
+        from . import plot
+
+        plt = plot._pyplot()
+        fig, ax = plt.subplots(figsize=(9, 7))
+        plot.grasps(results, ax=ax, background=parts[0])
+        fig.savefig(args.plot, dpi=120, bbox_inches="tight")
+        plt.close(fig)
+        if not args.json:
+            print(f"plot written to {args.plot}")
+    return 0
 
 
 def _demo(args: argparse.Namespace) -> int:
@@ -227,6 +287,11 @@ def _batch(args: argparse.Namespace) -> int:
     source = Path(args.shapes)
     if not source.exists():
         raise FileNotFoundError(f"no such file: {args.shapes}")
+    image_given = {k: v for k, v in _image_options(args).items() if v not in (None, False)}
+    if args.min_area is not None:
+        image_given["min_area"] = args.min_area
+    if image_given and not _is_image(args.shapes):
+        raise FcgraspError(f"--{next(iter(image_given)).replace('_', '-')} applies to image files only")
     parquet = args.out != "-" and Path(args.out).suffix.lower() in (".parquet", ".pq")
     if parquet:
         _require_pyarrow()
@@ -236,7 +301,16 @@ def _batch(args: argparse.Namespace) -> int:
     chunk_size = DEFAULT_CHUNK_SIZE if args.chunk_size is None else _integer(args.chunk_size, "chunk_size", 1, 10**7)
     if args.threads is not None:
         _integer(args.threads, "threads", 1, 4096)
-    total = _count_shapes(source, stop_at_errors=args.on_error == "stop")
+    parts: Optional[list[Any]] = None
+    if _is_image(args.shapes):
+        # A photo: every part of it is a shape, named "part i".
+        parts = _parts_of_image(args.shapes, args)
+        for i, part in enumerate(parts):
+            if part.holes:
+                print(f"fcgrasp: note: {_hole_note(i, part)}", file=sys.stderr)
+        total = len(parts)
+    else:
+        total = _count_shapes(source, stop_at_errors=args.on_error == "stop")
     if not total:
         raise FcgraspError(f"{args.shapes}: no shapes (expected one JSON object per line)")
     client, cluster = _dask_client(args)
@@ -244,7 +318,15 @@ def _batch(args: argparse.Namespace) -> int:
     started = time.monotonic()
     counts = {"done": 0, "closures": 0, "errors": 0}
     try:
-        records = solve_dataset(source, **options, client=client, chunk_size=chunk_size, threads=args.threads)
+        if parts is None:
+            records = solve_dataset(source, **options, client=client, chunk_size=chunk_size, threads=args.threads)
+        else:
+            records = (
+                {"name": f"part {r['index']}", "pixels": parts[r["index"]].pixels, **r}
+                for r in solve_dataset(
+                    [p.vertices for p in parts], **options, client=client, chunk_size=chunk_size, threads=args.threads
+                )
+            )
 
         def counted() -> Any:
             shown = 0.0
@@ -316,6 +398,21 @@ def _add_image_arguments(p: argparse.ArgumentParser) -> None:
     im.add_argument("--max-vertices", type=int, help="at most this many polygon vertices")
 
 
+def _add_parts_arguments(p: argparse.ArgumentParser, all_flag: bool) -> None:
+    from .imaging import DEFAULT_MIN_AREA
+
+    g = p.add_argument_group("several parts in one photo")
+    if all_flag:
+        g.add_argument(
+            "--all", action="store_true",
+            help="grasp every part of the photo (largest first) and draw them all on one picture",
+        )
+    g.add_argument(
+        "--min-area", type=int, default=None, metavar="PIXELS",
+        help=f"smallest part (and hole), in pixels (default {DEFAULT_MIN_AREA})",
+    )
+
+
 def _add_output_arguments(p: argparse.ArgumentParser) -> None:
     o = p.add_argument_group("output")
     o.add_argument("--json", action="store_true", help="print the result as JSON instead of a table")
@@ -367,12 +464,14 @@ def build_parser() -> argparse.ArgumentParser:
             "find a grasp of it, and draw the grasp over the photo. Coordinates are pixels, y up."
         ),
         epilog="examples:\n  fcgrasp image part.png --plot part_grasp.png\n"
-        "  fcgrasp image dark_part_on_paper.jpg --invert --max-vertices 8 --plot grasp.png",
+        "  fcgrasp image dark_part_on_paper.jpg --invert --max-vertices 8 --plot grasp.png\n"
+        "  fcgrasp image tray.png --invert --all --min-area 200 --plot parts.png",
         formatter_class=raw,
     )
     image.add_argument("shape", metavar="PHOTO", help="a PNG, JPEG or BMP image")
     _add_ga_arguments(image)
     _add_image_arguments(image)
+    _add_parts_arguments(image, all_flag=True)
     _add_output_arguments(image)
     image.set_defaults(run=_image)
 
@@ -413,7 +512,10 @@ def build_parser() -> argparse.ArgumentParser:
         'shapes.jsonl:\n  {"name": "square"}\n  {"name": "part 7", "vertices": [[0, 0], [3, 0], [3, 1], [0, 1]]}',
         formatter_class=raw,
     )
-    batch.add_argument("shapes", metavar="SHAPES.jsonl", help="one JSON object per line")
+    batch.add_argument(
+        "shapes", metavar="SHAPES.jsonl",
+        help="one JSON object per line, or a PNG/JPEG/BMP photo (every part of it is a shape, \"part i\")",
+    )
     batch.add_argument(
         "--out", metavar="RESULTS", required=True,
         help="where to write the results: .parquet or .pq for Parquet (needs pyarrow), else JSON lines ('-': stdout)",
@@ -443,6 +545,8 @@ def build_parser() -> argparse.ArgumentParser:
         "record: write an error record for each bad line and go on",
     )
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_image_arguments(batch)
+    _add_parts_arguments(batch, all_flag=False)
     batch.set_defaults(run=_batch)
     return parser
 

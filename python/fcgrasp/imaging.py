@@ -12,7 +12,19 @@ import numpy as np
 from . import _core
 from .errors import InvalidArgumentError, InvalidImageError
 
-__all__ = ["ImageOutline", "image_outline", "polygon_from_image", "read_image"]
+__all__ = [
+    "DEFAULT_MIN_AREA",
+    "ImageOutline",
+    "image_outline",
+    "image_outlines",
+    "polygon_from_image",
+    "polygons_from_image",
+    "read_image",
+]
+
+#: Default smallest object, in pixels, for :func:`polygons_from_image` and
+#: :func:`image_outlines` (smaller specks are noise, not parts).
+DEFAULT_MIN_AREA = 100
 
 ImageLike = Union[str, "os.PathLike[str]", bytes, np.ndarray, Any]
 
@@ -109,6 +121,12 @@ class ImageOutline:
         Number of pixels on the object's outer border.
     image : numpy.ndarray of uint8 (h, w)
         The grey image that was outlined (row 0 at the top).
+    holes : tuple of numpy.ndarray (m, 2)
+        The object's holes (from :func:`image_outlines` with ``holes=True``; else
+        empty), each a simple ring strictly inside ``vertices`` and disjoint from the
+        others, in the same coordinates.
+    pixels : int or None
+        The number of object pixels, holes excluded (None from :func:`image_outline`).
 
     Examples
     --------
@@ -125,6 +143,8 @@ class ImageOutline:
     tolerance: float
     border_pixels: int
     image: np.ndarray
+    holes: tuple[np.ndarray, ...] = ()
+    pixels: Optional[int] = None
 
     @property
     def extent(self) -> tuple[float, float, float, float]:
@@ -132,6 +152,30 @@ class ImageOutline:
         under the polygon in the same coordinates."""
         h, w = self.image.shape
         return (0.0, float(w), 0.0, float(h))
+
+
+def _options(
+    image: ImageLike, threshold: Any, tolerance: Any, max_vertices: Any
+) -> tuple[np.ndarray, Optional[float], Optional[float], Optional[int]]:
+    """The grey pixels and the checked options (threshold on the 0-255 scale)."""
+    pixels, scale = _gray(image)
+    if threshold is not None:
+        if isinstance(threshold, bool) or not isinstance(threshold, (int, float, np.integer, np.floating)):
+            raise TypeError(f"threshold must be a number or None, got {type(threshold).__name__}")
+        threshold = float(threshold) * scale
+    if tolerance is not None:
+        if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float, np.integer, np.floating)):
+            raise TypeError(f"tolerance must be a number or None, got {type(tolerance).__name__}")
+        tolerance = float(tolerance)
+    if max_vertices is not None:
+        if isinstance(max_vertices, bool) or not isinstance(max_vertices, (int, np.integer)):
+            raise TypeError(f"max_vertices must be an integer or None, got {type(max_vertices).__name__}")
+        if max_vertices < 3:
+            raise InvalidArgumentError(
+                f"invalid argument `max_vertices`: a polygon needs at least 3 vertices, got {max_vertices}"
+            )
+        max_vertices = int(max_vertices)
+    return pixels, threshold, tolerance, max_vertices
 
 
 def image_outline(
@@ -153,23 +197,7 @@ def image_outline(
     >>> len(found.vertices), found.extent
     (4, (0.0, 80.0, 0.0, 50.0))
     """
-    pixels, scale = _gray(image)
-    if threshold is not None:
-        if isinstance(threshold, bool) or not isinstance(threshold, (int, float, np.integer, np.floating)):
-            raise TypeError(f"threshold must be a number or None, got {type(threshold).__name__}")
-        threshold = float(threshold) * scale
-    if tolerance is not None:
-        if isinstance(tolerance, bool) or not isinstance(tolerance, (int, float, np.integer, np.floating)):
-            raise TypeError(f"tolerance must be a number or None, got {type(tolerance).__name__}")
-        tolerance = float(tolerance)
-    if max_vertices is not None:
-        if isinstance(max_vertices, bool) or not isinstance(max_vertices, (int, np.integer)):
-            raise TypeError(f"max_vertices must be an integer or None, got {type(max_vertices).__name__}")
-        if max_vertices < 3:
-            raise InvalidArgumentError(
-                f"invalid argument `max_vertices`: a polygon needs at least 3 vertices, got {max_vertices}"
-            )
-        max_vertices = int(max_vertices)
+    pixels, threshold, tolerance, max_vertices = _options(image, threshold, tolerance, max_vertices)
     try:
         vertices, used, tol, border = _core.outline(pixels, threshold, tolerance, max_vertices, bool(invert))
     except InvalidImageError as err:
@@ -189,11 +217,14 @@ def polygon_from_image(
     """The vertices of the largest object in an image, with few straight edges.
 
     The image is median-filtered (3 x 3) and thresholded; the object is the
-    foreground region whose outer border encloses the largest area (holes are
-    ignored); its border is approximated by the fewest segments the search finds
-    (Douglas-Peucker, then removal of every vertex that is not needed) staying within
-    ``tolerance`` pixels of it, and the vertices are refined to sub-pixel accuracy by
-    fitting each edge's line. The result is checked to be a valid simple polygon.
+    8-connected foreground region with the most pixels (holes are ignored: see
+    :func:`image_outlines`), cut at every pixel its border passes twice (a one-pixel
+    bridge or a diagonal join; the larger side is kept). Its border is approximated
+    by the fewest segments the search finds (Douglas-Peucker, then removal of every
+    vertex that is not needed) staying within ``tolerance`` pixels of it; a segment
+    that would cross or touch another is split again, so the outline is always a
+    simple polygon. The vertices are refined to sub-pixel accuracy by fitting each
+    edge's line (kept only where the refined polygon stays simple).
 
     Parameters
     ----------
@@ -224,9 +255,8 @@ def polygon_from_image(
     ------
     InvalidImageError
         The file is corrupt or not PNG/JPEG/BMP; the image is uniform; no pixel is on
-        the object's side of the threshold; the object is too small; the "object"
-        touches all four borders (it is the background: try ``invert``); or no simple
-        polygon approximates it.
+        the object's side of the threshold; the object is too small; or the "object"
+        touches all four borders (it is the background: try ``invert``).
     FileNotFoundError
         When the path does not exist.
 
@@ -241,3 +271,136 @@ def polygon_from_image(
     1500.0
     """
     return image_outline(image, threshold, tolerance, max_vertices, invert).vertices
+
+
+def image_outlines(
+    image: ImageLike,
+    *,
+    min_area: int = DEFAULT_MIN_AREA,
+    holes: bool = True,
+    threshold: Optional[float] = None,
+    tolerance: Optional[float] = None,
+    max_vertices: Optional[int] = None,
+    invert: bool = False,
+) -> list[ImageOutline]:
+    """Every object of at least ``min_area`` pixels in an image, the largest first,
+    each with its holes (``holes=True``), as :class:`ImageOutline` objects.
+
+    The image is thresholded as in :func:`polygon_from_image`; each 8-connected
+    region of object pixels is an object (``pixels`` counts its pixels, holes
+    excluded). Every ring is simplified at the tolerance (default: 2 % of that
+    object's bounding-box diagonal) with the topology kept: the outer ring and the
+    holes are simple polygons, the holes strictly inside and disjoint.
+    ``max_vertices`` bounds each outer ring.
+
+    Parameters
+    ----------
+    image, threshold, tolerance, max_vertices, invert
+        As :func:`polygon_from_image`.
+    min_area : int
+        Smallest object (and the size below which nothing is reported), in pixels.
+    holes : bool
+        Trace each object's holes (``ImageOutline.holes``); False leaves them empty.
+
+    Raises
+    ------
+    InvalidImageError
+        As :func:`polygon_from_image`, and when no object has ``min_area`` pixels
+        (the message gives the largest one's size).
+
+    Examples
+    --------
+    >>> import numpy as np, fcgrasp
+    >>> picture = np.zeros((60, 100), dtype=np.uint8)
+    >>> picture[10:40, 10:40] = 255; picture[20:30, 20:30] = 0   # a square with a hole
+    >>> picture[10:20, 60:70] = 255                              # a small square
+    >>> parts = fcgrasp.image_outlines(picture, min_area=50, tolerance=3.0)
+    >>> [(p.pixels, len(p.holes)) for p in parts]  # (the median filter rounds corners)
+    [(800, 1), (96, 0)]
+    >>> parts[0].holes[0].tolist()
+    [[20.0, 40.0], [30.0, 40.0], [30.0, 30.0], [20.0, 30.0]]
+    """
+    if isinstance(min_area, bool) or not isinstance(min_area, (int, np.integer)):
+        raise TypeError(f"min_area must be an integer number of pixels, got {type(min_area).__name__}")
+    if min_area < 1:
+        raise InvalidArgumentError(f"invalid argument `min_area`: must be at least 1 pixel, got {min_area}")
+    pixels, threshold, tolerance, max_vertices = _options(image, threshold, tolerance, max_vertices)
+    try:
+        used, parts = _core.outlines(
+            pixels, int(min_area), bool(holes), threshold, tolerance, max_vertices, bool(invert)
+        )
+    except InvalidImageError as err:
+        if isinstance(image, (str, os.PathLike)):
+            raise InvalidImageError(f"{os.fspath(image)}: {_strip(err)}") from None
+        raise
+    return [
+        ImageOutline(vertices, used, tol, border, pixels, tuple(rings), count)
+        for vertices, rings, count, tol, border in parts
+    ]
+
+
+def polygons_from_image(
+    image: ImageLike,
+    *,
+    min_area: int = DEFAULT_MIN_AREA,
+    holes: bool = False,
+    threshold: Optional[float] = None,
+    tolerance: Optional[float] = None,
+    max_vertices: Optional[int] = None,
+    invert: bool = False,
+) -> list[np.ndarray]:
+    """The vertices of every object of at least ``min_area`` pixels in an image,
+    the largest (most pixels) first.
+
+    Each object is outlined as by :func:`polygon_from_image`; see
+    :func:`image_outlines` for the details and for the objects' holes.
+
+    Parameters
+    ----------
+    image, threshold, tolerance, max_vertices, invert
+        As :func:`polygon_from_image`.
+    min_area : int
+        Smallest object, in pixels (default :data:`DEFAULT_MIN_AREA`).
+    holes : bool
+        Must be False: a :class:`fcgrasp.Polygon` has no holes, so an outer ring
+        alone would misstate a holed part's area and centroid. Use
+        :func:`image_outlines` (``holes=True``) for the hole rings.
+
+    Returns
+    -------
+    list of numpy.ndarray (n, 2)
+        In pixel units, y up (as :func:`polygon_from_image`).
+
+    Raises
+    ------
+    InvalidImageError
+        As :func:`image_outlines`.
+    InvalidArgumentError
+        For ``holes=True``.
+
+    Examples
+    --------
+    >>> import numpy as np, fcgrasp
+    >>> picture = np.zeros((40, 80), dtype=np.uint8)
+    >>> picture[5:16, 5:16] = 255      # 121 pixels
+    >>> picture[20:35, 40:70] = 255    # 450 pixels
+    >>> picture[36:38, 2:4] = 255      # a speck below min_area
+    >>> [fcgrasp.Polygon(v).area for v in fcgrasp.polygons_from_image(picture)]
+    [450.0, 121.0]
+    """
+    if holes:
+        raise InvalidArgumentError(
+            "invalid argument `holes`: fcgrasp.Polygon does not take holes, so the parts are returned "
+            "as outer rings only; pass holes=False, or use fcgrasp.image_outlines(..., holes=True) for "
+            "the hole rings"
+        )
+    found = image_outlines(
+        image,
+        min_area=min_area,
+        holes=False,
+        threshold=threshold,
+        tolerance=tolerance,
+        max_vertices=max_vertices,
+        invert=invert,
+    )
+    return [o.vertices for o in found]

@@ -10,7 +10,7 @@ from typing import Any, Iterable, Iterator, Optional, Union
 import numpy as np
 
 from . import shapes
-from .errors import FcgraspError, InvalidArgumentError
+from .errors import FcgraspError, InvalidArgumentError, InvalidPolygonError
 from .record import from_json
 
 __all__ = [
@@ -37,6 +37,11 @@ def _vertices_from_json(data: Any, where: str) -> np.ndarray:
         rings = data.get("coordinates")
         if not isinstance(rings, list) or not rings:
             raise FcgraspError(f"{where}: a GeoJSON Polygon needs coordinates [[[x, y], ...]]")
+        if len(rings) > 1:
+            raise InvalidPolygonError(
+                f"{where}: the GeoJSON Polygon has {len(rings) - 1} inner ring(s) (holes), which a polygon "
+                "cannot represent; dropping them would misstate its area and centroid"
+            )
         return np.asarray(rings[0], dtype=float)
     if isinstance(data, dict) and "vertices" in data:
         return np.asarray(data["vertices"], dtype=float)
@@ -46,8 +51,14 @@ def _vertices_from_json(data: Any, where: str) -> np.ndarray:
 def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
     """Vertices from a gallery name, a JSON file (``{"vertices": ...}`` or a GeoJSON
     Polygon or Feature), an image (``.png .jpg .jpeg .bmp``, outlined by
-    :func:`fcgrasp.polygon_from_image` with ``image_options``) or a text file of
-    ``x y`` (or ``x,y``) lines (``#`` starts a comment).
+    :func:`fcgrasp.polygon_from_image` with ``image_options``), a CAD drawing
+    (``.svg .dxf``, read by :func:`fcgrasp.cad.load_cad`: the largest closed outline,
+    in the drawing's units; needs ``fcgrasp[cad]``) or a text file of ``x y`` (or
+    ``x,y``) lines (``#`` starts a comment).
+
+    A GeoJSON polygon with inner rings, or a drawing whose part has inner outlines,
+    is an error (:class:`~fcgrasp.InvalidPolygonError`): a polygon has no holes, and
+    dropping them would misstate the part's area and centroid.
 
     Parameters
     ----------
@@ -89,6 +100,16 @@ def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
         raise InvalidArgumentError(
             f"invalid argument `{next(iter(image_options))}`: image options apply to image files only"
         )
+    from .cad import CAD_SUFFIXES, load_cad
+
+    if suffix in CAD_SUFFIXES:
+        shape = load_cad(path)
+        if shape.holes:
+            raise InvalidPolygonError(
+                f"{os.fspath(spec)}: the part has {len(shape.holes)} inner outline(s) (holes), which a "
+                "polygon cannot represent; fcgrasp.cad.load_cad returns them"
+            )
+        return shape.vertices
     text = path.read_text()
     if suffix in (".json", ".geojson"):
         try:

@@ -361,3 +361,55 @@ def nguyen(vertices: Any, construction: Any, ax: Any = None, *, title: bool = Tr
         else:
             ax.set_title(f"Nguyen ({e[0]}, {e[1]} | {e[2]}, {e[3]}): fails at step {g.failed_step}")
     return ax
+
+
+def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, names: Optional[Sequence[str]] = None) -> Any:
+    """Draw several grasps (e.g. one per part of a photo) on one picture, each as
+    :func:`grasp` draws it, with its name next to its centroid.
+
+    Parameters
+    ----------
+    results : sequence of GraspResult, GraspAnalysis or fcgrasp.io.ResultRecord
+    ax : matplotlib Axes, optional
+    background : ImageOutline or image array, optional
+        The picture under every grasp (see :func:`grasp`); the axes show all of it.
+    names : sequence of str, optional
+        A label per grasp (default ``part 0``, ``part 1``, ...).
+
+    Returns
+    -------
+    matplotlib Axes
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.plot
+    >>> square = fcgrasp.shapes.get("square")
+    >>> rs = [fcgrasp.solve(square, seed=1), fcgrasp.solve(square + [3.0, 0.0], seed=2)]
+    >>> ax = fcgrasp.plot.grasps(rs)
+    >>> len(ax.texts) >= 2
+    True
+    """
+    ax = _axes(ax)
+    results = list(results)
+    if not results:
+        raise ValueError("grasps needs at least one result")
+    names = [f"part {i}" for i in range(len(results))] if names is None else list(names)
+    if len(names) != len(results):
+        raise ValueError(f"{len(names)} names for {len(results)} results")
+    for i, result in enumerate(results):
+        grasp(result, ax=ax, title=False, legend=False, background=background if i == 0 else None)
+        c = np.asarray(result.centroid)
+        ax.annotate(names[i], xy=c, xytext=(6, 6), textcoords="offset points", fontsize=8, color="#1b5e20", zorder=7)
+    points = np.vstack([np.asarray(r.vertices) for r in results])
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    pad = 0.08 * float(np.max(hi - lo))
+    if background is not None:
+        h, w = np.asarray(getattr(background, "image", background)).shape[:2]
+        ax.set_xlim(0, w)
+        ax.set_ylim(0, h)
+    else:
+        ax.set_xlim(lo[0] - pad, hi[0] + pad)
+        ax.set_ylim(lo[1] - pad, hi[1] + pad)
+    closures = sum(bool(r.force_closure) for r in results)
+    ax.set_title(f"{len(results)} parts, {closures} grasped with force closure", fontsize=9)
+    return ax

@@ -58,3 +58,67 @@ pub fn outline<'py>(
         found.border_pixels,
     ))
 }
+
+/// One object's outline: `(vertices, holes, pixels, tolerance, border_pixels)`.
+type PartTuple<'py> = (
+    Bound<'py, PyArray2<f64>>,
+    Vec<Bound<'py, PyArray2<f64>>>,
+    usize,
+    f64,
+    usize,
+);
+
+/// Every object of at least `min_area` pixels in an `(h, w)` `uint8` grey image, most
+/// pixels first: `(threshold, [(vertices, holes, pixels, tolerance, border_pixels)])`.
+#[pyfunction]
+#[pyo3(signature = (pixels, min_area, holes, threshold=None, tolerance=None, max_vertices=None, invert=false))]
+#[allow(clippy::too_many_arguments)]
+pub fn outlines<'py>(
+    py: Python<'py>,
+    pixels: PyReadonlyArray2<'_, u8>,
+    min_area: usize,
+    holes: bool,
+    threshold: Option<f64>,
+    tolerance: Option<f64>,
+    max_vertices: Option<usize>,
+    invert: bool,
+) -> PyResult<(f64, Vec<PartTuple<'py>>)> {
+    let view = pixels.as_array();
+    let (h, w) = view.dim();
+    let too_big = |n: usize| {
+        u32::try_from(n).map_err(|_| {
+            crate::error::to_py_err(
+                py,
+                fcgrasp::Error::InvalidImage(format!("the image is too large ({w} x {h} pixels)")),
+            )
+        })
+    };
+    let (w32, h32) = (too_big(w)?, too_big(h)?);
+    let raw: Vec<u8> = view.iter().copied().collect();
+    let options = OutlineOptions {
+        threshold,
+        tolerance,
+        max_vertices,
+        invert,
+    };
+    let found = py
+        .detach(|| {
+            imaging::gray_image(w32, h32, raw)
+                .and_then(|img| imaging::outlines(&img, &options, min_area, holes))
+        })
+        .py(py)?;
+    let threshold = found.first().map_or(0.0, |o| o.threshold);
+    let parts = found
+        .iter()
+        .map(|o| {
+            let vertices = array_of(py, o.polygon.vertices().iter().map(|p| [p.x, p.y]))?;
+            let rings = o
+                .holes
+                .iter()
+                .map(|ring| array_of(py, ring.iter().copied()))
+                .collect::<PyResult<Vec<_>>>()?;
+            Ok((vertices, rings, o.pixels, o.tolerance, o.border_pixels))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    Ok((threshold, parts))
+}

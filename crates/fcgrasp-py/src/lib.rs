@@ -65,6 +65,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(record_fields, m)?)?;
     m.add_function(wrap_pyfunction!(imaging::decode_image, m)?)?;
     m.add_function(wrap_pyfunction!(imaging::outline, m)?)?;
+    m.add_function(wrap_pyfunction!(imaging::outlines, m)?)?;
     m.add_class::<nguyen::PyNguyenGrasp>()?;
     m.add_class::<equilibrium::PyThreeForceEquilibrium>()?;
     m.add_function(wrap_pyfunction!(nguyen::nguyen_grasp, m)?)?;

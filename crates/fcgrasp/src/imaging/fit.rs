@@ -4,7 +4,7 @@ use imageproc::geometry::approximate_polygon_dp;
 use imageproc::point::Point;
 
 /// Distance from `p` to the segment `a b`.
-fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+pub(super) fn segment_distance(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len2 = dx * dx + dy * dy;
     let t = if len2 > 0.0 {
@@ -174,7 +174,15 @@ fn intersect(a: Line, b: Line) -> Option<[f64; 2]> {
 /// Sub-pixel vertices: each segment's fitted line, moved outward by half a pixel,
 /// intersected with the next one; the breakpoint itself (moved outward) where that
 /// is ill-conditioned.
-pub(super) fn fit_vertices(points: &[[f64; 2]], breaks: &[usize], tolerance: f64) -> Vec<[f64; 2]> {
+///
+/// `material_inside`: the object is inside the ring (an outer border), else outside
+/// it (a hole's border), which decides which side is outward.
+pub(super) fn fit_vertices(
+    points: &[[f64; 2]],
+    breaks: &[usize],
+    tolerance: f64,
+    material_inside: bool,
+) -> Vec<[f64; 2]> {
     let n = points.len();
     let m = breaks.len();
     let corners: Vec<[f64; 2]> = breaks.iter().map(|&i| points[i]).collect();
@@ -185,7 +193,11 @@ pub(super) fn fit_vertices(points: &[[f64; 2]], breaks: &[usize], tolerance: f64
         })
         .sum();
     // Outward is to the right of travel for a counter-clockwise polygon.
-    let outward_sign = if twice_area > 0.0 { -1.0 } else { 1.0 };
+    let outward_sign = if (twice_area > 0.0) == material_inside {
+        -1.0
+    } else {
+        1.0
+    };
     let lines: Vec<Option<Line>> = (0..m)
         .map(|k| {
             let (i, j) = (breaks[k], breaks[(k + 1) % m]);
