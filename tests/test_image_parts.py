@@ -181,3 +181,62 @@ def test_parts_bad_input_is_named():
         fcgrasp.image_outlines(mask, min_area=2.5)
     with pytest.raises(fcgrasp.InvalidArgumentError, match="holes"):
         fcgrasp.polygons_from_image(mask, min_area=1, holes=True)
+
+
+def three_part_photo(path):
+    """A PNG of three dark parts on white paper; the largest has a bore."""
+    from PIL import Image  # matplotlib's dependency
+
+    picture = np.full((90, 160), 250, dtype=np.uint8)
+    picture[10:70, 10:70] = 20
+    picture[30:50, 30:50] = 250
+    picture[10:40, 90:150] = 20
+    picture[55:80, 100:125] = 20
+    Image.fromarray(picture).save(path)
+    return path
+
+
+def test_cli_image_all_grasps_every_part_on_one_picture(tmp_path, capsys):
+    import json
+
+    from fcgrasp.cli import main
+
+    photo = three_part_photo(tmp_path / "tray.png")
+    plot = tmp_path / "parts.png"
+    code = main(["image", str(photo), "--invert", "--all", "--seed", "1", "--generations", "20",
+                 "--json", "--plot", str(plot), "--out", str(tmp_path / "parts.jsonl")])
+    captured = capsys.readouterr()
+    assert code == 0, captured.err
+    records = json.loads(captured.out)
+    assert [r["part"] for r in records] == [0, 1, 2]
+    assert [r["holes"] for r in records] == [1, 0, 0]
+    assert "part 0 has 1 hole" in captured.err
+    assert all(r["force_closure"] for r in records)
+    assert plot.stat().st_size > 0
+    assert len((tmp_path / "parts.jsonl").read_text().splitlines()) == 3
+    # The table form names each part.
+    assert main(["image", str(photo), "--invert", "--all", "--seed", "1", "--generations", "5"]) == 0
+    out = capsys.readouterr().out
+    assert "3 parts" in out and "part 2: 621 pixels" in out
+    assert main(["image", str(photo), "--invert", "--min-area", "5"]) == 2
+    assert "--min-area applies with --all" in capsys.readouterr().err
+
+
+def test_cli_batch_accepts_a_photo(tmp_path, capsys):
+    import json
+
+    from fcgrasp.cli import main
+
+    photo = three_part_photo(tmp_path / "tray.png")
+    out = tmp_path / "results.jsonl"
+    code = main(["batch", str(photo), "--invert", "--min-area", "700", "--out", str(out), "--seed", "3",
+                 "--generations", "10", "--quiet"])
+    assert code == 0, capsys.readouterr().err
+    records = [json.loads(line) for line in out.read_text().splitlines()]
+    assert [r["name"] for r in records] == ["part 0", "part 1"]
+    assert [r["pixels"] for r in records] == [3200, 1796]
+    assert all(r["error"] is None for r in records)
+    shapes = tmp_path / "shapes.jsonl"
+    shapes.write_text('{"name": "square"}\n')
+    assert main(["batch", str(shapes), "--invert", "--out", str(out)]) == 2
+    assert "--invert applies to image files only" in capsys.readouterr().err

@@ -60,6 +60,8 @@ __all__ = [
     "record",
     "polygon_from_image",
     "image_outline",
+    "polygons_from_image",
+    "image_outlines",
     "ImageOutline",
     "read_image",
     "FcgraspError",

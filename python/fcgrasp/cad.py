@@ -121,13 +121,18 @@ def _assemble(rings: list[np.ndarray], path: Any, units: str, found: str) -> Cad
     return CadShape(outer, holes, units, os.fspath(path), len(rest) - len(holes))
 
 
+def _xy(p: Any) -> complex:
+    """An svgelements point as a Python complex."""
+    return complex(float(p.x), float(p.y))
+
+
 def _flatten(point: Any, t0: float, t1: float, tol: float, depth: int = 0) -> Iterator[complex]:
     """Points of a curve ``point(t)`` on ``(t0, t1]`` within ``tol`` of its chords
     (midpoint subdivision, at most 2^10 pieces per segment)."""
-    a, b = complex(point(t0)), complex(point(t1))
+    a, b = _xy(point(t0)), _xy(point(t1))
     tm = 0.5 * (t0 + t1)
-    m = complex(point(tm))
-    q1, q3 = complex(point(0.5 * (t0 + tm))), complex(point(0.5 * (tm + t1)))
+    m = _xy(point(tm))
+    q1, q3 = _xy(point(0.5 * (t0 + tm))), _xy(point(0.5 * (tm + t1)))
     chord = b - a
 
     def off(p: complex) -> float:
@@ -151,9 +156,17 @@ def _svg(path: Path, tolerance: Optional[float]) -> CadShape:
         raise _error(path, f"not a readable SVG file ({type(err).__name__}: {err})") from None
     width = str(getattr(svg, "values", {}).get("width", "") or "").strip()
     unit = "".join(c for c in width if c.isalpha()) or "px"
-    scale = 1.0 / _SVG_UNITS.get(unit, 1.0)
     if unit not in _SVG_UNITS:
         unit = "px"
+    # svgelements gives px (96 per inch); back to the unit of the root's width, by
+    # the ratio of the width as written to the width it computed.
+    try:
+        written = float(width[: len(width) - len(unit)] if width.endswith(unit) else width)
+        scale = written / float(svg.width) if unit != "px" and float(svg.width) > 0 else 1.0
+    except (TypeError, ValueError):
+        scale = 1.0 / _SVG_UNITS[unit]
+    if not (math.isfinite(scale) and scale > 0):
+        scale = 1.0 / _SVG_UNITS[unit]
     shapes_seen, open_seen = 0, 0
     rings: list[np.ndarray] = []
     subpaths = []
@@ -174,8 +187,8 @@ def _svg(path: Path, tolerance: Optional[float]) -> CadShape:
         segments = [s for s in sub if not isinstance(s, svgelements.Move)]
         if not segments:
             continue
-        start = complex(segments[0].start) if segments[0].start is not None else None
-        end = complex(segments[-1].end) if segments[-1].end is not None else None
+        start = _xy(segments[0].start) if segments[0].start is not None else None
+        end = _xy(segments[-1].end) if segments[-1].end is not None else None
         closed = isinstance(segments[-1], svgelements.Close) or (
             start is not None and end is not None and abs(start - end) <= 1e-9 * max(extent, 1e-300)
         )
@@ -186,11 +199,11 @@ def _svg(path: Path, tolerance: Optional[float]) -> CadShape:
         for seg in segments:
             if isinstance(seg, (svgelements.Line, svgelements.Close)):
                 if seg.end is not None:
-                    points.append(complex(seg.end))
+                    points.append(_xy(seg.end))
             elif tol > 0:
                 points.extend(_flatten(seg.point, 0.0, 1.0, tol))
-            else:
-                points.append(complex(seg.end))
+            elif seg.end is not None:
+                points.append(_xy(seg.end))
         ring = _ring([[p.real * scale, -p.imag * scale] for p in points])
         if ring is not None:
             rings.append(ring)
@@ -355,4 +368,9 @@ def load_cad(path: Union[str, "os.PathLike[str]"], *, tolerance: Optional[float]
         raise FileNotFoundError(f"no such file: {os.fspath(path)}")
     if p.stat().st_size == 0:
         raise _error(path, "the file is empty")
-    return _svg(p, tolerance) if suffix == ".svg" else _dxf(p, tolerance)
+    try:
+        return _svg(p, tolerance) if suffix == ".svg" else _dxf(p, tolerance)
+    except (InvalidPolygonError, ImportError, KeyboardInterrupt):
+        raise
+    except Exception as err:  # a library's error on a malformed drawing
+        raise _error(path, f"cannot read the drawing ({type(err).__name__}: {err})") from None

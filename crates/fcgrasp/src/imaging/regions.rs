@@ -121,7 +121,7 @@ pub(super) fn regions(
             region.holes.iter_mut().flatten().for_each(shift);
             region.bounds = bounds(&region.outer);
             out.push(region);
-            out.sort_by(|a, b| b.pixels.cmp(&a.pixels));
+            out.sort_by_key(|r| std::cmp::Reverse(r.pixels));
             out.truncate(limit);
         }
     }
