@@ -16,7 +16,16 @@
 //!   rectangle; a finger wider than a slot is blocked by the slot's walls even when
 //!   the rays along its sides would pass.
 //!
-//! On a convex polygon every contact is approachable, for any length and width.
+//! * **Corners.** A finger of width `w > 0` whose contact is closer than `w / 2`
+//!   (along its edge) to a convex corner is not approachable either: its face would
+//!   hang over the corner, where the part offers no support and the contact normal is
+//!   not defined. A corner is convex when the boundary turns inward there (an interior
+//!   angle below 180 degrees); a reflex corner blocks a wide finger through the swept
+//!   region instead, and a vertex between collinear edges is no corner.
+//!
+//! On a convex polygon every contact is approachable for a finger of width 0 (any
+//! length), and for a wider one every contact at least `w / 2` from both ends of its
+//! edge.
 
 use crate::error::{Error, Result};
 use crate::geometry::Polygon;
@@ -128,6 +137,9 @@ fn segment_meets_box(p0: (f64, f64), p1: (f64, f64), a_min: f64, a_max: f64, hal
 /// assert!(is_approachable(&u, &wall, &Finger { length: Some(0.9), width: 0.0 }));
 /// ```
 pub fn is_approachable(polygon: &Polygon, contact: &Contact, finger: &Finger) -> bool {
+    if finger.width > 0.0 && overhangs_a_corner(polygon, contact, 0.5 * finger.width) {
+        return false;
+    }
     if polygon.is_convex() {
         return true;
     }
@@ -154,6 +166,25 @@ pub fn is_approachable(polygon: &Polygon, contact: &Contact, finger: &Finger) ->
             let (a, b) = polygon.edge(j);
             !segment_meets_box(frame(a), frame(b), delta, reach, half)
         })
+}
+
+/// Whether the vertex `v` (between edges `v - 1` and `v`) is a convex corner: the
+/// boundary turns towards the inside there by more than `1e-12` radians.
+fn is_convex_corner(polygon: &Polygon, v: usize) -> bool {
+    let n = polygon.n_edges();
+    let before = polygon.edge_direction((v + n - 1) % n);
+    let after = polygon.edge_direction(v % n);
+    let turn = before.x * after.y - before.y * after.x;
+    let inward = if polygon.is_ccw() { turn } else { -turn };
+    inward > 1e-12
+}
+
+/// Whether `contact` is closer than `half` (along its edge) to a convex corner at
+/// either end of its edge.
+fn overhangs_a_corner(polygon: &Polygon, contact: &Contact, half: f64) -> bool {
+    let length = polygon.edge_length(contact.edge);
+    (contact.t * length < half && is_convex_corner(polygon, contact.edge))
+        || ((1.0 - contact.t) * length < half && is_convex_corner(polygon, contact.edge + 1))
 }
 
 /// [`is_approachable`] for each contact.
@@ -183,17 +214,56 @@ mod tests {
     }
 
     #[test]
-    fn convex_parts_are_always_approachable() {
+    fn convex_parts_are_approachable_by_a_line_finger() {
         let sq = Polygon::new(&[[0., 0.], [1., 0.], [1., 1.], [0., 1.]]).unwrap();
         let c = Contact::on_edge(&sq, 0, 1e-6).unwrap();
-        assert!(is_approachable(
-            &sq,
-            &c,
-            &Finger {
-                length: None,
-                width: 10.0
+        assert!(is_approachable(&sq, &c, &Finger::default()));
+    }
+
+    #[test]
+    fn a_wide_finger_overhangs_a_convex_corner_within_half_its_width() {
+        // Both orientations; a 0.4-wide finger needs 0.2 of its edge on each side.
+        let ccw = Polygon::new(&[[0., 0.], [1., 0.], [1., 1.], [0., 1.]]).unwrap();
+        let cw = Polygon::new(&[[0., 0.], [0., 1.], [1., 1.], [1., 0.]]).unwrap();
+        let finger = Finger {
+            length: None,
+            width: 0.4,
+        };
+        for sq in [ccw, cw] {
+            for (t, ok) in [
+                (0.05, false),
+                (0.19, false),
+                (0.21, true),
+                (0.5, true),
+                (0.81, false),
+                (0.95, false),
+            ] {
+                let c = Contact::on_edge(&sq, 1, t).unwrap();
+                assert_eq!(is_approachable(&sq, &c, &finger), ok, "t {t}");
             }
-        ));
+        }
+    }
+
+    #[test]
+    fn collinear_vertices_and_reflex_corners_are_no_convex_corners() {
+        // A square with a vertex in the middle of its bottom side: edges 0 and 1 are
+        // collinear, so a finger across (1, 0) sits flat on the side.
+        let sq = Polygon::new(&[[0., 0.], [1., 0.], [2., 0.], [2., 2.], [0., 2.]]).unwrap();
+        let finger = Finger {
+            length: None,
+            width: 0.4,
+        };
+        let c = Contact::on_edge(&sq, 0, 0.95).unwrap();
+        assert!(is_approachable(&sq, &c, &finger));
+        // The L's reflex corner at (1, 1): edge 2 runs from (2, 1) to (1, 1); the wall
+        // x = 1 rises above it, so the box check blocks it, not the corner rule.
+        let l = l_shape();
+        assert!(!is_convex_corner(&l, 3));
+        assert!(is_convex_corner(&l, 2));
+        // Near the convex corner (2, 1) of edge 2: blocked by the corner rule only.
+        let near = Contact::on_edge(&l, 2, 0.05).unwrap();
+        assert!(is_approachable(&l, &near, &Finger::default()));
+        assert!(!is_approachable(&l, &near, &finger));
     }
 
     #[test]

@@ -45,6 +45,8 @@ pub enum Kind {
     Pairs,
     /// A nested record (its columns are the record's own).
     Record,
+    /// A list of nested records of one type (its columns are each record's own).
+    Records,
 }
 
 impl Kind {
@@ -69,6 +71,7 @@ impl Kind {
             Kind::Matrix => "matrix",
             Kind::Pairs => "pairs",
             Kind::Record => "record",
+            Kind::Records => "records",
         }
     }
 }
@@ -91,7 +94,7 @@ pub struct Field {
     /// For a [`Kind::Points`] column: a missing value shows as `(k, 2)` rows of NaN
     /// (no equilibrium forces: a force per finger, none known), not as None.
     pub missing_as_rows: bool,
-    /// For a [`Kind::Record`] column, the nested record's columns.
+    /// For a [`Kind::Record`] or [`Kind::Records`] column, the nested record's columns.
     pub nested: Option<fn() -> Vec<Field>>,
 }
 
@@ -124,6 +127,8 @@ pub enum Value {
     Pairs(Vec<[usize; 2]>),
     /// [`Kind::Record`]: the nested record's values, in its column order.
     Record(Vec<Value>),
+    /// [`Kind::Records`]: each nested record's values, in its column order.
+    Records(Vec<Vec<Value>>),
     /// An optional column without a value.
     Missing,
 }

@@ -1,5 +1,6 @@
 //! The evaluation of a generation: the contact of a gene, the evaluator and its per-thread buffers, and the generation-time estimate.
 
+use super::limits::Limits;
 use super::objective::{approach_penalty, objective_value};
 use super::options::SolveSettings;
 use crate::approach::blocked_count;
@@ -40,6 +41,10 @@ pub(super) struct Evaluator<'a> {
     options: SolveSettings,
     /// Penalty per blocked finger, 0 without the approach check.
     blocked_penalty: f64,
+    /// The spacing and edge-margin limits (both 0: none).
+    limits: Limits,
+    /// Penalty per unit of [`Limits::shortfall`].
+    limit_penalty: f64,
 }
 
 /// One thread's buffers for [`Evaluator::fitness`].
@@ -47,6 +52,7 @@ pub(super) struct Evaluator<'a> {
 pub(super) struct Scratch {
     contacts: Vec<Contact>,
     wrenches: Vec<nalgebra::Vector3<f64>>,
+    located: Vec<(usize, f64, f64)>,
 }
 
 /// Below this many new individuals a generation is evaluated on one thread.
@@ -60,12 +66,26 @@ pub(super) const PARALLEL_EVALUATION_MIN: usize = 16;
 pub(super) const PARALLEL_GENERATION_TIME: Duration = Duration::from_micros(60);
 
 impl<'a> Evaluator<'a> {
-    pub(super) fn new(polygon: &'a Polygon, options: SolveSettings) -> Self {
+    /// The evaluator of `options` on `polygon`, with the limits resolved for it.
+    pub(super) fn new(polygon: &'a Polygon, options: SolveSettings, limits: Limits) -> Self {
         Evaluator {
             polygon,
             frame: WrenchFrame::of(polygon),
             options,
             blocked_penalty: approach_penalty(polygon, &options),
+            limits,
+            limit_penalty: options.limit_penalty(),
+        }
+    }
+
+    /// The penalty for falling short of the limits: [`SolveSettings::limit_penalty`]
+    /// per unit of [`Limits::shortfall`]; exactly 0 for a grasp that clears them.
+    pub(super) fn limits_penalty(&self, located: &[(usize, f64, f64)]) -> f64 {
+        let shortfall = self.limits.shortfall(self.polygon, located);
+        if shortfall > 0.0 {
+            self.limit_penalty * shortfall
+        } else {
+            0.0
         }
     }
 
@@ -75,19 +95,33 @@ impl<'a> Evaluator<'a> {
         let polygon = self.polygon;
         let mu = self.options.mu;
         let margin_min = 1e3 * VERTEX_TOLERANCE;
+        let limited = self.limits.min_spacing > 0.0 || self.limits.edge_margin > 0.0;
         let wrenches = &mut scratch.wrenches;
         wrenches.clear();
+        scratch.located.clear();
         let mut margin = 0.0;
         for &s in genes {
             let (edge, t) = polygon.locate(s);
             let t = t.clamp(margin_min, 1.0 - margin_min);
             margin += (2.0 * t - 1.0).abs();
+            if limited {
+                // As the result reports the contact (`contact_for_gene`).
+                let s = polygon.perimeter_coordinate(edge, t);
+                scratch.located.push((edge, t, s));
+            }
             let point = polygon.point_on_edge(edge, t);
             let normal = polygon.inward_normal(edge);
             let tangent = polygon.edge_direction(edge);
             push_contact_wrenches(&self.frame, point, normal, tangent, mu, wrenches);
         }
-        let value = objective_value(&self.options, wrenches, margin, genes.len());
+        let mut value = objective_value(&self.options, wrenches, margin, genes.len());
+        if limited {
+            let penalty = self.limits_penalty(&scratch.located);
+            // Added only when there is one: `x + 0.0` is not `x` for x = -0.0.
+            if penalty > 0.0 {
+                value += penalty;
+            }
+        }
         if self.blocked_penalty > 0.0 {
             scratch.contacts.clear();
             scratch
@@ -117,9 +151,13 @@ impl<'a> Evaluator<'a> {
 /// The time one generation's evaluation is likely to take, from a few individuals
 /// with their fingers spread evenly over the boundary, like the grasps a run settles
 /// on (a measurement: it does not touch the search).
-pub(super) fn generation_time(polygon: &Polygon, options: &SolveSettings) -> Duration {
+pub(super) fn generation_time(
+    polygon: &Polygon,
+    options: &SolveSettings,
+    limits: Limits,
+) -> Duration {
     const SAMPLE: usize = 8;
-    let evaluator = Evaluator::new(polygon, *options);
+    let evaluator = Evaluator::new(polygon, *options, limits);
     let genes = options.fingers;
     let population: Vec<f64> = (0..SAMPLE)
         .flat_map(|j| {

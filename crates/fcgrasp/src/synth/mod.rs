@@ -5,8 +5,10 @@
 //! by its seed: the GA breeds each generation before evaluating it and depends only on
 //! the values.
 
+mod alternatives;
 mod evaluator;
 pub mod ga;
+mod limits;
 mod objective;
 mod options;
 mod partner;
@@ -15,12 +17,18 @@ use crate::error::{Error, Result};
 use crate::geometry::Polygon;
 use crate::grasp::contact::Contact;
 use crate::quality::{analyze, Analysis};
+pub use alternatives::Alternative;
+use alternatives::Archive;
 pub use evaluator::contact_for_gene;
 use evaluator::{
     generation_time, Evaluator, Scratch, PARALLEL_EVALUATION_MIN, PARALLEL_GENERATION_TIME,
 };
 pub use ga::GaConfig;
-pub use options::{Approach, Objective, SolveSettings};
+pub use limits::{
+    arc_between, check_edge_margin, check_min_spacing, default_edge_margin, default_min_spacing,
+    Limits, DEFAULT_MARGIN_FRACTION, DEFAULT_SPACING_FRACTION, LIMIT_SLACK,
+};
+pub use options::{Approach, Objective, SolveSettings, MAX_ALTERNATIVES};
 use rayon::prelude::*;
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
@@ -43,7 +51,9 @@ crate::record! {
         pub seed: u64,
         /// Wall time of the run, in seconds.
         pub elapsed_s: f64,
-        /// Every setting of the run, with the defaults it resolved: the immigrant rate, the elite and the approach used on this polygon.
+        /// Up to `alternatives` further grasps of the run, pairwise distinct and distinct from the best, best first, each with its fitness and analysis.
+        pub alternatives: Vec<Alternative>,
+        /// Every setting of the run, with the defaults it resolved: the immigrant rate, the elite, the approach, min_spacing and edge_margin used on this polygon.
         pub settings: SolveSettings,
     }
 }
@@ -147,7 +157,9 @@ pub fn solve(
     let parallel = control.evaluation == Evaluation::Parallel
         && options.validate().is_ok()
         && options.ga.population - options.ga.elite() >= PARALLEL_EVALUATION_MIN
-        && generation_time(polygon, options) >= PARALLEL_GENERATION_TIME;
+        && Limits::resolve(polygon, options).is_ok_and(|limits| {
+            generation_time(polygon, options, limits) >= PARALLEL_GENERATION_TIME
+        });
     synthesize(polygon, options, control.cancel, parallel)
 }
 
@@ -159,6 +171,7 @@ fn synthesize(
 ) -> Result<Solution> {
     options.validate()?;
     let started = Instant::now();
+    let limits = Limits::resolve(polygon, options)?;
     let mut options = *options;
     options.ga.immigrant_rate = Some(
         options
@@ -167,13 +180,32 @@ fn synthesize(
             .unwrap_or(options.objective.default_immigrant_rate()),
     );
     let options = &options;
-    let evaluator = Evaluator::new(polygon, *options);
+    let evaluator = Evaluator::new(polygon, *options, limits);
     let knots: Vec<f64> = (0..polygon.n_edges())
         .map(|i| polygon.perimeter_coordinate(i, 0.0))
         .chain(std::iter::once(1.0))
         .collect();
-    let run = |evaluate: &mut dyn FnMut(&[f64], &mut [f64])| {
-        ga::run(options.fingers, &options.ga, &knots, cancel, evaluate)
+    let locate = |s: f64| {
+        let c = contact_for_gene(polygon, s);
+        (c.edge, c.s)
+    };
+    // One more than asked: the best grasp itself is among the best distinct ones.
+    let mut archive = Archive::new(
+        options.alternatives + usize::from(options.alternatives > 0),
+        limits.min_spacing / polygon.perimeter(),
+        &locate,
+    );
+    let mut run = |evaluate: &mut dyn FnMut(&[f64], &mut [f64])| {
+        ga::run(
+            options.fingers,
+            &options.ga,
+            &knots,
+            cancel,
+            |population, fitness| {
+                evaluate(population, fitness);
+                archive.offer(population, fitness);
+            },
+        )
     };
     // Fresh buffers per half generation: two small allocations against ~10 µs of work.
     let fitness_of = |population: &[f64], fitness: &mut [f64]| {
@@ -191,9 +223,30 @@ fn synthesize(
         .map(|&s| contact_for_gene(polygon, s))
         .collect();
     let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
+    let mut best = Archive::new(1, limits.min_spacing / polygon.perimeter(), &locate);
+    best.offer(&outcome.best, &[outcome.best_fitness]);
+    let alternatives = archive
+        .into_kept()
+        .into_iter()
+        .filter(|candidate| !best.is_known(&candidate.genes))
+        .take(options.alternatives)
+        .map(|candidate| {
+            let contacts: Vec<Contact> = candidate
+                .genes
+                .iter()
+                .map(|&s| contact_for_gene(polygon, s))
+                .collect();
+            Ok(Alternative {
+                fitness: candidate.fitness,
+                analysis: analyze(polygon, &contacts, options.mu, &options.quality)?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
     let mut settings = *options;
     settings.ga.elite = Some(options.ga.elite());
     settings.approach = options.approach.resolve(polygon);
+    settings.min_spacing = Some(limits.min_spacing);
+    settings.edge_margin = Some(limits.edge_margin);
     Ok(Solution {
         analysis,
         fitness: outcome.best_fitness,
@@ -202,6 +255,7 @@ fn synthesize(
         evaluations: outcome.evaluations,
         seed: options.ga.seed,
         elapsed_s: started.elapsed().as_secs_f64(),
+        alternatives,
         settings,
     })
 }

@@ -23,6 +23,22 @@ impl SolveSettings {
         };
         range + 1.0
     }
+
+    /// The penalty the GA adds per unit by which a grasp falls short of its spacing
+    /// and edge-margin limits (between 1 and 2 units per contact or pair too close,
+    /// see [`Limits::shortfall`](super::limits::Limits::shortfall)): the same as
+    /// [`SolveSettings::blocked_finger_penalty`], more than the objective's whole
+    /// range, so that every grasp that clears the limits ranks better than every grasp
+    /// that does not.
+    ///
+    /// # Example
+    /// ```
+    /// let settings = fcgrasp::SolveSettings::default();
+    /// assert_eq!(settings.limit_penalty(), settings.blocked_finger_penalty());
+    /// ```
+    pub fn limit_penalty(&self) -> f64 {
+        self.blocked_finger_penalty()
+    }
 }
 
 /// The penalty per blocked finger on `polygon`: [`SolveSettings::blocked_finger_penalty`]

@@ -121,6 +121,9 @@ impl Approach {
     }
 }
 
+/// Most alternatives a run reports.
+pub const MAX_ALTERNATIVES: usize = 1000;
+
 crate::record! {
     /// Settings of a synthesis run: every option of `solve`, under the name the
     /// Python keyword and the CLI flag use.
@@ -138,6 +141,12 @@ crate::record! {
         pub ga: GaConfig => flatten,
         /// The approach check: "normal" (fingers must reach their contacts along the outward normal), "none", or None ("normal" on non-convex polygons).
         pub approach: Approach,
+        /// Least arc length along the boundary between any two contacts, in the polygon's units (None: finger_width when it is set, else 1 % of the perimeter; 0: no limit).
+        pub min_spacing: Option<f64>,
+        /// Least arc length between a contact and either end of its edge, in the polygon's units (None: finger_width / 2 when it is set, else 5 % of the median edge length; 0: no limit).
+        pub edge_margin: Option<f64>,
+        /// How many further distinct grasps of the run to report besides the best (result.alternatives), best first.
+        pub alternatives: usize,
     }
 }
 
@@ -215,6 +224,9 @@ impl Default for SolveSettings {
             quality: QualitySettings::default(),
             ga: GaConfig::default(),
             approach: Approach::Auto,
+            min_spacing: None,
+            edge_margin: None,
+            alternatives: 0,
         }
     }
 }
@@ -240,6 +252,30 @@ impl SolveSettings {
                 format!(
                     "frictionless (mu = 0) planar force closure needs at least 4 fingers, got {}",
                     self.fingers
+                ),
+            ));
+        }
+        for (name, limit) in [
+            ("min_spacing", self.min_spacing),
+            ("edge_margin", self.edge_margin),
+        ] {
+            if let Some(value) = limit {
+                if !(value.is_finite() && value >= 0.0) {
+                    return Err(Error::argument(
+                        name,
+                        format!(
+                            "must be a finite number >= 0 (or None for the default), got {value}"
+                        ),
+                    ));
+                }
+            }
+        }
+        if self.alternatives > MAX_ALTERNATIVES {
+            return Err(Error::argument(
+                "alternatives",
+                format!(
+                    "must lie in 0..={MAX_ALTERNATIVES}, got {}",
+                    self.alternatives
                 ),
             ));
         }

@@ -1,0 +1,353 @@
+//! The spacing and edge-margin limits of a synthesis run: their defaults on a polygon, their checks, and how far a grasp falls short of them.
+//!
+//! * **Spacing** of two contacts: the arc length between them along the boundary
+//!   (the shorter way round). `min_spacing` is the least spacing a run allows.
+//! * **Edge clearance** of a contact: the arc length from it to the nearer end of its
+//!   edge, `min(t, 1 - t) l`. `edge_margin` is the least clearance a run allows, so an
+//!   edge shorter than twice the margin holds no finger.
+//!
+//! A contact on the limit counts as too close when it is within [`LIMIT_SLACK`]
+//! (relative) of it, so that a returned grasp clears its limits by a rounding error's
+//! width whichever way they are measured (from `s`, from `t`, from the points).
+
+use super::options::SolveSettings;
+use crate::error::{Error, Result};
+use crate::geometry::Polygon;
+
+/// A grasp must clear its limits by this fraction of them.
+pub const LIMIT_SLACK: f64 = 1e-9;
+
+/// Without a finger width, the default `min_spacing` is this fraction of the perimeter.
+pub const DEFAULT_SPACING_FRACTION: f64 = 0.01;
+
+/// Without a finger width, the default `edge_margin` is this fraction of the median
+/// edge length.
+pub const DEFAULT_MARGIN_FRACTION: f64 = 0.05;
+
+/// The limits of a run on one polygon, in the polygon's units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// Least arc length between two contacts (0: none).
+    pub min_spacing: f64,
+    /// Least arc length between a contact and either end of its edge (0: none).
+    pub edge_margin: f64,
+}
+
+/// The median of the polygon's edge lengths (the mean of the middle two for an even
+/// number of edges).
+fn median_edge_length(polygon: &Polygon) -> f64 {
+    let mut lengths: Vec<f64> = (0..polygon.n_edges())
+        .map(|i| polygon.edge_length(i))
+        .collect();
+    lengths.sort_by(f64::total_cmp);
+    let n = lengths.len();
+    if n % 2 == 1 {
+        lengths[n / 2]
+    } else {
+        0.5 * (lengths[n / 2 - 1] + lengths[n / 2])
+    }
+}
+
+/// The default `min_spacing` on `polygon` for a finger of width `finger_width`: the
+/// width when it is set (two fingers side by side), else 1 % of the perimeter.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{synth::default_min_spacing, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// assert_eq!(default_min_spacing(&square, 0.0), 0.04);
+/// assert_eq!(default_min_spacing(&square, 0.2), 0.2);
+/// ```
+pub fn default_min_spacing(polygon: &Polygon, finger_width: f64) -> f64 {
+    if finger_width > 0.0 {
+        finger_width
+    } else {
+        DEFAULT_SPACING_FRACTION * polygon.perimeter()
+    }
+}
+
+/// The default `edge_margin` on `polygon` for a finger of width `finger_width`: half
+/// the width when it is set (the finger's face stays on its edge), else 5 % of the
+/// median edge length.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{synth::default_edge_margin, Polygon};
+/// let rectangle = Polygon::new(&[[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]]).unwrap();
+/// assert!((default_edge_margin(&rectangle, 0.0) - 0.15).abs() < 1e-15);
+/// assert_eq!(default_edge_margin(&rectangle, 0.5), 0.25);
+/// ```
+pub fn default_edge_margin(polygon: &Polygon, finger_width: f64) -> f64 {
+    if finger_width > 0.0 {
+        0.5 * finger_width
+    } else {
+        DEFAULT_MARGIN_FRACTION * median_edge_length(polygon)
+    }
+}
+
+/// Checks an edge margin on `polygon`: a finite number >= 0 that leaves an admissible
+/// point on some edge (it must be below half the longest edge).
+///
+/// # Errors
+/// [`Error::InvalidArgument`] naming `edge_margin` (and, when the margin is too large,
+/// the longest edge and its length).
+///
+/// # Example
+/// ```
+/// use fcgrasp::{synth::check_edge_margin, Polygon};
+/// let rectangle = Polygon::new(&[[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]]).unwrap();
+/// assert!(check_edge_margin(&rectangle, 1.9).is_ok());
+/// let err = check_edge_margin(&rectangle, 2.0).unwrap_err().to_string();
+/// assert!(err.contains("edge_margin") && err.contains("edge 0"), "{err}");
+/// ```
+pub fn check_edge_margin(polygon: &Polygon, edge_margin: f64) -> Result<()> {
+    if !(edge_margin.is_finite() && edge_margin >= 0.0) {
+        return Err(Error::argument(
+            "edge_margin",
+            format!("must be a finite number >= 0, got {edge_margin}"),
+        ));
+    }
+    let (longest, length) = (0..polygon.n_edges())
+        .map(|i| (i, polygon.edge_length(i)))
+        .fold((0, 0.0), |best, e| if e.1 > best.1 { e } else { best });
+    if edge_margin > 0.0 && 2.0 * edge_margin * (1.0 + LIMIT_SLACK) >= length {
+        return Err(Error::argument(
+            "edge_margin",
+            format!(
+                "{edge_margin} leaves no admissible point on any edge: the longest, edge {longest}, \
+                 is {length} long, so the margin must be below {}",
+                0.5 * length
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks a spacing for `fingers` fingers on `polygon`: a finite number >= 0 of at
+/// most the perimeter over the number of fingers.
+///
+/// # Errors
+/// [`Error::InvalidArgument`] naming `min_spacing`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{synth::check_min_spacing, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// assert!(check_min_spacing(&square, 1.0, 4).is_ok());
+/// assert!(check_min_spacing(&square, 1.5, 3).is_err());
+/// ```
+pub fn check_min_spacing(polygon: &Polygon, min_spacing: f64, fingers: usize) -> Result<()> {
+    if !(min_spacing.is_finite() && min_spacing >= 0.0) {
+        return Err(Error::argument(
+            "min_spacing",
+            format!("must be a finite number >= 0, got {min_spacing}"),
+        ));
+    }
+    let most = polygon.perimeter() / fingers.max(1) as f64;
+    if min_spacing > most {
+        return Err(Error::argument(
+            "min_spacing",
+            format!(
+                "must be at most the perimeter / fingers = {most} ({fingers} fingers do not fit \
+                 farther apart), got {min_spacing}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+impl Limits {
+    /// The limits of `options` on `polygon`: each given one, or its default (from the
+    /// finger's width), checked.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `min_spacing` or `edge_margin` (a default that
+    /// does not fit the polygon, from a wide finger, says so).
+    pub fn resolve(polygon: &Polygon, options: &SolveSettings) -> Result<Limits> {
+        let width = options.quality.finger.width;
+        let default_note = |err: Error, what: &str| {
+            match (err, width > 0.0) {
+            (Error::InvalidArgument { name, message }, true) => Error::argument(
+                name,
+                format!("{message} (its default, from finger_width = {width}{what}; pass {name} to choose it)"),
+            ),
+            (err, _) => err,
+        }
+        };
+        let min_spacing = match options.min_spacing {
+            Some(given) => {
+                check_min_spacing(polygon, given, options.fingers)?;
+                given
+            }
+            None => {
+                let value = default_min_spacing(polygon, width);
+                check_min_spacing(polygon, value, options.fingers)
+                    .map_err(|e| default_note(e, ""))?;
+                value
+            }
+        };
+        let edge_margin = match options.edge_margin {
+            Some(given) => {
+                check_edge_margin(polygon, given)?;
+                given
+            }
+            None => {
+                let value = default_edge_margin(polygon, width);
+                check_edge_margin(polygon, value).map_err(|e| default_note(e, " / 2"))?;
+                value
+            }
+        };
+        Ok(Limits {
+            min_spacing,
+            edge_margin,
+        })
+    }
+
+    /// How far a grasp falls short of the limits: for each contact nearer an end of its
+    /// edge than the margin and each pair of contacts nearer each other than the
+    /// spacing, 1 plus the shortfall relative to the limit (so between 1 and 2). 0 when
+    /// the grasp clears both. `contacts` are `(edge, t, s)`.
+    pub fn shortfall(&self, polygon: &Polygon, contacts: &[(usize, f64, f64)]) -> f64 {
+        let mut total = 0.0;
+        if self.edge_margin > 0.0 {
+            let needed = self.edge_margin * (1.0 + LIMIT_SLACK);
+            for &(edge, t, _) in contacts {
+                let clearance = t.min(1.0 - t) * polygon.edge_length(edge);
+                if clearance < needed {
+                    total += 1.0 + (self.edge_margin - clearance).max(0.0) / self.edge_margin;
+                }
+            }
+        }
+        if self.min_spacing > 0.0 {
+            let needed = self.min_spacing * (1.0 + LIMIT_SLACK);
+            let perimeter = polygon.perimeter();
+            for (i, a) in contacts.iter().enumerate() {
+                for b in &contacts[i + 1..] {
+                    let spacing = arc_between(a.2, b.2) * perimeter;
+                    if spacing < needed {
+                        total += 1.0 + (self.min_spacing - spacing).max(0.0) / self.min_spacing;
+                    }
+                }
+            }
+        }
+        total
+    }
+}
+
+/// The shorter arc between perimeter coordinates `a` and `b`, as a fraction of the
+/// perimeter (0 to 1/2).
+///
+/// # Example
+/// ```
+/// assert!((fcgrasp::synth::arc_between(0.9, 0.1) - 0.2).abs() < 1e-15);
+/// ```
+pub fn arc_between(a: f64, b: f64) -> f64 {
+    let d = (a - b).abs().rem_euclid(1.0);
+    d.min(1.0 - d)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::test_support::regular;
+
+    fn rectangle() -> Polygon {
+        Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]]).unwrap()
+    }
+
+    #[test]
+    fn defaults_follow_the_finger_width() {
+        let r = rectangle();
+        let mut options = SolveSettings::default();
+        let limits = Limits::resolve(&r, &options).unwrap();
+        // Perimeter 6, median edge (1 + 2) / 2.
+        assert!((limits.min_spacing - 0.06).abs() < 1e-15);
+        assert!((limits.edge_margin - 0.075).abs() < 1e-15);
+        options.quality.finger.width = 0.3;
+        let limits = Limits::resolve(&r, &options).unwrap();
+        assert_eq!((limits.min_spacing, limits.edge_margin), (0.3, 0.15));
+    }
+
+    #[test]
+    fn a_wide_finger_says_its_defaults_do_not_fit() {
+        let mut options = SolveSettings::default();
+        options.quality.finger.width = 2.5;
+        let err = Limits::resolve(&rectangle(), &options)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("min_spacing") && err.contains("finger_width"),
+            "{err}"
+        );
+        options.min_spacing = Some(0.1);
+        let err = Limits::resolve(&rectangle(), &options)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("edge_margin") && err.contains("edge 0"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn bad_limits_name_their_argument() {
+        let r = rectangle();
+        for (spacing, margin, name) in [
+            (Some(-1.0), None, "min_spacing"),
+            (Some(f64::NAN), None, "min_spacing"),
+            (Some(2.01), None, "min_spacing"),
+            (None, Some(-0.1), "edge_margin"),
+            (None, Some(f64::INFINITY), "edge_margin"),
+            (None, Some(1.0), "edge_margin"),
+        ] {
+            let options = SolveSettings {
+                min_spacing: spacing,
+                edge_margin: margin,
+                ..SolveSettings::default()
+            };
+            let err = Limits::resolve(&r, &options).unwrap_err().to_string();
+            assert!(err.contains(name), "{err}");
+        }
+        // The largest admissible values.
+        let options = SolveSettings {
+            min_spacing: Some(2.0),
+            edge_margin: Some(0.99),
+            ..SolveSettings::default()
+        };
+        assert!(Limits::resolve(&r, &options).is_ok());
+    }
+
+    #[test]
+    fn shortfall_counts_each_contact_and_pair() {
+        let square = regular(4);
+        let l = square.edge_length(0);
+        let limits = Limits {
+            min_spacing: 0.1 * l,
+            edge_margin: 0.1 * l,
+        };
+        let at = |edge: usize, t: f64| (edge, t, square.perimeter_coordinate(edge, t));
+        assert_eq!(
+            limits.shortfall(&square, &[at(0, 0.5), at(1, 0.5), at(2, 0.5)]),
+            0.0
+        );
+        // One contact at 0.05 l from a vertex: half the margin short.
+        let one = limits.shortfall(&square, &[at(0, 0.05), at(1, 0.5), at(2, 0.5)]);
+        assert!((one - 1.5).abs() < 1e-9, "{one}");
+        // Two contacts on one spot: a pair, a full spacing short.
+        let two = limits.shortfall(&square, &[at(0, 0.5), at(0, 0.5), at(2, 0.5)]);
+        assert!((two - 2.0).abs() < 1e-12, "{two}");
+        // Across the wrap-around of the perimeter coordinate: 0.07 l apart.
+        let spacing = Limits {
+            edge_margin: 0.0,
+            ..limits
+        };
+        let wrap = spacing.shortfall(&square, &[at(3, 0.95), at(0, 0.02), at(2, 0.5)]);
+        assert!((wrap - 1.3).abs() < 1e-9, "{wrap}");
+        let none = Limits {
+            min_spacing: 0.0,
+            edge_margin: 0.0,
+        };
+        assert_eq!(none.shortfall(&square, &[at(0, 1e-6), at(0, 1e-6)]), 0.0);
+    }
+}
