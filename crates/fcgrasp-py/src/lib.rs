@@ -32,9 +32,10 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "QualitySettings" => fcgrasp::QualitySettings::fields(),
         "ThreeForceEquilibrium" => equilibrium::PyThreeForceEquilibrium::fields().to_vec(),
         "NguyenGrasp" => nguyen::PyNguyenGrasp::fields().to_vec(),
+        "Alternative" => synth::PyAlternative::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\" or \"NguyenGrasp\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\" or \"Alternative\""
             )))
         }
     };
@@ -80,6 +81,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     record::install::<synth::PySolveSettings>(py, 0)?;
     record::install::<equilibrium::PyThreeForceEquilibrium>(py, 0)?;
     record::install::<nguyen::PyNguyenGrasp>(py, 0)?;
+    m.add_class::<synth::PyAlternative>()?;
+    m.add_function(wrap_pyfunction!(synth::_restore_alternative, m)?)?;
+    synth::install_alternative(py)?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
     // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
     // panic out of a process's first call; during the import it becomes an ImportError.

@@ -111,7 +111,7 @@ pub fn to_python<'py>(
                 .collect::<PyResult<Vec<_>>>()?;
             PyTuple::new(py, tuples)?.into_any()
         }
-        Value::Record(_) => to_json(py, field, value)?,
+        Value::Record(_) | Value::Records(_) => to_json(py, field, value)?,
         Value::Missing if field.missing_as_rows => {
             points_array(py, &vec![[f64::NAN, f64::NAN]; rows])?
         }
@@ -170,6 +170,14 @@ pub fn to_json<'py>(py: Python<'py>, field: &Field, value: &Value) -> PyResult<B
         Value::Record(values) => {
             let nested = field.nested.map(|f| f()).unwrap_or_default();
             dict(py, &nested, values)?.into_any()
+        }
+        Value::Records(records) => {
+            let nested = field.nested.map(|f| f()).unwrap_or_default();
+            let items = records
+                .iter()
+                .map(|values| dict(py, &nested, values))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyList::new(py, items)?.into_any()
         }
         Value::Missing => py.None().into_bound(py),
         other => to_python(py, field, other, 0)?,

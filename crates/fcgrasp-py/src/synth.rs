@@ -7,7 +7,7 @@ use crate::interrupt::run_interruptible;
 use crate::quality::PyGraspAnalysis;
 use crate::record::{self, settings_over_defaults, Framed, RecordClass};
 use fcgrasp::record::{Field, Record, Value};
-use fcgrasp::synth::{self, Control, Evaluation};
+use fcgrasp::synth::{self, Alternative, Control, Evaluation};
 use fcgrasp::{Polygon, Solution, SolveSettings};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -53,6 +53,20 @@ impl PySolution {
         PyGraspAnalysis::new(self.data.inner.analysis.clone(), &self.polygon)
     }
 
+    /// The alternatives as `Alternative` objects (the `alternatives` column holds
+    /// their dicts).
+    fn _alternatives(&self) -> Vec<PyAlternative> {
+        self.data
+            .inner
+            .alternatives
+            .iter()
+            .map(|a| PyAlternative {
+                inner: a.clone(),
+                polygon: self.polygon.clone(),
+            })
+            .collect()
+    }
+
     /// A JSON-serialisable dict of every column (non-finite numbers become `None`).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         self.record_dict(py)
@@ -78,6 +92,92 @@ impl PySolution {
             self.data.inner.seed
         )
     }
+}
+
+/// Another grasp of a run (immutable): one property per column of
+/// `fcgrasp.record.fields_of("Alternative")` (its fitness and its analysis's
+/// columns), `analysis`, `to_dict()` and pickling.
+#[pyclass(name = "Alternative", module = "fcgrasp._core", frozen)]
+pub struct PyAlternative {
+    inner: Alternative,
+    polygon: Polygon,
+}
+
+/// The columns of an `Alternative`: its fitness and its analysis's.
+impl RecordClass for PyAlternative {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(Alternative::fields)
+    }
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Owned(self.inner.values())
+    }
+    fn rows(&self) -> usize {
+        self.inner.analysis.contacts.len()
+    }
+}
+
+#[pymethods]
+impl PyAlternative {
+    /// The analysis of the grasp.
+    #[getter]
+    fn analysis(&self) -> PyGraspAnalysis {
+        PyGraspAnalysis::new(self.inner.analysis.clone(), &self.polygon)
+    }
+
+    /// A JSON-serialisable dict of every column (non-finite numbers become `None`).
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.record_dict(py)
+    }
+
+    /// Pickle support: the polygon's vertices and the alternative, field by field.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
+        let this = slf.get();
+        let vertices: Vec<[f64; 2]> = this.polygon.vertices().iter().map(|p| [p.x, p.y]).collect();
+        record::reduce(slf.py(), "_restore_alternative", &vertices, &this.inner)
+    }
+
+    fn __repr__(&self) -> String {
+        let a = &self.inner.analysis;
+        let contacts: Vec<String> = a
+            .contacts
+            .iter()
+            .map(|c| {
+                format!(
+                    "[{}, {}]",
+                    fcgrasp::error::short(c.point.x),
+                    fcgrasp::error::short(c.point.y)
+                )
+            })
+            .collect();
+        format!(
+            "Alternative(fitness={}, force_closure={}, epsilon={}, contacts=[{}])",
+            fcgrasp::error::short(self.inner.fitness),
+            if a.force_closure { "True" } else { "False" },
+            fcgrasp::error::short(a.epsilon),
+            contacts.join(", ")
+        )
+    }
+}
+
+/// Rebuilds an `Alternative` from its pickled state (the polygon is validated again).
+#[pyfunction]
+pub fn _restore_alternative(
+    py: Python<'_>,
+    vertices: &Bound<'_, PyAny>,
+    alternative: &Bound<'_, PyAny>,
+) -> PyResult<PyAlternative> {
+    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
+    let polygon = Polygon::new(&vertices).py(py)?;
+    Ok(PyAlternative {
+        inner: record::from_state(alternative)?,
+        polygon,
+    })
+}
+
+/// Installs the properties of `Alternative` (one per column).
+pub fn install_alternative(py: Python<'_>) -> PyResult<()> {
+    record::install::<PyAlternative>(py, 0)
 }
 
 /// Rebuilds a `Solution` from its pickled state (the polygon is validated again).
