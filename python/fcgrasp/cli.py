@@ -58,7 +58,30 @@ def _table(result: Any) -> str:
         f"  time               {result.elapsed_s * 1e3:.2f} ms ({result.generations} generations, "
         f"{result.evaluations} evaluations)",
     ]
+    lines += _alternatives_table(result)
     return "\n".join(lines)
+
+
+def _alternatives_table(result: Any) -> list[str]:
+    """The alternatives of ``solve --alternatives K``, one line each (none: no lines)."""
+    alternatives = getattr(result, "alternatives", ())
+    if not alternatives:
+        return []
+    lines = [
+        "",
+        f"  {len(alternatives)} alternative(s), best first "
+        f"(distinct: other edges, or a contact more than {result.min_spacing:.4g} away):",
+        "       #    fitness  closure    epsilon  contacts (edge: x, y)",
+    ]
+    for number, alternative in enumerate(alternatives, 1):
+        contacts = "  ".join(
+            f"{edge}: {x:.4f}, {y:.4f}" for edge, (x, y) in zip(alternative.edges, alternative.contacts)
+        )
+        lines.append(
+            f"  {number:>6}  {alternative.fitness:9.4g}  {str(alternative.force_closure):>7}  "
+            f"{alternative.epsilon:9.4g}  {contacts}"
+        )
+    return lines
 
 
 def _ga_options(args: argparse.Namespace) -> dict[str, Any]:
@@ -297,7 +320,7 @@ def _add_ga_arguments(p: argparse.ArgumentParser, seed_default: Optional[int] = 
         default = defaults[f.name]
         shown = "unset" if default is None else default
         flag = "--" + f.name.replace("_", "-")
-        help = f"{f.doc} (default {shown})"
+        help = f"{f.doc} (default {shown})".replace("%", "%%")  # argparse formats help with %
         if f.kind == "bool":
             ga.add_argument(flag, dest=f.name, action=argparse.BooleanOptionalAction, default=None, help=help)
         else:

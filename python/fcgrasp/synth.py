@@ -13,7 +13,11 @@ from ._coerce import core_polygon
 from .errors import FcgraspError, InvalidArgumentError, InvalidPolygonError
 from .record import Field, coerce_settings, fields_of
 
-__all__ = ["solve", "solve_many", "derive_seed", "GraspResult", "RESULT_COLUMNS", "SETTINGS"]
+__all__ = ["solve", "solve_many", "derive_seed", "Alternative", "GraspResult", "RESULT_COLUMNS", "SETTINGS"]
+
+#: Another grasp of a run (``GraspResult.alternatives``): its ``fitness``, every
+#: column of its ``analysis`` as an attribute, ``to_dict()`` and pickling.
+Alternative = _core.Alternative
 
 #: The settings of a run, as the core declares them (name, kind, optional, doc).
 SETTINGS: tuple[Field, ...] = fields_of("SolveSettings")
@@ -95,6 +99,34 @@ class GraspResult:
     def approach(self) -> str:
         """The approach check used on this polygon: ``"normal"`` or ``"none"``."""
         return self._solution.settings["approach"]
+
+    @property
+    def min_spacing(self) -> float:
+        """The least arc length between two contacts the run allowed (the given
+        ``min_spacing`` or its default on this polygon), in the polygon's units."""
+        return self._solution.settings["min_spacing"]
+
+    @property
+    def edge_margin(self) -> float:
+        """The least arc length between a contact and an end of its edge the run
+        allowed (the given ``edge_margin`` or its default), in the polygon's units."""
+        return self._solution.settings["edge_margin"]
+
+    @property
+    def alternatives(self) -> tuple[Alternative, ...]:
+        """Up to ``alternatives`` further grasps of the run (a tuple of
+        :class:`Alternative`, empty unless asked for), pairwise distinct and distinct
+        from the best, best first; each has its ``fitness`` and ``analysis`` and every
+        analysis column (``contacts``, ``force_closure``, ``epsilon``, ...).
+
+        Examples
+        --------
+        >>> import fcgrasp
+        >>> r = fcgrasp.solve(fcgrasp.shapes.get("hexagon"), seed=2, alternatives=3)
+        >>> len(r.alternatives), all(a.fitness >= r.fitness for a in r.alternatives)
+        (3, True)
+        """
+        return tuple(self._solution._alternatives())
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-serialisable dict of every column (non-finite numbers become None)."""
@@ -195,7 +227,12 @@ def solve(
         that a finger cannot reach along its outward normal (see
         :func:`fcgrasp.approachable`) by more than the objective's whole range, so
         returned grasps are approachable whenever the GA finds such a grasp. With
-        ``mu = 0`` (frictionless) at least 4 fingers are needed.
+        ``mu = 0`` (frictionless) at least 4 fingers are needed. ``min_spacing``
+        and ``edge_margin`` keep the fingers apart and off the corners: a grasp that
+        falls short of either is penalised by more than the objective's whole range
+        (``0`` turns a limit off; the values used are ``result.min_spacing`` and
+        ``result.edge_margin``). ``alternatives=k`` also returns up to ``k`` further
+        distinct grasps of the run in ``result.alternatives``.
     seed : int in [0, 2**64), optional
         Same seed, same result on every machine; ``None`` draws one (reported in
         ``result.seed``).
