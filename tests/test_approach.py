@@ -58,6 +58,27 @@ def blocked_comb(p, width, length):
 PARTS = {"u": (U, blocked_u), "l": (L, blocked_l), "comb": (COMB, blocked_comb)}
 
 
+def overhangs_a_convex_corner(v, p, width):
+    """Whether a finger of ``width`` centred on ``p`` hangs over a convex corner at an
+    end of p's edge (closer than width / 2 to it), from the vertices alone: the corner
+    is convex when the boundary turns the polygon's way there (shoelace orientation)."""
+    v = np.asarray(v, float)
+    n = len(v)
+    x, y = v[:, 0], v[:, 1]
+    orientation = np.sign(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    for i in range(n):
+        a, b = v[i], v[(i + 1) % n]
+        d = b - a
+        if abs(d[0] * (p[1] - a[1]) - d[1] * (p[0] - a[0])) > 1e-9 * np.hypot(*d):
+            continue  # p is not on edge i
+        for k in (i, (i + 1) % n):
+            before, after = v[k] - v[k - 1], v[(k + 1) % n] - v[k]
+            turn = before[0] * after[1] - before[1] * after[0]
+            if turn * orientation > 0 and np.hypot(*(p - v[k])) < width / 2:
+                return True
+    return False
+
+
 def boundary_samples(v, count=37):
     """Points along every edge at t = (j + 0.43) / count (never on a vertex)."""
     v = np.asarray(v, float)
@@ -72,7 +93,7 @@ def test_blocked_regions_match_the_hand_derivation(part, width, length):
     v, blocked = PARTS[part]
     points = boundary_samples(v)
     got = fcgrasp.approachable(v, points, finger_length=length, finger_width=width)
-    expected = np.array([not blocked(p, width, length) for p in points])
+    expected = np.array([not (blocked(p, width, length) or overhangs_a_convex_corner(v, p, width)) for p in points])
     wrong = points[got != expected]
     assert len(wrong) == 0, wrong
     # Only a zero-width finger on the L (its walls diverge) and a finger shorter
@@ -81,10 +102,17 @@ def test_blocked_regions_match_the_hand_derivation(part, width, length):
     assert expected.all() == free
 
 
-def test_convex_parts_are_approachable_for_any_finger():
+def test_convex_parts_are_approachable_for_any_finger_away_from_the_corners():
+    # A line finger reaches every point; a wide one every point at least half its
+    # width from both ends of its edge (on a convex part every corner is convex).
     for name, v in fcgrasp.shapes.gallery().items():
         if fcgrasp.Polygon(v).is_convex:
-            assert fcgrasp.approachable(v, boundary_samples(v, 7), finger_width=5.0).all(), name
+            points = boundary_samples(v, 7)
+            assert fcgrasp.approachable(v, points).all(), name
+            width = 0.3 * min(np.hypot(*(np.roll(v, -1, axis=0) - v).T))
+            got = fcgrasp.approachable(v, points, finger_width=width)
+            clear = np.min(np.hypot(*(points[:, None, :] - np.asarray(v, float)[None]).transpose(2, 0, 1)), axis=1)
+            np.testing.assert_array_equal(got, clear >= width / 2, err_msg=name)
 
 
 @pytest.mark.parametrize("part", sorted(PARTS))

@@ -49,7 +49,15 @@ def test_epsilon_objective_near_the_grid_optimum(name):
     s = (np.arange(positions) + 0.37) / positions
     points = fcgrasp.contacts_at(vertices, s)
     triples = np.array(list(itertools.combinations(range(positions), 3)))
-    grid_best = fcgrasp.epsilon(vertices, points[triples], mu=MU).max()
+    # Only the grid grasps that the default limits admit (docs/conventions.md §9):
+    # contacts at least 5 % of the median edge from a vertex, 1 % of the perimeter apart.
+    v = np.asarray(vertices, float)
+    lengths = np.hypot(*(np.roll(v, -1, axis=0) - v).T)
+    clearance = np.min(np.hypot(*(points[:, None, :] - v[None]).transpose(2, 0, 1)), axis=1)
+    gaps = np.abs(s[triples][:, :, None] - s[triples][:, None, :])
+    spacing = np.min(np.where(np.eye(3, dtype=bool), 1.0, np.minimum(gaps, 1 - gaps)), axis=(1, 2))
+    admitted = (clearance[triples].min(axis=1) >= 0.05 * np.median(lengths)) & (spacing >= 0.01)
+    grid_best = fcgrasp.epsilon(vertices, points[triples[admitted]], mu=MU).max()
     assert grid_best > 0
     ratios = [fcgrasp.solve(vertices, objective="epsilon", seed=seed).epsilon / grid_best for seed in SEEDS]
     assert sum(r >= 0.95 for r in ratios) >= 19, np.round(ratios, 3)

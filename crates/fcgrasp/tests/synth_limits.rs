@@ -147,7 +147,10 @@ fn the_epsilon_corner_grasp_of_a_square_moves_inward_with_the_margin() {
         mean_clearance.push(mean);
         epsilon.push(found.analysis.epsilon);
     }
-    assert!(mean_clearance.windows(2).all(|w| w[1] > w[0]), "{mean_clearance:?}");
+    assert!(
+        mean_clearance.windows(2).all(|w| w[1] > w[0]),
+        "{mean_clearance:?}"
+    );
     assert!(epsilon.windows(2).all(|w| w[1] < w[0]), "{epsilon:?}");
 }
 

@@ -1,6 +1,6 @@
 //! The evaluation of a generation: the contact of a gene, the evaluator and its per-thread buffers, and the generation-time estimate.
 
-use super::limits::Limits;
+use super::limits::{Limits, LIMIT_SLACK};
 use super::objective::{approach_penalty, objective_value};
 use super::options::SolveSettings;
 use crate::approach::blocked_count;
@@ -21,9 +21,26 @@ use std::time::{Duration, Instant};
 /// assert!(c.t > 0.0 && c.t < 1e-5);
 /// ```
 pub fn contact_for_gene(polygon: &Polygon, s: f64) -> Contact {
-    let (edge, t) = polygon.locate(s);
-    let margin = 1e3 * VERTEX_TOLERANCE;
-    let t = t.clamp(margin, 1.0 - margin);
+    contact_for_gene_within(polygon, s, 0.0)
+}
+
+/// The contact for a gene in a run with edge margin `edge_margin`: as
+/// [`contact_for_gene`], and on an edge longer than twice the margin a point nearer
+/// an end than the margin is held on the margin (a hair inside it, so that it clears
+/// the margin by [`LIMIT_SLACK`](super::LIMIT_SLACK) however it is measured). On a
+/// shorter edge the point stays where it is (and the run penalises it).
+///
+/// # Example
+/// ```
+/// use fcgrasp::{synth::contact_for_gene_within, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let c = contact_for_gene_within(&square, 0.01, 0.1); // 0.04 from the corner
+/// assert_eq!(c.edge, 0);
+/// assert!(c.t >= 0.1 && c.t < 0.1 + 1e-8);
+/// assert_eq!(contact_for_gene_within(&square, 0.1, 0.1).t, 0.4);
+/// ```
+pub fn contact_for_gene_within(polygon: &Polygon, s: f64, edge_margin: f64) -> Contact {
+    let (edge, t) = locate_gene(polygon, s, edge_margin);
     Contact {
         edge,
         t,
@@ -32,6 +49,20 @@ pub fn contact_for_gene(polygon: &Polygon, s: f64) -> Contact {
         normal: polygon.inward_normal(edge),
         tangent: polygon.edge_direction(edge),
     }
+}
+
+/// The edge and parameter of gene `s` (see [`contact_for_gene_within`]).
+#[inline]
+fn locate_gene(polygon: &Polygon, s: f64, edge_margin: f64) -> (usize, f64) {
+    let (edge, t) = polygon.locate(s);
+    let mut lowest = 1e3 * VERTEX_TOLERANCE;
+    if edge_margin > 0.0 {
+        let held = edge_margin * (1.0 + 4.0 * LIMIT_SLACK) / polygon.edge_length(edge);
+        if held < 0.5 {
+            lowest = lowest.max(held);
+        }
+    }
+    (edge, t.clamp(lowest, 1.0 - lowest))
 }
 
 /// Evaluates an objective on genes (shared by the threads of a parallel evaluation).
@@ -94,18 +125,16 @@ impl<'a> Evaluator<'a> {
         // building the contacts.
         let polygon = self.polygon;
         let mu = self.options.mu;
-        let margin_min = 1e3 * VERTEX_TOLERANCE;
         let limited = self.limits.min_spacing > 0.0 || self.limits.edge_margin > 0.0;
         let wrenches = &mut scratch.wrenches;
         wrenches.clear();
         scratch.located.clear();
         let mut margin = 0.0;
         for &s in genes {
-            let (edge, t) = polygon.locate(s);
-            let t = t.clamp(margin_min, 1.0 - margin_min);
+            let (edge, t) = locate_gene(polygon, s, self.limits.edge_margin);
             margin += (2.0 * t - 1.0).abs();
             if limited {
-                // As the result reports the contact (`contact_for_gene`).
+                // As the result reports the contact (`contact_for_gene_within`).
                 let s = polygon.perimeter_coordinate(edge, t);
                 scratch.located.push((edge, t, s));
             }
@@ -124,9 +153,11 @@ impl<'a> Evaluator<'a> {
         }
         if self.blocked_penalty > 0.0 {
             scratch.contacts.clear();
-            scratch
-                .contacts
-                .extend(genes.iter().map(|&s| contact_for_gene(polygon, s)));
+            scratch.contacts.extend(
+                genes
+                    .iter()
+                    .map(|&s| contact_for_gene_within(polygon, s, self.limits.edge_margin)),
+            );
             let blocked = blocked_count(polygon, &scratch.contacts, &self.options.quality.finger);
             value + self.blocked_penalty * blocked as f64
         } else {

@@ -19,7 +19,7 @@ use crate::grasp::contact::Contact;
 use crate::quality::{analyze, Analysis};
 pub use alternatives::Alternative;
 use alternatives::Archive;
-pub use evaluator::contact_for_gene;
+pub use evaluator::{contact_for_gene, contact_for_gene_within};
 use evaluator::{
     generation_time, Evaluator, Scratch, PARALLEL_EVALUATION_MIN, PARALLEL_GENERATION_TIME,
 };
@@ -186,7 +186,7 @@ fn synthesize(
         .chain(std::iter::once(1.0))
         .collect();
     let locate = |s: f64| {
-        let c = contact_for_gene(polygon, s);
+        let c = contact_for_gene_within(polygon, s, limits.edge_margin);
         (c.edge, c.s)
     };
     // One more than asked: the best grasp itself is among the best distinct ones.
@@ -220,7 +220,7 @@ fn synthesize(
     let contacts: Vec<Contact> = outcome
         .best
         .iter()
-        .map(|&s| contact_for_gene(polygon, s))
+        .map(|&s| contact_for_gene_within(polygon, s, limits.edge_margin))
         .collect();
     let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
     let mut best = Archive::new(1, limits.min_spacing / polygon.perimeter(), &locate);
@@ -234,7 +234,7 @@ fn synthesize(
             let contacts: Vec<Contact> = candidate
                 .genes
                 .iter()
-                .map(|&s| contact_for_gene(polygon, s))
+                .map(|&s| contact_for_gene_within(polygon, s, limits.edge_margin))
                 .collect();
             Ok(Alternative {
                 fitness: candidate.fitness,
