@@ -415,9 +415,10 @@ def test_parquet_has_one_row_per_shape(tmp_path: Path, records_with_errors):
     assert table.column_names == list(records_with_errors[0])
     assert table.schema.field("seed").type == pa.uint64() and table.schema.field("force_closure").type == pa.bool_()
     for row, record in zip(table.to_pylist(), records_with_errors):
-        settings = row.pop("settings")
-        assert (json.loads(settings) if settings is not None else None) == record["settings"]
-        assert row == {k: v for k, v in record.items() if k != "settings"}
+        for key in ("settings", "alternatives"):  # JSON text columns
+            text = row.pop(key)
+            assert (json.loads(text) if text is not None else None) == record[key]
+        assert row == {k: v for k, v in record.items() if k not in ("settings", "alternatives")}
     assert any(record["seed"] >= 2**63 for record in records_with_errors if record["seed"])  # beyond int64
     assert list(read_records(path)) == records_with_errors
 

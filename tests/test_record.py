@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ast
+import json
 import math
 import pickle
 import subprocess
@@ -43,7 +44,7 @@ def _names(record: str) -> list[str]:
 def test_the_stubs_list_the_cores_columns_in_order():
     assert [n for n in _stub_properties("GraspAnalysis") if n != "fitness"] == _names("GraspAnalysis")
     own = _names("Solution")[len(_names("GraspAnalysis")):]
-    assert own == ["fitness", "history", "generations", "evaluations", "seed", "elapsed_s", "settings"]
+    assert own == ["fitness", "history", "generations", "evaluations", "seed", "elapsed_s", "alternatives", "settings"]
     assert [n for n in _stub_properties("Solution") if n != "analysis"] == own
     assert _stub_properties("SolveSettings") == _names("SolveSettings")
     assert _stub_properties("ThreeForceEquilibrium") == _names("ThreeForceEquilibrium")
@@ -88,11 +89,22 @@ def test_a_solve_result_read_back_gives_every_column_as_the_live_result_does():
     live = fcgrasp.solve(SQUARE, seed=3, generations=5)
     record = ResultRecord(live.to_dict())
     for name in RESULT_FIELDS:
-        assert _same(getattr(record, name), getattr(live, name)), name
+        if name != "alternatives":
+            assert _same(getattr(record, name), getattr(live, name)), name
+
+
+def test_alternatives_read_back_column_by_column():
+    live = fcgrasp.solve(SQUARE, seed=3, generations=5, alternatives=2)
+    record = ResultRecord(json.loads(json.dumps(live.to_dict())))
+    assert len(live.alternatives) == len(record.alternatives) == 2
+    for read, alternative in zip(record.alternatives, live.alternatives):
+        for name in _names("Alternative"):
+            assert _same(getattr(read, name), getattr(alternative, name)), name
+        assert alternative.to_dict() == {k: v for k, v in read.to_dict().items() if k != "vertices"}
 
 
 def test_every_column_has_a_doc_and_the_properties_carry_it():
-    for record in ("GraspAnalysis", "Solution", "SolveSettings", "QualitySettings", "ThreeForceEquilibrium", "NguyenGrasp"):
+    for record in ("GraspAnalysis", "Solution", "SolveSettings", "QualitySettings", "ThreeForceEquilibrium", "NguyenGrasp", "Alternative"):
         for field in fields_of(record):
             assert len(field.doc) > 10, (record, field.name)
     for field in fields_of("GraspAnalysis"):
@@ -106,7 +118,7 @@ def test_every_result_column_has_a_parquet_type_and_settings_are_json():
     pa = pytest.importorskip("pyarrow")
     schema = _parquet_schema(pa, ["index", "line", "name", "error", "run_seed", *RESULT_FIELDS])
     json_columns = [f.name for f in schema if (f.metadata or {}).get(b"fcgrasp.encoding") == b"json"]
-    assert json_columns == ["settings"]
+    assert json_columns == ["alternatives", "settings"]
     assert schema.field("seed").type == pa.uint64()
     assert schema.field("edges").type == pa.list_(pa.int64())
 
@@ -174,6 +186,8 @@ def test_the_defaults_are_the_papers_and_the_documented_ones():
         "population": 100, "generations": 100, "crossover_rate": 0.9, "mutation_rate": 0.3,
         "mutation_scale": 0.1, "elite": None, "tournament": 3, "immigrant_rate": None,
         "stall_generations": None, "approach": None,
+        # Limits resolved per polygon (docs/conventions.md §9); no alternatives unless asked.
+        "min_spacing": None, "edge_margin": None, "alternatives": 0,
     }
 
 

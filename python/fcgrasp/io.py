@@ -136,7 +136,8 @@ class ResultRecord:
     degenerate force arrangement, or ``mu = 0`` with a focus) also comes back as
     ``nan``;
     ``forces`` that were ``None`` become a ``(k, 2)`` array of ``nan``; ``focus``
-    stays ``None`` or is a ``(2,)`` array. Keys that are not result fields (such as
+    stays ``None`` or is a ``(2,)`` array; ``alternatives`` is a tuple of records
+    (each with the result's ``vertices``). Keys that are not result fields (such as
     the ``index``, ``line``, ``name``, ``error`` and ``run_seed`` that ``fcgrasp batch``
     adds) are attributes too. An error record (``error`` not None: a shape that
     failed validation) keeps every value as read, its result fields None.
@@ -171,6 +172,10 @@ class ResultRecord:
         for key, value in data.items():
             column = columns.get(key)
             fields[key] = value if column is None else from_json(column, value, rows)
+        if isinstance(fields.get("alternatives"), list):  # each on the result's polygon
+            fields["alternatives"] = tuple(
+                ResultRecord({"vertices": data["vertices"], **alternative}) for alternative in fields["alternatives"]
+            )
         if "forces" not in fields:
             fields["forces"] = from_json(columns["forces"], None, rows)
         if "paper_fitness" not in fields and "history" not in fields and "fitness" in fields:
