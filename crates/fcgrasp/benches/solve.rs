@@ -73,9 +73,35 @@ fn bench_scaling(c: &mut Criterion) {
     group.finish();
 }
 
+/// The cost of the spacing and edge-margin limits and of the alternatives' archive,
+/// on a 10-gon with the default 3 fingers.
+fn bench_limits(c: &mut Criterion) {
+    let polygon = regular(10);
+    let mut group = c.benchmark_group("solve_limits");
+    let off = SolveSettings {
+        min_spacing: Some(0.0),
+        edge_margin: Some(0.0),
+        ..options(3, 100, 100)
+    };
+    let alternatives = SolveSettings {
+        alternatives: 5,
+        ..options(3, 100, 100)
+    };
+    for (name, opts) in [
+        ("off", off),
+        ("default", options(3, 100, 100)),
+        ("alternatives_5", alternatives),
+    ] {
+        group.bench_with_input(BenchmarkId::from_parameter(name), &opts, |b, o| {
+            b.iter(|| solve(black_box(&polygon), o, &Control::default()).expect("valid options"))
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20).measurement_time(Duration::from_secs(3)).warm_up_time(Duration::from_millis(500));
-    targets = bench_edges, bench_scaling
+    targets = bench_edges, bench_scaling, bench_limits
 }
 criterion_main!(benches);

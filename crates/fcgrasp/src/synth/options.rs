@@ -237,7 +237,10 @@ impl SolveSettings {
     /// # Errors
     /// [`Error::InvalidArgument`] naming the setting at fault; frictionless synthesis
     /// with fewer than 4 fingers is rejected, since planar force closure without
-    /// friction needs at least 4 contacts.
+    /// friction needs at least 4 contacts. `min_spacing` and `edge_margin` are checked
+    /// here for sign and finiteness, and against the polygon (room for the fingers,
+    /// an admissible point on some edge) when a run starts
+    /// ([`Limits::resolve`](super::Limits::resolve)).
     pub fn validate(&self) -> Result<()> {
         if !(2..=MAX_FINGERS).contains(&self.fingers) {
             return Err(Error::argument(
