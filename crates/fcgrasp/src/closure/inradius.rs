@@ -1,5 +1,6 @@
 //! The inradius of a force-closure wrench set: the nearest facet plane by every triple, by orientation signs or by parry's hull.
 
+use super::plane::facet_plane;
 use super::signs;
 use nalgebra::Vector3;
 
@@ -22,16 +23,14 @@ pub(super) fn inradius_by_every_triple(w: &[Vector3<f64>], scale: f64) -> f64 {
     let scale2 = scale * scale;
     for i in 0..m {
         for j in (i + 1)..m {
-            let eij = w[j] - w[i];
             for k in (j + 1)..m {
-                let eik = w[k] - w[i];
-                let normal = eij.cross(&eik);
+                let (normal, offset, eij, eik) = facet_plane(w[i], w[j], w[k]);
                 let nn = normal.norm();
                 if nn <= 1e-13 * scale2 {
                     continue;
                 }
                 let u = normal * (1.0 / nn);
-                let h = u.dot(&w[i]);
+                let h = offset / nn;
                 if !(h.abs() < best) {
                     // Facet or not, this plane cannot lower the minimum (or it
                     // overflowed to NaN).
@@ -115,12 +114,12 @@ pub(super) fn inradius_by_hull(w: &[Vector3<f64>], scale: f64) -> Option<f64> {
     let mut best = f64::INFINITY;
     for tri in triangles {
         let [a, b, c] = tri.map(|i| vertices[i as usize].coords);
-        let normal = (b - a).cross(&(c - a));
+        let (normal, offset, _, _) = facet_plane(a, b, c);
         let nn = normal.norm();
         if nn <= 1e-13 * scale * scale {
             continue;
         }
-        best = best.min((normal.dot(&a) / nn).abs());
+        best = best.min((offset / nn).abs());
     }
     best.is_finite().then_some(best)
 }

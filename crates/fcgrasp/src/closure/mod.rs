@@ -383,6 +383,52 @@ mod tests {
     }
 
     #[test]
+    fn tiny_friction_is_decided_relative_to_the_cones_not_absolutely() {
+        // The unit square pinched at (0.5, 0) and (0.5, 1) is force closure for every
+        // mu > 0 with epsilon = mu / sqrt(3); the triple products of a cone's two edges
+        // are ~mu^2, which an absolute 1e-12 |w|^3 tolerance took for 0 below 1e-6.
+        // The equilateral triangle's midpoints (torques of the normals not 0) and an
+        // off-centre opposed pair on a rotated rectangle likewise: epsilon is linear
+        // in mu for small mu, so epsilon(mu) / mu is that at mu = 1e-3.
+        use crate::grasp::contact::contacts_at_points;
+        use crate::grasp::wrench::primitive_wrenches;
+        use crate::test_support::rectangle;
+        use crate::Polygon;
+        let h = 3f64.sqrt() / 2.0;
+        let (c, s) = (0.3f64.cos(), 0.3f64.sin());
+        let rot = |x: f64, y: f64| [c * x - s * y + 5.0, s * x + c * y - 2.0];
+        let cases: [(Polygon, Vec<[f64; 2]>); 3] = [
+            (rectangle(1.0, 1.0), vec![[0.5, 0.0], [0.5, 1.0]]),
+            (
+                Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [0.5, h]]).unwrap(),
+                vec![[0.5, 0.0], [0.75, h / 2.0], [0.25, h / 2.0]],
+            ),
+            (
+                Polygon::new(&[rot(0., 0.), rot(3., 0.), rot(3., 1.), rot(0., 1.)]).unwrap(),
+                vec![rot(0.7, 0.0), rot(0.7, 1.0)],
+            ),
+        ];
+        for (polygon, points) in &cases {
+            let cs = contacts_at_points(polygon, points).unwrap();
+            let reference = epsilon(&primitive_wrenches(polygon, &cs, 1e-3)) / 1e-3;
+            for mu in [1e-6, 1e-7, 1e-9, 1e-10] {
+                let w = primitive_wrenches(polygon, &cs, mu);
+                assert!(is_force_closure(&w), "{points:?} at mu = {mu}");
+                let e = epsilon(&w) / mu;
+                assert!(
+                    (e / reference - 1.0).abs() < 1e-3,
+                    "{points:?} at {mu}: {e} vs {reference}"
+                );
+            }
+            // And never at mu = 0.
+            assert!(!is_force_closure(&primitive_wrenches(polygon, &cs, 0.0)));
+        }
+        let (square, pinch) = (&cases[0].0, &cases[0].1);
+        let w = primitive_wrenches(square, &contacts_at_points(square, pinch).unwrap(), 1e-9);
+        assert!((epsilon(&w) - 1e-9 / 3f64.sqrt()).abs() < 1e-15);
+    }
+
+    #[test]
     fn small_wrenches_beside_a_huge_one_keep_epsilon_positive_found_by_fuzzing() {
         // Force closure by the pair-plane test; a small triple beside a wrench 2e6
         // times larger used to be taken for a facet through the origin (epsilon 0).

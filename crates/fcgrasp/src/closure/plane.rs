@@ -6,6 +6,51 @@ use nalgebra::Vector3;
 /// origin. A grasp is force closure only if the origin is interior by more than this.
 pub const PLANE_TOLERANCE: f64 = 1e-12;
 
+/// A bound, relative to the magnitudes of the products, on the rounding of a side
+/// `(a x b) . x` (a few units in the last place, with a wide margin).
+const ROUNDING: f64 = 1e-14;
+
+/// The cross product of the absolute values: `|(a x b)_k|` and its rounding are at
+/// most `abs_cross(a, b)_k` and a few units in its last place.
+fn abs_cross(a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
+    let (a, b) = (a.abs(), b.abs());
+    Vector3::new(
+        a.y * b.z + a.z * b.y,
+        a.z * b.x + a.x * b.z,
+        a.x * b.y + a.y * b.x,
+    )
+}
+
+/// The plane through the wrenches `a`, `b`, `c`: its normal (not normalised) as the
+/// cross product of two edges, the offset `h = normal . base` and the two edges.
+///
+/// The edges are the two that meet opposite the longest: in a thin triple (the cone
+/// edges of two opposed contacts at tiny friction, `|b - a| ~ mu`, `c ~ -a`) the
+/// cross product of the two long edges cancels to `~mu` from terms of size 1 and
+/// loses its direction, while a short edge times a long one keeps it.
+#[inline(always)]
+pub(super) fn facet_plane(
+    a: Vector3<f64>,
+    b: Vector3<f64>,
+    c: Vector3<f64>,
+) -> (Vector3<f64>, f64, Vector3<f64>, Vector3<f64>) {
+    let (ab, bc, ca) = (
+        (b - a).norm_squared(),
+        (c - b).norm_squared(),
+        (a - c).norm_squared(),
+    );
+    // The same plane (and the same orientation of its normal) from each base.
+    let (base, e1, e2) = if bc >= ab && bc >= ca {
+        (a, b - a, c - a)
+    } else if ca >= ab {
+        (b, c - b, a - b)
+    } else {
+        (c, a - c, b - c)
+    };
+    let normal = e1.cross(&e2);
+    (normal, normal.dot(&base), e1, e2)
+}
+
 /// What the pair-plane test found.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum PlaneTest {
@@ -44,21 +89,36 @@ pub(super) fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
     let mut independent_pair = false;
     for i in 0..m {
         for j in (i + 1)..m {
-            let d = w[i].cross(&w[j]);
-            // The cross product's rounding error scales with |w_i| |w_j|, not |d|:
-            // nearly parallel pairs span a poorly determined plane.
+            // `w_i x (w_j -+ w_i)` is `w_i x w_j`, but for a nearly parallel or nearly
+            // opposite pair (the two edges of one friction cone at tiny mu, or of two
+            // opposed contacts) the difference or sum is exact or nearly so, and the
+            // products carry rounding of the size of `d` itself rather than of
+            // `|w_i| |w_j|`.
+            let delta = if w[i].dot(&w[j]) >= 0.0 {
+                w[j] - w[i]
+            } else {
+                w[j] + w[i]
+            };
+            let d = w[i].cross(&delta);
             let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
             if d.norm_squared() <= scale_ij * scale_ij {
                 continue;
             }
             independent_pair = true;
+            // A wrench is on the plane when it is within PLANE_TOLERANCE of its norm
+            // of it, or when the side's rounding (bounded by the products' magnitudes,
+            // `abs_cross`) could hide its sign. Relative to `|d|`, not `|w_i| |w_j|`:
+            // otherwise the whole cone of a contact at mu = 1e-7 (|d| ~ mu) counted
+            // as flat and a grasp with epsilon ~ mu as not force closure.
+            let plane = PLANE_TOLERANCE * d.norm();
+            let rounding = ROUNDING * abs_cross(&w[i], &delta);
             let (mut above, mut below) = (false, false);
             for (l, (x, &xn)) in w.iter().zip(norms).enumerate() {
                 if l == i || l == j {
                     continue;
                 }
                 let side = d.dot(x);
-                let tol = scale_ij * xn;
+                let tol = plane * xn + rounding.dot(&x.abs());
                 if side > tol {
                     above = true;
                 } else if side < -tol {

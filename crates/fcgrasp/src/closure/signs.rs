@@ -14,7 +14,7 @@
 // The unrolled loops shift by their index, 0 included.
 #![allow(clippy::identity_op)]
 
-use super::plane::PlaneTest;
+use super::plane::{facet_plane, PlaneTest};
 use nalgebra::Vector3;
 use seq_macro::seq;
 
@@ -435,9 +435,7 @@ fn facets_from_products<const M: usize, Bits: QuadBits>(
         let t = candidates.trailing_zeros() as usize;
         candidates &= candidates - 1;
         let [i, j, k] = tables.triples[t];
-        let (eij, eik) = (w[j] - w[i], w[k] - w[i]);
-        let normal = eij.cross(&eik);
-        let h = normal.dot(&w[i]);
+        let (normal, h, eij, eik) = facet_plane(w[i], w[j], w[k]);
         if unsure >> t & 1 == 1 && !tolerant_facet(normal, h, eij, eik) {
             continue;
         }
