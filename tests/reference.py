@@ -489,3 +489,35 @@ def random_contacts(rng, v, k):
                 break
         edges[f], ts[f] = e, t
     return edges, ts
+
+
+# --------------------------------------------------------------------------------------
+# Tiny friction and the equilibrium that presses every finger most
+# --------------------------------------------------------------------------------------
+
+
+def whitened(w):
+    """W mapped by the invertible linear map that makes its rows orthonormal (from its
+    SVD). Force closure (the origin interior to conv(W)) is invariant under invertible
+    linear maps, and the map makes the thin hulls of tiny friction well scaled for the
+    LP."""
+    u, s, _ = np.linalg.svd(w, full_matrices=False)
+    return (u.T @ w) / s[:, None]
+
+
+def lp_max_min_normal(w, per_finger):
+    """max s s.t. W lambda = 0, sum lambda = 1, lambda >= 0 and each finger's normal
+    force (the sum of its ``per_finger`` cone-edge weights, each edge of normal
+    component 1) >= s. Returns s, or None when there is no equilibrium."""
+    m = w.shape[1]
+    k = m // per_finger
+    c = np.zeros(m + 1)
+    c[-1] = -1.0
+    a_ub = np.zeros((k, m + 1))
+    for i in range(k):
+        a_ub[i, i * per_finger:(i + 1) * per_finger] = -1.0
+        a_ub[i, -1] = 1.0
+    a_eq = np.vstack([np.hstack([w, np.zeros((3, 1))]), np.r_[np.ones(m), 0.0]])
+    res = _linprog(c, A_ub=a_ub, b_ub=np.zeros(k), A_eq=a_eq, b_eq=[0, 0, 0, 1],
+                   bounds=[(0, None)] * m + [(None, None)])
+    return float(res.x[-1]) if res is not None and res.status == 0 else None

@@ -367,7 +367,7 @@ def test_two_finger_required_friction_closed_form(batches):
     for bt in batches:
         if bt.k != 2:
             continue
-        got = fcgrasp.required_friction(bt.vertices, bt.points, mu=bt.mu)
+        got = fcgrasp.required_friction(bt.vertices, bt.points)
         assert got.shape == (BATCH,)
         for b, mu_star in enumerate(got):
             p, tau, nrm = contact_frames(bt.vertices, bt.edges[b], bt.t[b])
@@ -425,7 +425,7 @@ def test_required_friction_is_the_equilibrium_threshold(batches):
 
     for bt in batches:
         sub = bt.points[:RF_PER_BATCH]
-        got = fcgrasp.required_friction(bt.vertices, sub, mu=bt.mu)
+        got = fcgrasp.required_friction(bt.vertices, sub)
         for b, mu_star in enumerate(got):
             e, t = bt.edges[b], bt.t[b]
             if not mu_star >= 0:
@@ -487,7 +487,7 @@ def test_analyze_resolves_contacts_like_the_reference(batches):
             single = {
                 "epsilon": fcgrasp.epsilon(v, one, mu=mu),
                 "signed_epsilon": fcgrasp.epsilon(v, one, mu=mu, signed=True),
-                "required_friction": fcgrasp.required_friction(v, one, mu=mu),
+                "required_friction": fcgrasp.required_friction(v, one),
             }
             for name, value in single.items():
                 checks[name] = getattr(a, name) == value
@@ -503,7 +503,7 @@ def test_batch_form_equals_single_form(batches):
         eq = fcgrasp.is_equilibrium(bt.vertices, bt.points, mu=bt.mu)
         eps = fcgrasp.epsilon(bt.vertices, bt.points, mu=bt.mu)
         seps = fcgrasp.epsilon(bt.vertices, bt.points, mu=bt.mu, signed=True)
-        rf = fcgrasp.required_friction(bt.vertices, bt.points, mu=bt.mu)
+        rf = fcgrasp.required_friction(bt.vertices, bt.points)
         for b in range(BATCH):
             one = bt.points[b]
             single_fc = fcgrasp.is_force_closure(bt.vertices, one, mu=bt.mu)
@@ -515,7 +515,7 @@ def test_batch_form_equals_single_form(batches):
             assert isinstance(single_eps, float)
             assert single_eps == eps[b]
             assert fcgrasp.epsilon(bt.vertices, one, mu=bt.mu, signed=True) == seps[b]
-            assert fcgrasp.required_friction(bt.vertices, one, mu=bt.mu) == rf[b]
+            assert fcgrasp.required_friction(bt.vertices, one) == rf[b]
 
 
 @pytest.mark.parametrize("theta", [0.0, 0.5, 1.0, 2.0, 3.0])

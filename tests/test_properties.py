@@ -111,7 +111,7 @@ def results(v, p, mu):
         "equilibrium": fcgrasp.is_equilibrium(v, p, mu=mu),
         "epsilon": fcgrasp.epsilon(v, p, mu=mu),
         "signed_epsilon": fcgrasp.epsilon(v, p, mu=mu, signed=True),
-        "required_friction": fcgrasp.required_friction(v, p, mu=mu),
+        "required_friction": fcgrasp.required_friction(v, p),
     }
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 from . import _core
@@ -18,10 +19,14 @@ GraspAnalysis = _core.GraspAnalysis
 SETTINGS = fields_of("QualitySettings")
 
 
-def required_friction(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> FloatResult:
-    """The least friction coefficient at which the contacts admit an equilibrium
-    (``inf`` if none up to 1e6). ``mu`` is accepted (and checked) for a signature
-    uniform with the other tests; the answer does not depend on it.
+def required_friction(vertices: Any, contacts: Any, mu: Any = None) -> FloatResult:
+    """The least friction coefficient ``mu*`` at which the contacts admit an
+    equilibrium (``inf`` if none up to 1e6).
+
+    With two or more contacts the grasp is force closure for every ``mu > mu*``
+    and not for ``mu <= mu*`` (docs/conventions.md §3), up to the tolerance: just
+    above ``mu*``, where epsilon is below 1e-12, it counts as not force closure; with
+    ``mu* = inf`` never. ``mu`` is deprecated: the answer does not depend on it.
 
     Examples
     --------
@@ -29,10 +34,19 @@ def required_friction(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> F
     >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
     >>> round(fcgrasp.required_friction(square, [[0.25, 0], [0.75, 1]]), 9)
     0.5
+    >>> bool(fcgrasp.is_force_closure(square, [[0.25, 0], [0.75, 1]], mu=0.5001))
+    True
     """
     polygon = core_polygon(vertices)
     batch, single = _batch(contacts)
-    out = _core.required_friction(polygon, batch, real(mu, "mu"))
+    # A bad mu is still an error (checked by the core) before it is a warning.
+    out = _core.required_friction(polygon, batch, DEFAULT_MU if mu is None else real(mu, "mu"))
+    if mu is not None:
+        warnings.warn(
+            "required_friction's mu is deprecated and ignored: the least friction does not depend on it",
+            DeprecationWarning,
+            stacklevel=2,
+        )
     return float(out[0]) if single else out
 
 

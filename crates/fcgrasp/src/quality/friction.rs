@@ -1,5 +1,6 @@
 //! Required friction: the two-finger cone rule, the bisection on the equilibrium test and the equilibrium forces.
 
+use super::simplex;
 use crate::closure::{self, is_equilibrium};
 use crate::geometry::Polygon;
 use crate::grasp::contact::Contact;
@@ -131,17 +132,22 @@ fn bisect_required_friction(holds: &mut impl FnMut(f64) -> bool) -> f64 {
     hi
 }
 
-/// Forces of the convex combination of primitive wrenches nearest the origin at `mu`.
+/// The equilibrium forces at `mu` that press every finger most: among the weights
+/// `lambda >= 0` of the primitive wrenches with `W lambda = 0` and normal components
+/// summing to 1 (each cone edge has normal component 1), the one maximising the
+/// smallest finger's normal force `lambda_2i + lambda_2i+1` (docs/conventions.md §3),
+/// by [`simplex::minimize`]. When the linear program fails (an equilibrium only within
+/// the tolerance), the weights of the point of `conv(W)` nearest the origin.
 fn equilibrium_forces(
     pairs: &[(Vector3<f64>, Vector3<f64>)],
     contacts: &[Contact],
     mu: f64,
 ) -> Vec<Vector2<f64>> {
     let mut w = Vec::with_capacity(2 * pairs.len());
-    for (n, t) in pairs {
-        cone_edges(*n, *t, mu, |x| w.push(x));
-    }
-    let weights = closure::min_norm_point(&w).weights;
+    cone_wrenches(pairs, mu, &mut w);
+    let per_finger = if mu > 0.0 { 2 } else { 1 };
+    let weights =
+        pressing_weights(&w, per_finger).unwrap_or_else(|| closure::min_norm_point(&w).weights);
     contacts
         .iter()
         .enumerate()
@@ -154,6 +160,52 @@ fn equilibrium_forces(
             }
         })
         .collect()
+}
+
+/// The linear program of [`equilibrium_forces`]: variables `lambda` (one per wrench,
+/// `per_finger` per finger), the smallest normal force `s` and one surplus per
+/// finger; `None` when it fails or its answer does not balance to within 1e-9.
+fn pressing_weights(w: &[Vector3<f64>], per_finger: usize) -> Option<Vec<f64>> {
+    let (m, k) = (w.len(), w.len() / per_finger);
+    let n = m + 1 + k;
+    let mut a = Vec::with_capacity(4 + k);
+    let mut b = Vec::with_capacity(4 + k);
+    for axis in 0..3 {
+        let mut row = vec![0.0; n];
+        for (slot, x) in row.iter_mut().zip(w) {
+            *slot = x[axis];
+        }
+        a.push(row);
+        b.push(0.0);
+    }
+    let mut total = vec![0.0; n];
+    total[..m].iter_mut().for_each(|x| *x = 1.0);
+    a.push(total);
+    b.push(1.0);
+    for finger in 0..k {
+        let mut row = vec![0.0; n];
+        row[finger * per_finger..(finger + 1) * per_finger]
+            .iter_mut()
+            .for_each(|x| *x = 1.0);
+        row[m] = -1.0;
+        row[m + 1 + finger] = -1.0;
+        a.push(row);
+        b.push(0.0);
+    }
+    let mut c = vec![0.0; n];
+    c[m] = -1.0;
+    let x = simplex::minimize(&a, &b, &c)?;
+    let mut weights = x[..m].to_vec();
+    let sum: f64 = weights.iter().sum();
+    if !(sum > 0.5) {
+        return None;
+    }
+    weights.iter_mut().for_each(|x| *x /= sum);
+    let residual = w
+        .iter()
+        .zip(&weights)
+        .fold(Vector3::zeros(), |acc, (x, l)| acc + x * *l);
+    (residual.norm() <= 1e-9).then_some(weights)
 }
 
 #[cfg(test)]
@@ -198,6 +250,28 @@ mod tests {
             let w = primitive_wrenches(&p, &cs, mu);
             assert!(is_equilibrium(&w));
         }
+    }
+
+    #[test]
+    fn of_several_equilibria_the_one_pressing_every_finger_most_is_reported() {
+        // Four frictionless fingers at the square's edge midpoints: every
+        // lambda (a, b, a, b), a + b = 1/2, balances; the smallest normal force is
+        // largest at 1/4 each (Wolfe's nearest point may leave a pair at 0).
+        let sq = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+        let mids = [[0.5, 0.0], [1.0, 0.5], [0.5, 1.0], [0.0, 0.5]];
+        let cs = contacts_at_points(&sq, &mids).unwrap();
+        let (mu, forces) = required_friction(&sq, &cs);
+        assert_eq!(mu, 0.0);
+        for (f, c) in forces.unwrap().iter().zip(&cs) {
+            assert!((f.dot(&c.normal) - 0.25).abs() < 1e-12, "{f:?}");
+        }
+        // Two opposed fingers and a third whose normal nothing can balance: it
+        // carries nothing, the pair 1/2 each.
+        let cs = contacts_at_points(&sq, &[[0.5, 0.0], [0.5, 1.0], [1.0, 0.3]]).unwrap();
+        let f = required_friction(&sq, &cs).1.unwrap();
+        assert!(
+            (f[0].y - 0.5).abs() < 1e-12 && (f[1].y + 0.5).abs() < 1e-12 && f[2].norm() < 1e-12
+        );
     }
 
     #[test]

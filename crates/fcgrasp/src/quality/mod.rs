@@ -3,6 +3,7 @@
 mod analyze;
 mod friction;
 mod measures;
+mod simplex;
 
 pub use analyze::{analyze, check_finger_count, Analysis, MAX_FINGERS};
 pub use friction::{required_friction, MAX_REQUIRED_FRICTION};
