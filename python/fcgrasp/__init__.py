@@ -30,6 +30,7 @@ from .approach import approachable
 from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
 from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
+from .geometry import BoundaryProjection, snap_contacts
 from .synth import GraspResult, derive_seed, solve, solve_many
 
 __all__ = [
@@ -66,4 +67,6 @@ __all__ = [
     "InvalidContactError",
     "InvalidArgumentError",
     "InvalidImageError",
+    "snap_contacts",
+    "BoundaryProjection",
 ]

@@ -44,8 +44,22 @@ def core_polygon(vertices: Any) -> _core.Polygon:
     return _core.Polygon(arr)
 
 
-def contact_array(contacts: Any) -> np.ndarray:
-    """Contacts as a float64 ``(k, 2)`` or ``(B, k, 2)`` array."""
+def snap_distance(polygon: _core.Polygon, snap: Any) -> float | None:
+    """The snap distance in the polygon's units for ``snap``: None or False for none,
+    True for ``DEFAULT_SNAP_FRACTION`` (1 %) of ``rho``, or a distance >= 0."""
+    if snap is None or snap is False:
+        return None
+    if snap is True:
+        return float(_core.DEFAULT_SNAP_FRACTION * polygon.rho)
+    if isinstance(snap, (bool, np.bool_)) or not isinstance(snap, numbers.Real):
+        raise TypeError(f"snap must be None, True, False or a distance, got {type(snap).__name__}")
+    return float(snap)
+
+
+def contact_array(contacts: Any, polygon: _core.Polygon | None = None, snap: Any = None) -> np.ndarray:
+    """Contacts as a float64 ``(k, 2)`` or ``(B, k, 2)`` array; with ``snap`` (see
+    :func:`snap_distance`) every point is replaced by its snapped contact on
+    ``polygon``'s boundary (the core's one snapping rule)."""
     arr = _float_array(contacts, "contacts", InvalidContactError)
     if arr.ndim not in (2, 3) or arr.shape[-1] != 2:
         raise InvalidContactError(
@@ -53,6 +67,10 @@ def contact_array(contacts: Any) -> np.ndarray:
         )
     if arr.shape[-2] == 0:
         raise InvalidContactError("contacts is empty; a grasp needs at least one contact")
+    distance = None if polygon is None else snap_distance(polygon, snap)
+    if distance is not None:
+        points = _core.snap_contacts(polygon, np.ascontiguousarray(arr.reshape(-1, 2)), distance)[0]
+        arr = np.ascontiguousarray(points.reshape(arr.shape))
     return arr
 
 

@@ -35,6 +35,10 @@ __all__ = [
     "outline",
     "required_friction",
     "wrenches",
+    "CORNER_OFFSET",
+    "DEFAULT_SNAP_FRACTION",
+    "project_points",
+    "snap_contacts",
 ]
 
 @final
@@ -308,3 +312,13 @@ def three_force_equilibrium(
 def approachable(
     polygon: Polygon, contacts: npt.NDArray[np.float64], **finger: Any
 ) -> npt.NDArray[np.bool_]: ...
+
+DEFAULT_SNAP_FRACTION: float
+CORNER_OFFSET: float
+
+def project_points(
+    polygon: Polygon, points: npt.NDArray[np.float64]
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.int64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...
+def snap_contacts(
+    polygon: Polygon, points: npt.NDArray[np.float64], snap: float
+) -> tuple[npt.NDArray[np.float64], npt.NDArray[np.int64], npt.NDArray[np.float64], npt.NDArray[np.float64]]: ...

@@ -14,7 +14,11 @@ __all__ = ["approachable"]
 
 
 def approachable(
-    vertices: Any, contacts: Any, finger_length: Optional[float] = None, finger_width: Optional[float] = None
+    vertices: Any,
+    contacts: Any,
+    finger_length: Optional[float] = None,
+    finger_width: Optional[float] = None,
+    snap: Any = None,
 ) -> np.ndarray:
     """Per contact, whether a finger can come in along the outward normal.
 
@@ -28,7 +32,7 @@ def approachable(
     swept rectangle exactly (so a finger wider than a slot cannot reach its bottom).
     Boundary within ``1e-9 rho`` of the contact's edge line does not count (the
     edge itself, and neighbours meeting it at a convex corner). On a convex polygon
-    every contact is approachable.
+    every contact is approachable. ``snap``: as in :func:`fcgrasp.analyze`.
 
     Returns
     -------
@@ -45,7 +49,7 @@ def approachable(
     [True, False]
     """
     polygon = core_polygon(vertices)
-    arr = contact_array(contacts)
+    arr = contact_array(contacts, polygon, snap)
     if arr.ndim != 2:
         raise TypeError("approachable takes one grasp: contacts of shape (k, 2)")
     finger = coerce_settings(fields_of("QualitySettings"), {"finger_length": finger_length, "finger_width": finger_width})

@@ -19,14 +19,14 @@ BoolResult = Union[bool, np.ndarray]
 FloatResult = Union[float, np.ndarray]
 
 
-def _batch(contacts: Any) -> tuple[np.ndarray, bool]:
-    arr = contact_array(contacts)
+def _batch(contacts: Any, polygon: Any = None, snap: Any = None) -> tuple[np.ndarray, bool]:
+    arr = contact_array(contacts, polygon, snap)
     if arr.ndim == 2:
         return arr[np.newaxis], True
     return arr, False
 
 
-def wrenches(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> np.ndarray:
+def wrenches(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, snap: Any = None) -> np.ndarray:
     """The (3, m) matrix of primitive wrenches of a grasp.
 
     Columns follow the contacts; with ``mu > 0`` each contact gives the wrenches of
@@ -41,17 +41,18 @@ def wrenches(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> np.ndarray
     [[0.0, 0.0], [1.0, -1.0], [0.0, 0.0]]
     """
     polygon = core_polygon(vertices)
-    arr = contact_array(contacts)
+    arr = contact_array(contacts, polygon, snap)
     if arr.ndim != 2:
         raise InvalidContactError(f"wrenches takes one grasp: contacts of shape (k, 2), got shape {arr.shape}")
     return _core.wrenches(polygon, arr, real(mu, "mu"))
 
 
-def is_force_closure(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> BoolResult:
+def is_force_closure(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, snap: Any = None) -> BoolResult:
     """Whether the grasp is force closure (origin in the interior of the wrench hull).
 
     ``contacts`` of shape (k, 2) gives a bool; a batch (B, k, 2) gives a (B,) bool
-    array, computed in parallel with the GIL released.
+    array, computed in parallel with the GIL released. ``snap``: as in
+    :func:`fcgrasp.analyze` (measured contacts are projected onto the boundary).
 
     Examples
     --------
@@ -63,12 +64,12 @@ def is_force_closure(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> Bo
     (True, False)
     """
     polygon = core_polygon(vertices)
-    batch, single = _batch(contacts)
+    batch, single = _batch(contacts, polygon, snap)
     out = _core.is_force_closure(polygon, batch, real(mu, "mu"))
     return bool(out[0]) if single else out
 
 
-def is_equilibrium(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> BoolResult:
+def is_equilibrium(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, snap: Any = None) -> BoolResult:
     """Whether admissible contact forces can balance (origin in the wrench hull).
 
     Examples
@@ -81,12 +82,14 @@ def is_equilibrium(vertices: Any, contacts: Any, mu: float = DEFAULT_MU) -> Bool
     False
     """
     polygon = core_polygon(vertices)
-    batch, single = _batch(contacts)
+    batch, single = _batch(contacts, polygon, snap)
     out = _core.is_equilibrium(polygon, batch, real(mu, "mu"))
     return bool(out[0]) if single else out
 
 
-def epsilon(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, signed: bool = False) -> FloatResult:
+def epsilon(
+    vertices: Any, contacts: Any, mu: float = DEFAULT_MU, signed: bool = False, snap: Any = None
+) -> FloatResult:
     """Ferrari–Canny epsilon (L1): radius of the largest origin-centred ball inside the
     hull of the primitive wrenches; 0 when not force closure.
 
@@ -101,7 +104,7 @@ def epsilon(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, signed: bool =
     0.5
     """
     polygon = core_polygon(vertices)
-    batch, single = _batch(contacts)
+    batch, single = _batch(contacts, polygon, snap)
     if not isinstance(signed, (bool, np.bool_)):
         raise TypeError(f"signed must be a bool, got {type(signed).__name__}")
     out = _core.epsilon(polygon, batch, real(mu, "mu"), bool(signed))

@@ -13,7 +13,7 @@ __all__ = ["three_force_equilibrium", "ThreeForceEquilibrium"]
 ThreeForceEquilibrium = _core.ThreeForceEquilibrium
 
 
-def three_force_equilibrium(vertices: Any, contacts: Any, directions: Any) -> ThreeForceEquilibrium:
+def three_force_equilibrium(vertices: Any, contacts: Any, directions: Any, snap: Any = None) -> ThreeForceEquilibrium:
     """Analyse three forces of the given directions applied at three contacts.
 
     The unit forces ``u_i`` along ``directions`` (normalised) at the contacts have
@@ -28,6 +28,10 @@ def three_force_equilibrium(vertices: Any, contacts: Any, directions: Any) -> Th
     directions : array-like (3, 2)
         Finite, non-zero force directions (any length; any direction, not only
         inside a friction cone).
+    snap : None, bool or float
+        Measured contacts: points within this distance (in the polygon's units;
+        ``True``: 1 % of ``rho``) of the boundary are projected onto it first, see
+        :func:`fcgrasp.snap_contacts`. Default None: within ``1e-6 rho`` only.
 
     Returns
     -------
@@ -71,7 +75,7 @@ def three_force_equilibrium(vertices: Any, contacts: Any, directions: Any) -> Th
     True
     """
     polygon = core_polygon(vertices)
-    points = contact_array(contacts)
+    points = contact_array(contacts, polygon, snap)
     if points.ndim != 2 or points.shape[0] != 3:
         raise InvalidArgumentError(
             f"invalid argument `contacts`: the three-force analysis needs exactly 3 contacts, got shape {points.shape}"

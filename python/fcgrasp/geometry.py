@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -10,7 +10,30 @@ from . import _core
 from ._coerce import _float_array, core_polygon
 from .errors import InvalidArgumentError
 
-__all__ = ["Polygon", "contacts_at"]
+__all__ = ["Polygon", "contacts_at", "snap_contacts", "BoundaryProjection"]
+
+
+class BoundaryProjection(NamedTuple):
+    """Where points went on the boundary: what :meth:`Polygon.project` and
+    :func:`snap_contacts` return."""
+
+    #: The boundary points (m, 2), in the polygon's units.
+    points: np.ndarray
+    #: The edge of each (m,), in the caller's vertex order.
+    edges: np.ndarray
+    #: The parameter of each along its edge (m,), in [0, 1].
+    t: np.ndarray
+    #: Distance from each given point to its boundary point (m,), in the polygon's units.
+    distances: np.ndarray
+
+
+def _points(points: Any) -> np.ndarray:
+    arr = _float_array(points, "points", InvalidArgumentError)
+    if arr.ndim == 1 and arr.shape == (2,):
+        arr = arr[np.newaxis]
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise InvalidArgumentError(f"points must be an (m, 2) array of x, y pairs, got shape {arr.shape}")
+    return arr
 
 
 class Polygon:
@@ -85,6 +108,22 @@ class Polygon:
         """Whether the vertices run counter-clockwise."""
         return self._core.is_ccw
 
+    def project(self, points: Any) -> BoundaryProjection:
+        """The nearest boundary point of each point, with its edge, ``t`` and distance.
+
+        A point nearest a vertex gets ``t`` 0 or 1 (the lower-numbered edge on a
+        tie); :func:`snap_contacts` moves such points off the corner.
+
+        Examples
+        --------
+        >>> import fcgrasp
+        >>> p = fcgrasp.Polygon([[0, 0], [2, 0], [2, 1], [0, 1]])
+        >>> proj = p.project([[1, -0.5], [2.5, 0.75]])
+        >>> proj.points.tolist(), proj.edges.tolist(), proj.t.tolist(), proj.distances.tolist()
+        ([[1.0, 0.0], [2.0, 0.75]], [0, 1], [0.5, 0.75], [0.5, 0.5])
+        """
+        return BoundaryProjection(*_core.project_points(self._core, _points(points)))
+
     def __repr__(self) -> str:
         return repr(self._core)
 
@@ -115,3 +154,30 @@ def contacts_at(vertices: Any, s: Any) -> np.ndarray:
     if coords.ndim > 1:
         raise InvalidArgumentError(f"s must be a number or a 1-D array of numbers, got shape {coords.shape}")
     return _core.contacts_at(polygon, np.atleast_1d(coords))
+
+
+def snap_contacts(vertices: Any, contacts: Any, snap: Any = True) -> BoundaryProjection:
+    """Measured contacts snapped onto the boundary: where each went and how far.
+
+    Each point within ``snap`` of the boundary (a distance in the polygon's units, or
+    ``True`` for 1 % of ``rho``) goes to its nearest boundary point; one that lands on
+    a vertex (a convex corner) is moved along the edge it projects onto to ``t = 1e-6``
+    from the vertex, where the normal is defined. A point farther than ``snap`` is an
+    :class:`~fcgrasp.InvalidContactError`. Every function that takes contacts takes
+    ``snap=`` and uses these points.
+
+    Examples
+    --------
+    >>> import fcgrasp
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> s = fcgrasp.snap_contacts(square, [[0.5, -0.004], [1.002, 1.001]])
+    >>> s.points.round(9).tolist(), s.edges.tolist(), s.t.tolist()
+    ([[0.5, 0.0], [1.0, 0.999999]], [0, 1], [0.5, 0.999999])
+    >>> round(float(s.distances[0]), 12)
+    0.004
+    """
+    from ._coerce import snap_distance
+
+    polygon = core_polygon(vertices)
+    distance = snap_distance(polygon, snap)
+    return BoundaryProjection(*_core.snap_contacts(polygon, _points(contacts), 0.0 if distance is None else distance))

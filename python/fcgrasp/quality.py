@@ -19,7 +19,7 @@ GraspAnalysis = _core.GraspAnalysis
 SETTINGS = fields_of("QualitySettings")
 
 
-def required_friction(vertices: Any, contacts: Any, mu: Any = None) -> FloatResult:
+def required_friction(vertices: Any, contacts: Any, mu: Any = None, snap: Any = None) -> FloatResult:
     """The least friction coefficient ``mu*`` at which the contacts admit an
     equilibrium (``inf`` if none up to 1e6).
 
@@ -38,7 +38,7 @@ def required_friction(vertices: Any, contacts: Any, mu: Any = None) -> FloatResu
     True
     """
     polygon = core_polygon(vertices)
-    batch, single = _batch(contacts)
+    batch, single = _batch(contacts, polygon, snap)
     # A bad mu is still an error (checked by the core) before it is a warning.
     out = _core.required_friction(polygon, batch, DEFAULT_MU if mu is None else real(mu, "mu"))
     if mu is not None:
@@ -50,7 +50,7 @@ def required_friction(vertices: Any, contacts: Any, mu: Any = None) -> FloatResu
     return float(out[0]) if single else out
 
 
-def analyze(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, **options: Any) -> GraspAnalysis:
+def analyze(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, snap: Any = None, **options: Any) -> GraspAnalysis:
     """Analyse one grasp: every measure of docs/conventions.md §3 and §4.
 
     Parameters
@@ -59,6 +59,11 @@ def analyze(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, **options: Any
     contacts : array-like (k, 2), 1 <= k <= 16, points on the boundary
     mu : float
         Friction coefficient (>= 0).
+    snap : None, bool or float
+        Measured contacts: points within this distance (in the polygon's units;
+        ``True``: 1 % of ``rho``) of the boundary are projected onto it first, see
+        :func:`fcgrasp.snap_contacts`. Default None: within ``1e-6 rho`` only.
+        The result's ``contacts`` are the snapped points.
     **options
         The analysis settings, as in :func:`fcgrasp.solve` (left out: the default):
         ``static_penalty`` and ``dynamic_penalty`` (the paper's ``U_s`` and ``U_d``
@@ -83,9 +88,12 @@ def analyze(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, **options: Any
     >>> a = fcgrasp.analyze(square, [[0.5, 0], [0.5, 1]], mu=0.3)
     >>> a.force_closure, a.paper_fitness, a.edges.tolist()
     (True, 0.0, [0, 2])
+    >>> # Contacts measured 0.004 off the boundary, snapped within 1 % of rho:
+    >>> fcgrasp.analyze(square, [[0.5, -0.004], [0.5, 1.003]], snap=True).contacts.tolist()
+    [[0.5, 0.0], [0.5, 1.0]]
     """
     polygon = core_polygon(vertices)
-    arr = contact_array(contacts)
+    arr = contact_array(contacts, polygon, snap)
     if arr.ndim != 2:
         raise InvalidContactError(f"analyze takes one grasp: contacts of shape (k, 2), got shape {arr.shape}")
     return _core.analyze(polygon, arr, real(mu, "mu"), **coerce_settings(SETTINGS, options))

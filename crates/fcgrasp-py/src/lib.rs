@@ -13,6 +13,7 @@ mod interrupt;
 mod nguyen;
 mod quality;
 mod record;
+mod snap;
 mod synth;
 
 use fcgrasp::record::Record;
@@ -71,6 +72,13 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nguyen::nguyen_grasps, m)?)?;
     m.add_function(wrap_pyfunction!(equilibrium::three_force_equilibrium, m)?)?;
     m.add_function(wrap_pyfunction!(approach::approachable, m)?)?;
+    m.add_function(wrap_pyfunction!(snap::project_points, m)?)?;
+    m.add_function(wrap_pyfunction!(snap::snap_contacts, m)?)?;
+    m.add(
+        "DEFAULT_SNAP_FRACTION",
+        fcgrasp::grasp::DEFAULT_SNAP_FRACTION,
+    )?;
+    m.add("CORNER_OFFSET", fcgrasp::grasp::CORNER_OFFSET)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;

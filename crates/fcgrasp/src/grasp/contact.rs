@@ -127,7 +127,7 @@ impl Contact {
                 "contact {index} is ({x}, {y}); coordinates must be finite numbers"
             ))),
             Err(Fault::OffBoundary(distance)) => Err(Error::InvalidContact(format!(
-                "contact {index} at ({x}, {y}) is {} from the boundary (tolerance {})",
+                "contact {index} at ({x}, {y}) is {} from the boundary (tolerance {}); to project measured contacts onto the boundary, pass snap= a distance in the polygon's units, or snap=True for 1 % of rho",
                 short(distance),
                 short(BOUNDARY_TOLERANCE * polygon.rho())
             ))),
