@@ -55,7 +55,7 @@ def test_legend_sits_below_the_axes_clear_of_the_object(tmp_path: Path):
     axes_box = ax.get_window_extent(renderer)
     assert legend_box.y1 <= axes_box.y0 + 1  # entirely below the plotting area
     texts = [t.get_text() for t in ax.texts if t.get_text()]
-    assert sorted(texts) == ["1", "2", "3"]  # fingers are numbered
+    assert sorted(texts) == ["0", "1", "2"]  # fingers are numbered from 0, as in the table and arrays
 
 
 def test_fingers_at_one_point_share_a_label():

@@ -28,13 +28,25 @@ def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
 
 def core_polygon(vertices: Any) -> _core.Polygon:
     """The compiled polygon for ``vertices`` (a :class:`fcgrasp.Polygon`, which
-    carries its compiled polygon as ``_core``, an (n, 2) array-like, or an object with
-    ``exterior.coords`` such as a shapely Polygon)."""
+    carries its compiled polygon as ``_core``, an (n, 2) array-like, an object with
+    ``exterior.coords`` such as a shapely Polygon, a gallery name, or a dict
+    ``{"vertices": ...}`` as in shape files)."""
     if isinstance(vertices, _core.Polygon):
         return vertices
     compiled = getattr(vertices, "_core", None)
     if isinstance(compiled, _core.Polygon):
         return compiled
+    if isinstance(vertices, str):
+        from . import shapes
+
+        if vertices in shapes.names():
+            return _core.Polygon(np.ascontiguousarray(shapes.get(vertices), dtype=np.float64))
+        raise TypeError(
+            f"vertices must be an array of numbers or a gallery name ({', '.join(shapes.names())}), got {vertices!r};"
+            " for a file use fcgrasp.io.load_shape(path)"
+        )
+    if isinstance(vertices, dict) and "vertices" in vertices:
+        vertices = vertices["vertices"]  # the {"vertices": [[x, y], ...]} of shape files
     exterior = getattr(vertices, "exterior", None)
     if exterior is not None and hasattr(exterior, "coords"):
         vertices = list(exterior.coords)

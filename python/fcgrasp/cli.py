@@ -32,6 +32,14 @@ def _wrap(text: str) -> str:
     return textwrap.fill(text, width=88)
 
 
+#: The table's legend: which way each figure is better (the fields' docs say more).
+LEGEND = (
+    "  fingers and edges count from 0; force normal parts sum to 1. Better: force closure True;"
+    " epsilon higher (at mu 0.3: 0.17 a pinched square, 0.21 its four edge midpoints, 0.01 fragile);"
+    " required friction, fitness (0 best), grasping margin, focus offset, Q1 Q2 Q3 lower."
+)
+
+
 def _table(result: Any) -> str:
     lines = [
         f"{result.n_fingers}-finger grasp, mu = {result.mu:g}, objective = {result.objective!r}, seed = {result.seed}",
@@ -57,6 +65,8 @@ def _table(result: Any) -> str:
         f"  Q1 Q2 Q3           {result.q1:.4g}  {result.q2:.4g}  {result.q3:.4g}",
         f"  time               {result.elapsed_s * 1e3:.2f} ms ({result.generations} generations, "
         f"{result.evaluations} evaluations)",
+        "",
+        LEGEND,
     ]
     return "\n".join(lines)
 
@@ -459,11 +469,15 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.run(args))
-    except BrokenPipeError:  # e.g. `fcgrasp solve square | head`
+        code = int(args.run(args))
+        # Flush here, not at exit: a reader that closed the pipe after the last write
+        # (`| head -4`) would otherwise make the interpreter's final flush fail.
+        sys.stdout.flush()
+        return code
+    except BrokenPipeError:  # e.g. `fcgrasp solve square | head`: not an error
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
-        return 1
+        return 0
     except (FcgraspError, ValueError, TypeError, OSError) as err:
         message = str(err).replace("\n", " ")
         if isinstance(err, OSError) and err.filename is not None and err.strerror:

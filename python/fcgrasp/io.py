@@ -40,12 +40,14 @@ def _vertices_from_json(data: Any, where: str) -> np.ndarray:
         return np.asarray(rings[0], dtype=float)
     if isinstance(data, dict) and "vertices" in data:
         return np.asarray(data["vertices"], dtype=float)
-    raise FcgraspError(f'{where}: expected {{"vertices": [[x, y], ...]}} or a GeoJSON Polygon')
+    if isinstance(data, list) and data and all(isinstance(p, list) and len(p) == 2 for p in data):
+        return np.asarray(data, dtype=float)  # a bare list of [x, y] vertices
+    raise FcgraspError(f'{where}: expected {{"vertices": [[x, y], ...]}}, a list of [x, y] or a GeoJSON Polygon')
 
 
 def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
-    """Vertices from a gallery name, a JSON file (``{"vertices": ...}`` or a GeoJSON
-    Polygon or Feature), an image (``.png .jpg .jpeg .bmp``, outlined by
+    """Vertices from a gallery name, a JSON file (``{"vertices": ...}``, a bare list
+    of ``[x, y]``, or a GeoJSON Polygon or Feature), an image (``.png .jpg .jpeg .bmp``, outlined by
     :func:`fcgrasp.polygon_from_image` with ``image_options``) or a text file of
     ``x y`` (or ``x,y``) lines (``#`` starts a comment).
 
@@ -77,6 +79,8 @@ def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
         name = os.fspath(spec)
         if name in shapes.names():
             return shapes.get(name)
+        if path.suffix or os.sep in name or "/" in name:
+            raise FcgraspError(f"no such file: {name}")
         raise FcgraspError(f"{name!r} is neither a file nor a gallery shape ({', '.join(shapes.names())})")
     if path.is_dir():
         raise FcgraspError(f"{path} is a directory, not a shape file")

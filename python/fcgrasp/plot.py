@@ -68,7 +68,7 @@ def _finger_numbers(ax: Any, contacts: np.ndarray, normals: np.ndarray, rho: flo
         where = contacts[k] - 0.11 * rho * normals[k]
         from matplotlib import patheffects
 
-        ax.text(*where, ",".join(str(j + 1) for j in group), ha="center", va="center", fontsize=8,
+        ax.text(*where, ",".join(str(j) for j in group), ha="center", va="center", fontsize=8,
                 color=color, zorder=7, path_effects=[patheffects.withStroke(linewidth=2.5, foreground="white")])
 
 
