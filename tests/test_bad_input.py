@@ -39,7 +39,7 @@ CASES = [
     ("(0,2) array", lambda: fcgrasp.Polygon(np.zeros((0, 2))), Poly, "at least 3"),
     ("ragged list", lambda: fcgrasp.Polygon([[0, 0], [1, 0], [0]]), Poly, "rectangular"),
     ("strings", lambda: fcgrasp.Polygon([["a", "b"], ["c", "d"], ["e", "f"]]), TypeError, "real numbers"),
-    ("a string", lambda: fcgrasp.Polygon("square"), TypeError, "array of numbers"),
+    ("a string", lambda: fcgrasp.Polygon("no_such_shape"), TypeError, "array of numbers"),
     ("objects", lambda: fcgrasp.Polygon(np.array([[0, 0], [1, None], [0, 1]], dtype=object)), TypeError, "objects"),
     ("complex", lambda: fcgrasp.Polygon(np.array(SQUARE, dtype=complex)), TypeError, "complex"),
     ("booleans", lambda: fcgrasp.Polygon(np.ones((4, 2), dtype=bool)), TypeError, "bool"),
@@ -174,7 +174,8 @@ def test_catalogue_has_at_least_40_cases():
 @pytest.mark.parametrize(
     "args, fragment",
     [
-        (["solve", "missing.json"], "neither a file nor a gallery shape"),
+        (["solve", "missing.json"], "no such file: missing.json"),
+        (["solve", "no_such_shape"], "neither a file nor a gallery shape"),
         (["solve", "square", "--seed", "-4"], "seed"),
         (["solve", "square", "--objective", "best"], "unknown objective"),
         (["solve", "square", "--generations", "-2"], "generations"),

@@ -62,7 +62,7 @@ def test_fingers_at_one_point_share_a_label():
     square = fcgrasp.shapes.get("square")
     analysis = fcgrasp.analyze(square, [[0.5, 0.0], [0.5, 1.0], [0.5, 1.0]], mu=0.3)
     ax = fcgrasp.plot.grasp(analysis)
-    assert sorted(t.get_text() for t in ax.texts if t.get_text()) == ["1", "2,3"]
+    assert sorted(t.get_text() for t in ax.texts if t.get_text()) == ["0", "1,2"]
 
 
 def test_grasp_drawn_over_an_image_outline(tmp_path: Path):
