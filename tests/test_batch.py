@@ -165,7 +165,7 @@ INVALID = {
     3: (BOWTIE, "edges 0 and 2 intersect"),
     4: ([[0, 0], [1, 0], [np.nan, 1]], "vertex 2"),
     8: ([[0, 0], [1, 0]], "at least 3"),
-    9: ("square", "array of numbers"),
+    9: ("no_such_shape", "array of numbers"),
     10: ([[0, 0], [1, 0], [0]], "rectangular"),
     11: (None, "objects"),
     15: ([[0, 0], [1, 1], [2, 2]], "zero area"),
@@ -184,7 +184,9 @@ def check_error_records(records: list[dict], shapes: list) -> None:
     for i, record in enumerate(records):
         if i in INVALID:
             assert record["error"].startswith(f"polygon {i}: ") and INVALID[i][1] in record["error"], record["error"]
-            assert all(record[key] is None for key in RESULT_FIELDS)
+            integers = {"seed": _core.derive_seed(21, i), "n_fingers": 3, "generations": 0, "evaluations": 0}
+            assert all(record[key] is None for key in RESULT_FIELDS if key not in integers)
+            assert {key: record[key] for key in integers} == integers
             assert record["run_seed"] == 21
         else:
             assert record["error"] is None
@@ -418,7 +420,7 @@ def test_parquet_has_one_row_per_shape(tmp_path: Path, records_with_errors):
         settings = row.pop("settings")
         assert (json.loads(settings) if settings is not None else None) == record["settings"]
         assert row == {k: v for k, v in record.items() if k != "settings"}
-    assert any(record["seed"] >= 2**63 for record in records_with_errors if record["seed"])  # beyond int64
+    assert all(record["seed"] < 2**53 for record in records_with_errors)  # exact as doubles (derive_seed)
     assert list(read_records(path)) == records_with_errors
 
 

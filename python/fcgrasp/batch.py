@@ -22,6 +22,7 @@ from .synth import RESULT_COLUMNS, _integer, _seed, _settings, _solve_seeded, de
 __all__ = [
     "DEFAULT_CHUNK_SIZE",
     "RESULT_FIELDS",
+    "NO_HISTORY",
     "read_records",
     "shape_seed",
     "solve_dataset",
@@ -168,7 +169,14 @@ def _solve_chunk(
                 positions.append(position)
                 seeds.append(_core.derive_seed(run_seed, index))
                 continue
-        records[position] = _record(index, meta, error, run_seed, None)
+        record = _record(index, meta, error, run_seed, None)
+        # Integer columns keep a value in error rows, so that readers (pandas) keep
+        # them integers: the seed the shape would have had, the fingers asked for,
+        # no generations or evaluations run.
+        record.update(
+            seed=_core.derive_seed(run_seed, index), n_fingers=settings.fingers, generations=0, evaluations=0
+        )
+        records[position] = record
     if polygons:
         results = _solve_seeded(polygons, settings, seeds, threads)
         for position, result in zip(positions, results):
@@ -241,6 +249,7 @@ def solve_dataset(
     chunk_size: int = DEFAULT_CHUNK_SIZE,
     threads: Optional[int] = None,
     max_in_flight: Optional[int] = None,
+    fields: Optional[Iterable[str]] = None,
     **options: Any,
 ) -> Iterator[dict[str, Any]]:
     """Grasp every shape of a dataset, streaming: one record per shape, in input order.
@@ -280,6 +289,12 @@ def solve_dataset(
         On a cluster, at most this many chunks are submitted and not yet yielded
         (default twice the cluster's worker threads when the run starts, at least 2).
         This bounds the memory of a run whatever the input's length.
+    fields : iterable of str, optional
+        The result fields each record carries, in :data:`RESULT_FIELDS` order (the
+        record's ``index``, ``line``, ``name``, ``error`` and ``run_seed`` are always
+        there). Default None: every field, the ``(generations + 1, 2)`` ``history``
+        included; :data:`NO_HISTORY` is every field but it (``fcgrasp batch
+        --no-history``), a tenth of the size of a default record.
 
     Yields
     ------
@@ -289,7 +304,10 @@ def solve_dataset(
         :data:`RESULT_FIELDS` (``GraspResult.to_dict()``: JSON-ready, non-finite
         numbers as None). A shape that fails validation (or a JSONL line that is not
         a shape) gives ``error`` = the message, naming the polygon's index or the
-        file and line, and None in every result field; the run goes on. Otherwise
+        file and line, and None in every result field but the integer ones (``seed``:
+        the one it would have had, ``n_fingers``: the count asked for,
+        ``generations`` and ``evaluations``: 0, so that readers such as pandas keep
+        those columns integers); the run goes on. Otherwise
         ``error`` is None.
 
     Raises
@@ -314,6 +332,7 @@ def solve_dataset(
     >>> records[2]["contacts"] == direct.contacts.tolist(), records[2]["seed"] == direct.seed
     (True, True)
     """
+    keep = _check_fields(fields)
     shapes = _check_shapes(shapes)
     settings = _settings(
         fingers=fingers, mu=mu, objective=objective, population=population, generations=generations, **options
@@ -330,11 +349,39 @@ def solve_dataset(
             raise TypeError(f"client must be a dask.distributed.Client or None, got {type(client).__name__}")
     chunks = _chunks(_entries(shapes), chunk_size)
     if client is None:
-        return _local(chunks, (settings, run_seed, threads))
+        return _select(_local(chunks, (settings, run_seed, threads)), keep)
     if max_in_flight is None:
         max_in_flight = max(2, 2 * sum(client.nthreads().values()))
     args = (settings, run_seed, 1 if threads is None else threads)
-    return _on_cluster(client, chunks, args, max_in_flight)
+    return _select(_on_cluster(client, chunks, args, max_in_flight), keep)
+
+
+#: Every result field but the convergence history: ``solve_dataset(fields=NO_HISTORY)``.
+NO_HISTORY = tuple(name for name in RESULT_FIELDS if name != "history")
+
+
+def _check_fields(fields: Optional[Iterable[str]]) -> Optional[frozenset[str]]:
+    """The result fields to keep (None: all); an unknown name is an error naming it."""
+    if fields is None:
+        return None
+    if isinstance(fields, str):
+        fields = [f for f in fields.split(",") if f]
+    chosen = [str(f).strip() for f in fields]
+    unknown = [f for f in chosen if f not in RESULT_FIELDS]
+    if unknown:
+        raise InvalidArgumentError(
+            f"invalid argument `fields`: unknown field {unknown[0]!r}; the fields are {', '.join(RESULT_FIELDS)}"
+        )
+    return frozenset(chosen)
+
+
+def _select(records: Iterator[dict[str, Any]], keep: Optional[frozenset[str]]) -> Iterator[dict[str, Any]]:
+    if keep is None:
+        yield from records
+        return
+    result_fields = set(RESULT_FIELDS)
+    for record in records:
+        yield {k: v for k, v in record.items() if k not in result_fields or k in keep}
 
 
 # ---------------------------------------------------------------- output

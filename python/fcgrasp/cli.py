@@ -231,7 +231,7 @@ def _dask_client(args: argparse.Namespace) -> tuple[Any, Any]:
 
 
 def _batch(args: argparse.Namespace) -> int:
-    from .batch import DEFAULT_CHUNK_SIZE, _require_pyarrow, solve_dataset, write_parquet
+    from .batch import DEFAULT_CHUNK_SIZE, NO_HISTORY, _require_pyarrow, solve_dataset, write_parquet
     from .synth import _integer, _seed, _settings
 
     source = Path(args.shapes)
@@ -252,9 +252,12 @@ def _batch(args: argparse.Namespace) -> int:
     client, cluster = _dask_client(args)
     show = sys.stderr.isatty() and not args.quiet
     started = time.monotonic()
-    counts = {"done": 0, "closures": 0, "errors": 0}
+    counts = {"done": 0, "closures": 0, "with_closure": 0, "errors": 0}
     try:
-        records = solve_dataset(source, **options, client=client, chunk_size=chunk_size, threads=args.threads)
+        fields = NO_HISTORY if args.no_history else args.fields
+        records = solve_dataset(
+            source, **options, client=client, chunk_size=chunk_size, threads=args.threads, fields=fields
+        )
 
         def counted() -> Any:
             shown = 0.0
@@ -262,7 +265,8 @@ def _batch(args: argparse.Namespace) -> int:
                 _progress(sys.stderr, 0, total, started)
             for record in records:
                 counts["done"] += 1
-                counts["closures"] += bool(record["force_closure"])
+                counts["closures"] += bool(record.get("force_closure"))
+                counts["with_closure"] += "force_closure" in record
                 counts["errors"] += record["error"] is not None
                 now = time.monotonic()
                 if show and (now - shown > 0.1 or counts["done"] == total):
@@ -287,9 +291,10 @@ def _batch(args: argparse.Namespace) -> int:
             cluster.close()
     if args.out != "-":
         invalid = f", {counts['errors']} invalid (error records)" if counts["errors"] else ""
+        closures = f", {counts['closures']} force closure" if counts["with_closure"] else ""
         print(
-            f"{counts['done']} shapes solved in {time.monotonic() - started:.2f} s (seed {options['seed']}), "
-            f"{counts['closures']} force closure{invalid}; results written to {args.out}"
+            f"{counts['done']} shapes solved in {time.monotonic() - started:.2f} s (seed {options['seed']})"
+            f"{closures}{invalid}; results written to {args.out}"
         )
     return 0
 
@@ -453,6 +458,15 @@ def build_parser() -> argparse.ArgumentParser:
         "record: write an error record for each bad line and go on",
     )
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
+    chosen = batch.add_mutually_exclusive_group()
+    chosen.add_argument(
+        "--fields", default=None, metavar="A,B,...",
+        help="the result fields each record carries, comma-separated (default: all, the history included)",
+    )
+    chosen.add_argument(
+        "--no-history", action="store_true",
+        help="every result field but the convergence history (a tenth of the size)",
+    )
     batch.set_defaults(run=_batch)
     return parser
 

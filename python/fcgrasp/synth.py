@@ -142,7 +142,8 @@ def _integer(value: Any, name: str, minimum: int, maximum: int = 10**6) -> int:
 
 def _seed(seed: Any) -> int:
     if seed is None:
-        return secrets.randbits(64)
+        # Below 2**53, as derive_seed's: exact in JSON readers that hold doubles.
+        return secrets.randbits(53)
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral):
         raise TypeError(f"seed must be an integer in [0, 2**64) or None, got {type(seed).__name__}")
     seed = int(seed)

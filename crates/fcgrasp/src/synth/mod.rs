@@ -206,21 +206,24 @@ fn synthesize(
     })
 }
 
-/// The seed of shape `index` in a batch run with base seed `base` (SplitMix64 of
-/// `base + index * golden ratio`), so each shape's search is independent and can be
-/// repeated alone with [`solve`].
+/// The seed of shape `index` in a batch run with base seed `base` (the top 53 bits of
+/// SplitMix64 of `base + index * golden ratio`), so each shape's search is
+/// independent and can be repeated alone with [`solve`]. Below `2^53`, so that it
+/// survives JSON readers that hold numbers as doubles (JavaScript, pandas' float
+/// columns).
 ///
 /// # Example
 /// ```
 /// use fcgrasp::synth::derive_seed;
 /// assert_ne!(derive_seed(1, 0), derive_seed(1, 1));
 /// assert_eq!(derive_seed(1, 5), derive_seed(1, 5));
+/// assert!(derive_seed(u64::MAX, 7) < 1 << 53);
 /// ```
 pub fn derive_seed(base: u64, index: u64) -> u64 {
     let mut z = base.wrapping_add(index.wrapping_add(1).wrapping_mul(0x9E37_79B9_7F4A_7C15));
     z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
     z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
+    (z ^ (z >> 31)) >> 11
 }
 
 /// Solves many polygons, shape `i` with seed `seeds[i]`; each result equals [`solve`]
