@@ -174,7 +174,7 @@ def test_invalid_contacts_and_arguments_raise_named_errors():
     with pytest.raises(fcgrasp.InvalidArgumentError, match="1 to 16 contacts, got 17"):
         fcgrasp.analyze(SQUARE, fcgrasp.contacts_at(SQUARE, (np.arange(17) + 0.5) / 17))
     with pytest.raises(TypeError):
-        fcgrasp.Polygon("square")
+        fcgrasp.Polygon("not_a_gallery_shape")  # "square" is the gallery shape
     with pytest.raises(TypeError):
         fcgrasp.Polygon([["a", "b"], ["c", "d"], ["e", "f"]])
     with pytest.raises(TypeError):
