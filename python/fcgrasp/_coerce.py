@@ -28,13 +28,25 @@ def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
 
 def core_polygon(vertices: Any) -> _core.Polygon:
     """The compiled polygon for ``vertices`` (a :class:`fcgrasp.Polygon`, which
-    carries its compiled polygon as ``_core``, an (n, 2) array-like, or an object with
-    ``exterior.coords`` such as a shapely Polygon)."""
+    carries its compiled polygon as ``_core``, an (n, 2) array-like, an object with
+    ``exterior.coords`` such as a shapely Polygon, a gallery name, or a dict
+    ``{"vertices": ...}`` as in shape files)."""
     if isinstance(vertices, _core.Polygon):
         return vertices
     compiled = getattr(vertices, "_core", None)
     if isinstance(compiled, _core.Polygon):
         return compiled
+    if isinstance(vertices, str):
+        from . import shapes
+
+        if vertices in shapes.names():
+            return _core.Polygon(np.ascontiguousarray(shapes.get(vertices), dtype=np.float64))
+        raise TypeError(
+            f"vertices must be an array of numbers or a gallery name ({', '.join(shapes.names())}), got {vertices!r};"
+            " for a file use fcgrasp.io.load_shape(path)"
+        )
+    if isinstance(vertices, dict) and "vertices" in vertices:
+        vertices = vertices["vertices"]  # the {"vertices": [[x, y], ...]} of shape files
     exterior = getattr(vertices, "exterior", None)
     if exterior is not None and hasattr(exterior, "coords"):
         interiors = list(getattr(vertices, "interiors", None) or ())
@@ -50,8 +62,22 @@ def core_polygon(vertices: Any) -> _core.Polygon:
     return _core.Polygon(arr)
 
 
-def contact_array(contacts: Any) -> np.ndarray:
-    """Contacts as a float64 ``(k, 2)`` or ``(B, k, 2)`` array."""
+def snap_distance(polygon: _core.Polygon, snap: Any) -> float | None:
+    """The snap distance in the polygon's units for ``snap``: None or False for none,
+    True for ``DEFAULT_SNAP_FRACTION`` (1 %) of ``rho``, or a distance >= 0."""
+    if snap is None or snap is False:
+        return None
+    if snap is True:
+        return float(_core.DEFAULT_SNAP_FRACTION * polygon.rho)
+    if isinstance(snap, (bool, np.bool_)) or not isinstance(snap, numbers.Real):
+        raise TypeError(f"snap must be None, True, False or a distance, got {type(snap).__name__}")
+    return float(snap)
+
+
+def contact_array(contacts: Any, polygon: _core.Polygon | None = None, snap: Any = None) -> np.ndarray:
+    """Contacts as a float64 ``(k, 2)`` or ``(B, k, 2)`` array; with ``snap`` (see
+    :func:`snap_distance`) every point is replaced by its snapped contact on
+    ``polygon``'s boundary (the core's one snapping rule)."""
     arr = _float_array(contacts, "contacts", InvalidContactError)
     if arr.ndim not in (2, 3) or arr.shape[-1] != 2:
         raise InvalidContactError(
@@ -59,6 +85,10 @@ def contact_array(contacts: Any) -> np.ndarray:
         )
     if arr.shape[-2] == 0:
         raise InvalidContactError("contacts is empty; a grasp needs at least one contact")
+    distance = None if polygon is None else snap_distance(polygon, snap)
+    if distance is not None:
+        points = _core.snap_contacts(polygon, np.ascontiguousarray(arr.reshape(-1, 2)), distance)[0]
+        arr = np.ascontiguousarray(points.reshape(arr.shape))
     return arr
 
 

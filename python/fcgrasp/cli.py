@@ -32,6 +32,14 @@ def _wrap(text: str) -> str:
     return textwrap.fill(text, width=88)
 
 
+#: The table's legend: which way each figure is better (the fields' docs say more).
+LEGEND = (
+    "  fingers and edges count from 0; force normal parts sum to 1. Better: force closure True;"
+    " epsilon higher (at mu 0.3: 0.17 a pinched square, 0.21 its four edge midpoints, 0.01 fragile);"
+    " required friction, fitness (0 best), grasping margin, focus offset, Q1 Q2 Q3 lower."
+)
+
+
 def _table(result: Any) -> str:
     lines = [
         f"{result.n_fingers}-finger grasp, mu = {result.mu:g}, objective = {result.objective!r}, seed = {result.seed}",
@@ -57,6 +65,8 @@ def _table(result: Any) -> str:
         f"  Q1 Q2 Q3           {result.q1:.4g}  {result.q2:.4g}  {result.q3:.4g}",
         f"  time               {result.elapsed_s * 1e3:.2f} ms ({result.generations} generations, "
         f"{result.evaluations} evaluations)",
+        "",
+        LEGEND,
     ]
     lines += _alternatives_table(result)
     return "\n".join(lines)
@@ -304,7 +314,7 @@ def _dask_client(args: argparse.Namespace) -> tuple[Any, Any]:
 
 
 def _batch(args: argparse.Namespace) -> int:
-    from .batch import DEFAULT_CHUNK_SIZE, _require_pyarrow, solve_dataset, write_parquet
+    from .batch import DEFAULT_CHUNK_SIZE, NO_HISTORY, _require_pyarrow, solve_dataset, write_parquet
     from .synth import _integer, _seed, _settings
 
     source = Path(args.shapes)
@@ -339,15 +349,19 @@ def _batch(args: argparse.Namespace) -> int:
     client, cluster = _dask_client(args)
     show = sys.stderr.isatty() and not args.quiet
     started = time.monotonic()
-    counts = {"done": 0, "closures": 0, "errors": 0}
+    counts = {"done": 0, "closures": 0, "with_closure": 0, "errors": 0}
     try:
+        fields = NO_HISTORY if args.no_history else args.fields
         if parts is None:
-            records = solve_dataset(source, **options, client=client, chunk_size=chunk_size, threads=args.threads)
+            records = solve_dataset(
+                source, **options, client=client, chunk_size=chunk_size, threads=args.threads, fields=fields
+            )
         else:
             records = (
                 {"name": f"part {r['index']}", "pixels": parts[r["index"]].pixels, **r}
                 for r in solve_dataset(
-                    [p.vertices for p in parts], **options, client=client, chunk_size=chunk_size, threads=args.threads
+                    [p.vertices for p in parts], **options, client=client, chunk_size=chunk_size,
+                    threads=args.threads, fields=fields,
                 )
             )
 
@@ -357,7 +371,8 @@ def _batch(args: argparse.Namespace) -> int:
                 _progress(sys.stderr, 0, total, started)
             for record in records:
                 counts["done"] += 1
-                counts["closures"] += bool(record["force_closure"])
+                counts["closures"] += bool(record.get("force_closure"))
+                counts["with_closure"] += "force_closure" in record
                 counts["errors"] += record["error"] is not None
                 now = time.monotonic()
                 if show and (now - shown > 0.1 or counts["done"] == total):
@@ -382,9 +397,10 @@ def _batch(args: argparse.Namespace) -> int:
             cluster.close()
     if args.out != "-":
         invalid = f", {counts['errors']} invalid (error records)" if counts["errors"] else ""
+        closures = f", {counts['closures']} force closure" if counts["with_closure"] else ""
         print(
-            f"{counts['done']} shapes solved in {time.monotonic() - started:.2f} s (seed {options['seed']}), "
-            f"{counts['closures']} force closure{invalid}; results written to {args.out}"
+            f"{counts['done']} shapes solved in {time.monotonic() - started:.2f} s (seed {options['seed']})"
+            f"{closures}{invalid}; results written to {args.out}"
         )
     return 0
 
@@ -570,6 +586,15 @@ def build_parser() -> argparse.ArgumentParser:
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
     _add_image_arguments(batch)
     _add_parts_arguments(batch, all_flag=False)
+    chosen = batch.add_mutually_exclusive_group()
+    chosen.add_argument(
+        "--fields", default=None, metavar="A,B,...",
+        help="the result fields each record carries, comma-separated (default: all, the history included)",
+    )
+    chosen.add_argument(
+        "--no-history", action="store_true",
+        help="every result field but the convergence history (a tenth of the size)",
+    )
     batch.set_defaults(run=_batch)
     return parser
 
@@ -586,11 +611,15 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return int(args.run(args))
-    except BrokenPipeError:  # e.g. `fcgrasp solve square | head`
+        code = int(args.run(args))
+        # Flush here, not at exit: a reader that closed the pipe after the last write
+        # (`| head -4`) would otherwise make the interpreter's final flush fail.
+        sys.stdout.flush()
+        return code
+    except BrokenPipeError:  # e.g. `fcgrasp solve square | head`: not an error
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
-        return 1
+        return 0
     except (FcgraspError, ValueError, TypeError, OSError) as err:
         message = str(err).replace("\n", " ")
         if isinstance(err, OSError) and err.filename is not None and err.strerror:
