@@ -31,6 +31,7 @@ from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
 from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
 from .synth import GraspResult, derive_seed, solve, solve_many
+from . import svg  # notebook pictures: _repr_svg_ and _repr_png_ of the result types
 
 __all__ = [
     "__version__",
@@ -57,6 +58,7 @@ __all__ = [
     "io",
     "batch",
     "record",
+    "svg",
     "polygon_from_image",
     "image_outline",
     "ImageOutline",
