@@ -42,7 +42,7 @@ WHEEL_TESTS := test_bad_input.py test_cli.py test_record.py test_io.py test_anal
 test-wheel: develop  ## build a wheel and sdist, install the wheel in a fresh venv, run the API, CLI, doctest and stub tests there
 	rm -rf $(WHEEL_CI) $(WHEEL_VENV)
 	$(VENV)/bin/maturin build --release --quiet --out $(WHEEL_CI)
-	$(VENV)/bin/maturin sdist --quiet --out $(WHEEL_CI)
+	$(VENV)/bin/maturin sdist --out $(WHEEL_CI)
 	$(VPY) tests/check_wheel.py $(WHEEL_CI)/*.whl $(WHEEL_CI)/*.tar.gz
 	$(PYTHON) -m venv $(WHEEL_VENV)
 	$(WHEEL_VENV)/bin/python -m pip install --quiet "$$(ls $(WHEEL_CI)/*.whl)[test]" mypy
