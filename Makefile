@@ -11,7 +11,7 @@ help:  ## list the targets
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install --quiet --upgrade pip
-	$(VPY) -m pip install --quiet "maturin>=1.9,<2" numpy scipy hypothesis pytest shapely mypy matplotlib "distributed>=2024.1" "pyarrow>=14" "ruff==0.17.5" ziglang
+	$(VPY) -m pip install --quiet "maturin>=1.9,<2" numpy scipy hypothesis pytest shapely mypy matplotlib "distributed>=2024.1" "pyarrow>=14" "ruff==0.17.5" ziglang nbclient nbformat ipykernel mkdocs-material mkdocstrings-python
 	touch $@
 
 venv: $(VENV)/.installed  ## create .venv with the build and test tools
