@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV   := .venv
 VPY    := $(VENV)/bin/python
 
-.PHONY: help venv develop test test-rust test-python fuzz bench lint clean wheel test-wheel
+.PHONY: help venv develop test test-rust test-python fuzz bench lint clean wheel test-wheel docs
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed 's/:.*## /\t/'
@@ -54,7 +54,10 @@ test-wheel: develop  ## build a wheel and sdist, install the wheel in a fresh ve
 	$(CURDIR)/$(WHEEL_VENV)/bin/python -m pytest -q -p no:cacheprovider --doctest-modules --pyargs fcgrasp; \
 	$(CURDIR)/$(WHEEL_VENV)/bin/python -m mypy.stubtest fcgrasp._core
 
-test: lint test-rust test-python test-wheel  ## every test, with clippy, rustfmt and ruff (what CI runs)
+docs: develop  ## the documentation site (mkdocs-material + mkdocstrings) into site/; any warning fails
+	NO_MKDOCS_2_WARNING=1 $(VENV)/bin/mkdocs build --strict --quiet
+
+test: lint test-rust test-python test-wheel docs  ## every test, with clippy, rustfmt and ruff (what CI runs)
 
 fuzz: develop  ## longer fuzzing: 100k proptest cases, 5000 Hypothesis examples per test
 	PROPTEST_CASES=100000 cargo test --release -p fcgrasp --test fuzz
@@ -70,4 +73,4 @@ lint: venv  ## clippy, rustfmt and ruff
 	$(VENV)/bin/ruff check python tests benches
 
 clean:
-	rm -rf $(VENV) target
+	rm -rf $(VENV) target site dist
