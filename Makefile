@@ -11,7 +11,7 @@ help:  ## list the targets
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(VPY) -m pip install --quiet --upgrade pip
-	$(VPY) -m pip install --quiet "maturin>=1.9,<2" numpy scipy hypothesis pytest shapely mypy matplotlib "distributed>=2024.1" "pyarrow>=14" "ruff==0.17.5" ziglang nbclient nbformat ipykernel mkdocs-material mkdocstrings-python
+	$(VPY) -m pip install --quiet "maturin>=1.9,<2" numpy scipy hypothesis pytest shapely mypy matplotlib "distributed>=2024.1" "pyarrow>=14" "ruff==0.17.5" ziglang nbclient nbformat ipykernel mkdocs-material mkdocstrings-python playwright
 	touch $@
 
 venv: $(VENV)/.installed  ## create .venv with the build and test tools
@@ -38,14 +38,14 @@ wheel: venv  ## the release wheel (abi3, Python >= 3.9, manylinux_2_17) and the 
 # in a fresh venv and tested from a temporary folder, with no source tree on sys.path.
 WHEEL_CI   := target/wheel-ci
 WHEEL_VENV := target/wheel-venv
-WHEEL_TESTS := test_bad_input.py test_cli.py test_record.py test_io.py test_analysis.py test_plot.py test_svg.py
+WHEEL_TESTS := test_bad_input.py test_cli.py test_record.py test_io.py test_analysis.py test_plot.py test_svg.py test_explore.py
 test-wheel: develop  ## build a wheel and sdist, install the wheel in a fresh venv, run the API, CLI, doctest and stub tests there
 	rm -rf $(WHEEL_CI) $(WHEEL_VENV)
 	$(VENV)/bin/maturin build --release --quiet --out $(WHEEL_CI)
 	$(VENV)/bin/maturin sdist --out $(WHEEL_CI)
 	$(VPY) tests/check_wheel.py $(WHEEL_CI)/*.whl $(WHEEL_CI)/*.tar.gz
 	$(PYTHON) -m venv $(WHEEL_VENV)
-	$(WHEEL_VENV)/bin/python -m pip install --quiet "$$(ls $(WHEEL_CI)/*.whl)[test]" mypy
+	$(WHEEL_VENV)/bin/python -m pip install --quiet "$$(ls $(WHEEL_CI)/*.whl)[test]" mypy playwright
 	set -e; dir=$$(mktemp -d); trap 'rm -rf "$$dir"' EXIT; \
 	cp -r tests pyproject.toml "$$dir"; cd "$$dir"; \
 	$(CURDIR)/$(WHEEL_VENV)/bin/python -c "import fcgrasp, sys; f = fcgrasp.__file__; print('testing', f); sys.exit('site-packages' not in f)"; \

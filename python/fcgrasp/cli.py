@@ -170,6 +170,13 @@ def _demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _explore(args: argparse.Namespace) -> int:
+    from .explore import serve
+
+    options = {k: v for k, v in _image_options(args).items() if v not in (None, False)}
+    return serve(args.shape, port=args.port, open_browser=not args.no_browser, **options)
+
+
 def _progress(stream: TextIO, done: int, total: int, started: float) -> None:
     width = 30
     filled = width * done // max(total, 1)
@@ -324,7 +331,7 @@ def _add_output_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The ``fcgrasp`` argument parser (four commands: solve, image, demo, batch).
+    """The ``fcgrasp`` argument parser (five commands: solve, image, demo, batch, explore).
 
     Examples
     --------
@@ -444,6 +451,26 @@ def build_parser() -> argparse.ArgumentParser:
     )
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
     batch.set_defaults(run=_batch)
+
+    explore = commands.add_parser(
+        "explore",
+        help="drag fingers along a part in the browser and watch its grasp measures live",
+        description=_wrap(
+            "Start the grasp explorer: a page on 127.0.0.1 (a free port unless --port) where you drag "
+            "each finger along the part and watch the friction cones, equilibrium forces, focus and "
+            "verdicts live, run the GA (Solve), load a vertices file or a photo, and download the grasp "
+            "as JSON. Ctrl-C stops it."
+        ),
+        epilog="examples:\n  fcgrasp explore\n  fcgrasp explore hexagon --port 8000 --no-browser\n"
+        "  fcgrasp explore part.png --invert",
+        formatter_class=raw,
+    )
+    explore.add_argument("shape", metavar="SHAPE", nargs="?", default="l_shape",
+                         help="a gallery name, a JSON or 'x y' text file, or an image (default l_shape)")
+    explore.add_argument("--port", type=int, default=0, help="port on 127.0.0.1 (default: a free one, printed)")
+    explore.add_argument("--no-browser", action="store_true", help="do not open a browser")
+    _add_image_arguments(explore)
+    explore.set_defaults(run=_explore)
     return parser
 
 
