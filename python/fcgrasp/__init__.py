@@ -33,6 +33,7 @@ from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
 from .geometry import BoundaryProjection, snap_contacts
 from .synth import GraspResult, derive_seed, solve, solve_many
+from . import svg  # notebook pictures: _repr_svg_ and _repr_png_ of the result types
 
 __all__ = [
     "__version__",
@@ -59,6 +60,7 @@ __all__ = [
     "io",
     "batch",
     "record",
+    "svg",
     "polygon_from_image",
     "image_outline",
     "polygons_from_image",
