@@ -31,6 +31,7 @@ from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
 from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
 from .synth import GraspResult, derive_seed, solve, solve_many
+from .regions import ContactRegions, contact_regions
 
 __all__ = [
     "__version__",
@@ -53,6 +54,8 @@ __all__ = [
     "solve_many",
     "derive_seed",
     "GraspResult",
+    "contact_regions",
+    "ContactRegions",
     "shapes",
     "io",
     "batch",

@@ -13,6 +13,7 @@ mod interrupt;
 mod nguyen;
 mod quality;
 mod record;
+mod regions;
 mod synth;
 
 use fcgrasp::record::Record;
@@ -32,9 +33,10 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "QualitySettings" => fcgrasp::QualitySettings::fields(),
         "ThreeForceEquilibrium" => equilibrium::PyThreeForceEquilibrium::fields().to_vec(),
         "NguyenGrasp" => nguyen::PyNguyenGrasp::fields().to_vec(),
+        "ContactRegions" => regions::PyContactRegions::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\" or \"NguyenGrasp\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\" or \"ContactRegions\""
             )))
         }
     };
@@ -71,6 +73,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nguyen::nguyen_grasps, m)?)?;
     m.add_function(wrap_pyfunction!(equilibrium::three_force_equilibrium, m)?)?;
     m.add_function(wrap_pyfunction!(approach::approachable, m)?)?;
+    m.add_class::<regions::PyContactRegions>()?;
+    m.add_function(wrap_pyfunction!(regions::contact_regions, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::contact_regions_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::_restore_regions, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;
@@ -80,6 +86,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     record::install::<synth::PySolveSettings>(py, 0)?;
     record::install::<equilibrium::PyThreeForceEquilibrium>(py, 0)?;
     record::install::<nguyen::PyNguyenGrasp>(py, 0)?;
+    record::install::<regions::PyContactRegions>(py, 0)?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
     // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
     // panic out of a process's first call; during the import it becomes an ImportError.

@@ -9,3 +9,8 @@ pub use friction::{required_friction, MAX_REQUIRED_FRICTION};
 pub use measures::{
     fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualitySettings,
 };
+
+mod regions;
+pub use regions::{
+    contact_regions, ContactRegions, RegionMode, REGION_BACKOFF, REGION_VERTEX_MARGIN,
+};

@@ -1,0 +1,161 @@
+//! Independent contact regions: `contact_regions` (one grasp or a `(B, k, 2)` batch in parallel) and the `ContactRegions` result class, whose columns come from the core's declaration.
+
+use crate::closure::batch_of;
+use crate::error::IntoPyResult;
+use crate::geometry::{points_of, py_bool, PyPolygon};
+use crate::interrupt::run_interruptible;
+use crate::record::{self, Framed, RecordClass};
+use fcgrasp::quality::{self, ContactRegions, RegionMode};
+use fcgrasp::record::{Field, Value};
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use std::borrow::Cow;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::OnceLock;
+
+/// The regions of one grasp (immutable): one read-only property per column of
+/// `fcgrasp.record.fields_of("ContactRegions")`, `ends` `(k, 2, 2)` and `to_dict()`.
+#[pyclass(name = "ContactRegions", module = "fcgrasp._core", frozen)]
+pub struct PyContactRegions {
+    data: Framed<ContactRegions>,
+}
+
+impl PyContactRegions {
+    fn new(inner: ContactRegions, polygon: &fcgrasp::Polygon) -> Self {
+        PyContactRegions {
+            data: Framed::new(inner, polygon),
+        }
+    }
+}
+
+impl RecordClass for PyContactRegions {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(Framed::<ContactRegions>::fields)
+    }
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Borrowed(self.data.values())
+    }
+    fn rows(&self) -> usize {
+        self.data.inner.contacts.len()
+    }
+}
+
+#[pymethods]
+impl PyContactRegions {
+    /// A JSON-serialisable dict of every column; NaN ends (empty regions) become `None`.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.record_dict(py)
+    }
+
+    /// The end points of each region, `(k, 2, 2)`: `ends[i, 0]` is `low_points[i]`,
+    /// `ends[i, 1]` is `high_points[i]`.
+    #[getter]
+    fn ends<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let r = &self.data.inner;
+        let flat: Vec<f64> = r
+            .low_points
+            .iter()
+            .zip(&r.high_points)
+            .flat_map(|(a, b)| [a[0], a[1], b[0], b[1]])
+            .collect();
+        Ok(PyArray1::from_vec(py, flat)
+            .reshape([r.contacts.len(), 2, 2])?
+            .into_any())
+    }
+
+    /// Pickle support: the polygon's vertices and the regions, field by field.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
+        let this = slf.get();
+        record::reduce(
+            slf.py(),
+            "_restore_regions",
+            &this.data.frame.vertices,
+            &this.data.inner,
+        )
+    }
+
+    fn __repr__(&self) -> String {
+        let r = &self.data.inner;
+        format!(
+            "ContactRegions(n_fingers={}, mu={}, mode={:?}, force_closure={}, radius={}, saturated={})",
+            r.contacts.len(),
+            r.mu,
+            r.mode.name(),
+            py_bool(r.force_closure),
+            fcgrasp::error::short(r.radius),
+            py_bool(r.saturated)
+        )
+    }
+}
+
+/// Rebuilds a `ContactRegions` from its pickled state (the polygon is validated again).
+#[pyfunction]
+pub fn _restore_regions(
+    py: Python<'_>,
+    vertices: &Bound<'_, PyAny>,
+    regions: &Bound<'_, PyAny>,
+) -> PyResult<PyContactRegions> {
+    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
+    let polygon = fcgrasp::Polygon::new(&vertices).py(py)?;
+    Ok(PyContactRegions::new(
+        record::from_state(regions)?,
+        &polygon,
+    ))
+}
+
+/// The independent contact regions of one grasp `(k, 2)`.
+#[pyfunction]
+pub fn contact_regions(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray2<'_, f64>,
+    mu: f64,
+    mode: &str,
+) -> PyResult<PyContactRegions> {
+    let points = points_of(&contacts)?;
+    let inner = &polygon.inner;
+    let regions = py
+        .detach(|| {
+            let mode = RegionMode::parse(mode)?;
+            fcgrasp::error::check_mu(mu)?;
+            quality::check_finger_count(points.len())?;
+            let cs = fcgrasp::grasp::contacts_at_points(inner, &points)?;
+            quality::contact_regions(inner, &cs, mu, mode, None)
+        })
+        .py(py)?;
+    Ok(PyContactRegions::new(regions, inner))
+}
+
+/// The regions of each grasp of a `(B, k, 2)` batch, computed in parallel (Ctrl-C
+/// stops it between grasps).
+#[pyfunction]
+pub fn contact_regions_batch(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray3<'_, f64>,
+    mu: f64,
+    mode: &str,
+) -> PyResult<Vec<PyContactRegions>> {
+    let (points, fingers) = batch_of(&contacts)?;
+    let inner = &polygon.inner;
+    let mode = RegionMode::parse(mode).py(py)?;
+    fcgrasp::error::check_mu(mu).py(py)?;
+    if points.is_empty() {
+        return Ok(Vec::new());
+    }
+    let all = run_interruptible(py, |cancel: &AtomicBool| {
+        let each = fcgrasp::batch::evaluate_contacts(inner, &points, fingers, |cs| {
+            if cancel.load(Ordering::Relaxed) {
+                return Err(fcgrasp::Error::Cancelled);
+            }
+            quality::contact_regions(inner, cs, mu, mode, Some(cancel))
+        })?;
+        each.into_iter().collect::<fcgrasp::Result<Vec<_>>>()
+    })?;
+    Ok(all
+        .into_iter()
+        .map(|r| PyContactRegions::new(r, inner))
+        .collect())
+}
