@@ -489,3 +489,20 @@ def random_contacts(rng, v, k):
                 break
         edges[f], ts[f] = e, t
     return edges, ts
+
+
+def slide_along_boundary(v, edges, t, delta):
+    """Contacts (edge, t) moved by arc lengths ``delta`` (any shape ending in k) along
+    the boundary, across vertices and round the perimeter: the new (edges, t)."""
+    v = np.asarray(v, dtype=float)
+    lengths = np.hypot(*(np.roll(v, -1, axis=0) - v).T)
+    cum = np.r_[0.0, np.cumsum(lengths)]
+    arc = cum[np.asarray(edges)] + np.asarray(t) * lengths[np.asarray(edges)]
+    a = np.mod(arc + np.asarray(delta), cum[-1])
+    e = np.clip(np.searchsorted(cum, a, side="right") - 1, 0, len(v) - 1)
+    return e, (a - cum[e]) / lengths[e]
+
+
+def lp_epsilon(w):
+    """Epsilon by SciPy: the hull inradius when lp_force_closure, else 0."""
+    return max(hull_epsilon(w), 0.0) if lp_force_closure(w) else 0.0

@@ -32,6 +32,7 @@ from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
 from .synth import GraspResult, derive_seed, solve, solve_many
 from .regions import ContactRegions, contact_regions
+from .robust import RobustQuality, robust_quality
 
 __all__ = [
     "__version__",
@@ -56,6 +57,8 @@ __all__ = [
     "GraspResult",
     "contact_regions",
     "ContactRegions",
+    "robust_quality",
+    "RobustQuality",
     "shapes",
     "io",
     "batch",

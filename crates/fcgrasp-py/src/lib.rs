@@ -34,9 +34,10 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "ThreeForceEquilibrium" => equilibrium::PyThreeForceEquilibrium::fields().to_vec(),
         "NguyenGrasp" => nguyen::PyNguyenGrasp::fields().to_vec(),
         "ContactRegions" => regions::PyContactRegions::fields().to_vec(),
+        "RobustQuality" => regions::PyRobustQuality::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\" or \"ContactRegions\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\", \"ContactRegions\" or \"RobustQuality\""
             )))
         }
     };
@@ -77,6 +78,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(regions::contact_regions, m)?)?;
     m.add_function(wrap_pyfunction!(regions::contact_regions_batch, m)?)?;
     m.add_function(wrap_pyfunction!(regions::_restore_regions, m)?)?;
+    m.add_class::<regions::PyRobustQuality>()?;
+    m.add_function(wrap_pyfunction!(regions::robust_quality, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::_restore_robust, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;
@@ -87,6 +91,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     record::install::<equilibrium::PyThreeForceEquilibrium>(py, 0)?;
     record::install::<nguyen::PyNguyenGrasp>(py, 0)?;
     record::install::<regions::PyContactRegions>(py, 0)?;
+    record::install::<regions::PyRobustQuality>(py, 0)?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
     // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
     // panic out of a process's first call; during the import it becomes an ImportError.

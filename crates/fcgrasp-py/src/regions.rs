@@ -1,11 +1,11 @@
-//! Independent contact regions: `contact_regions` (one grasp or a `(B, k, 2)` batch in parallel) and the `ContactRegions` result class, whose columns come from the core's declaration.
+//! Independent contact regions and quality under uncertainty: `contact_regions` (one grasp or a `(B, k, 2)` batch in parallel), `robust_quality`, and their result classes `ContactRegions` and `RobustQuality`, whose columns come from the core's declarations.
 
 use crate::closure::batch_of;
 use crate::error::IntoPyResult;
 use crate::geometry::{points_of, py_bool, PyPolygon};
 use crate::interrupt::run_interruptible;
 use crate::record::{self, Framed, RecordClass};
-use fcgrasp::quality::{self, ContactRegions, RegionMode};
+use fcgrasp::quality::{self, ContactRegions, RegionMode, RobustQuality};
 use fcgrasp::record::{Field, Value};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArray2, PyReadonlyArray3};
 use pyo3::prelude::*;
@@ -158,4 +158,113 @@ pub fn contact_regions_batch(
         .into_iter()
         .map(|r| PyContactRegions::new(r, inner))
         .collect())
+}
+
+/// Quality under uncertainty (immutable): one read-only property per column of
+/// `fcgrasp.record.fields_of("RobustQuality")` and `to_dict()`.
+#[pyclass(name = "RobustQuality", module = "fcgrasp._core", frozen)]
+pub struct PyRobustQuality {
+    data: Framed<RobustQuality>,
+}
+
+impl RecordClass for PyRobustQuality {
+    fn fields() -> &'static [Field] {
+        static FIELDS: OnceLock<Vec<Field>> = OnceLock::new();
+        FIELDS.get_or_init(Framed::<RobustQuality>::fields)
+    }
+    fn values(&self) -> Cow<'_, [Value]> {
+        Cow::Borrowed(self.data.values())
+    }
+    fn rows(&self) -> usize {
+        self.data.inner.contacts.len()
+    }
+}
+
+#[pymethods]
+impl PyRobustQuality {
+    /// A JSON-serialisable dict of every column.
+    fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.record_dict(py)
+    }
+
+    /// Pickle support: the polygon's vertices and the estimate, field by field.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
+        let this = slf.get();
+        record::reduce(
+            slf.py(),
+            "_restore_robust",
+            &this.data.frame.vertices,
+            &this.data.inner,
+        )
+    }
+
+    fn __repr__(&self) -> String {
+        let q = &self.data.inner;
+        format!(
+            "RobustQuality(n_fingers={}, mu={}, position_sigma={}, mu_sigma={}, samples={}, p_force_closure={}, epsilon_mean={})",
+            q.contacts.len(),
+            q.mu,
+            q.position_sigma,
+            q.mu_sigma,
+            q.samples,
+            fcgrasp::error::short(q.p_force_closure),
+            fcgrasp::error::short(q.epsilon_mean)
+        )
+    }
+}
+
+/// Rebuilds a `RobustQuality` from its pickled state.
+#[pyfunction]
+pub fn _restore_robust(
+    py: Python<'_>,
+    vertices: &Bound<'_, PyAny>,
+    quality: &Bound<'_, PyAny>,
+) -> PyResult<PyRobustQuality> {
+    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
+    let polygon = fcgrasp::Polygon::new(&vertices).py(py)?;
+    Ok(PyRobustQuality {
+        data: Framed::new(record::from_state(quality)?, &polygon),
+    })
+}
+
+/// Monte Carlo quality of one grasp `(k, 2)` under placement and friction
+/// uncertainty (Ctrl-C stops a long run).
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+pub fn robust_quality(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray2<'_, f64>,
+    mu: f64,
+    position_sigma: f64,
+    mu_sigma: f64,
+    samples: usize,
+    seed: u64,
+) -> PyResult<PyRobustQuality> {
+    let points = points_of(&contacts)?;
+    let inner = &polygon.inner;
+    let work = |cancel: Option<&AtomicBool>| {
+        fcgrasp::error::check_mu(mu)?;
+        quality::check_finger_count(points.len())?;
+        quality::check_uncertainty(position_sigma, mu_sigma, samples)?;
+        let cs = fcgrasp::grasp::contacts_at_points(inner, &points)?;
+        quality::robust_quality(
+            inner,
+            &cs,
+            mu,
+            position_sigma,
+            mu_sigma,
+            samples,
+            seed,
+            cancel,
+        )
+    };
+    let result = if samples > 100_000 {
+        run_interruptible(py, |cancel| work(Some(cancel)))?
+    } else {
+        py.detach(|| work(None)).py(py)?
+    };
+    Ok(PyRobustQuality {
+        data: Framed::new(result, inner),
+    })
 }

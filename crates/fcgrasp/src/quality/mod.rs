@@ -14,3 +14,6 @@ mod regions;
 pub use regions::{
     contact_regions, ContactRegions, RegionMode, REGION_BACKOFF, REGION_VERTEX_MARGIN,
 };
+
+mod robust;
+pub use robust::{check_uncertainty, robust_quality, RobustQuality, MAX_SAMPLES};
