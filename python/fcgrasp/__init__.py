@@ -33,6 +33,7 @@ from .geometry import Polygon, contacts_at
 from .synth import GraspResult, derive_seed, solve, solve_many
 from .regions import ContactRegions, contact_regions
 from .robust import RobustQuality, robust_quality
+from .standard import resistance
 
 __all__ = [
     "__version__",
@@ -59,6 +60,7 @@ __all__ = [
     "ContactRegions",
     "robust_quality",
     "RobustQuality",
+    "resistance",
     "shapes",
     "io",
     "batch",

@@ -81,6 +81,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<regions::PyRobustQuality>()?;
     m.add_function(wrap_pyfunction!(regions::robust_quality, m)?)?;
     m.add_function(wrap_pyfunction!(regions::_restore_robust, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::resistance, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;

@@ -94,6 +94,14 @@ impl PyGraspAnalysis {
         self.record_dict(py)
     }
 
+    /// The largest multiple of the external `wrench` (f_x, f_y, torque / rho) the
+    /// contact forces can balance, normal forces summing to at most 1 (`norm="l1"`) or
+    /// each at most 1 (`"inf"`); 0 when they cannot.
+    #[pyo3(signature = (wrench, norm = "l1"))]
+    fn resistance(&self, py: Python<'_>, wrench: Vec<f64>, norm: &str) -> PyResult<f64> {
+        crate::regions::analysis_resistance(py, &self.data, &wrench, norm)
+    }
+
     /// Deprecated name of `paper_fitness`.
     #[getter]
     fn fitness(&self, py: Python<'_>) -> PyResult<f64> {

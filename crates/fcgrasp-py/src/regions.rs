@@ -268,3 +268,43 @@ pub fn robust_quality(
         data: Framed::new(result, inner),
     })
 }
+
+/// `GraspAnalysis.resistance`: the analysis's contacts at its `mu`, in its frame.
+pub fn analysis_resistance(
+    py: Python<'_>,
+    analysis: &Framed<fcgrasp::Analysis>,
+    wrench: &[f64],
+    norm: &str,
+) -> PyResult<f64> {
+    let frame = fcgrasp::WrenchFrame {
+        centroid: analysis.frame.centroid.into(),
+        rho: analysis.frame.rho,
+    };
+    let a = &analysis.inner;
+    quality::ForceNorm::parse(norm)
+        .and_then(|norm| quality::grasp_resistance(&frame, &a.contacts, a.mu, wrench, norm))
+        .py(py)
+}
+
+/// The resistance of one grasp `(k, 2)` to an external wrench.
+#[pyfunction]
+pub fn resistance(
+    py: Python<'_>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray2<'_, f64>,
+    mu: f64,
+    wrench: Vec<f64>,
+    norm: &str,
+) -> PyResult<f64> {
+    let points = points_of(&contacts)?;
+    let inner = &polygon.inner;
+    py.detach(|| {
+        let norm = quality::ForceNorm::parse(norm)?;
+        fcgrasp::error::check_mu(mu)?;
+        quality::check_wrench(&wrench)?;
+        quality::check_finger_count(points.len())?;
+        let cs = fcgrasp::grasp::contacts_at_points(inner, &points)?;
+        quality::grasp_resistance(&fcgrasp::WrenchFrame::of(inner), &cs, mu, &wrench, norm)
+    })
+    .py(py)
+}

@@ -59,6 +59,18 @@ crate::record! {
         pub q2: f64,
         /// Q3, the real focus deviation |c - focus| / (eta mu / 2) (NaN without a focus); lower is better.
         pub q3: f64,
+        /// Epsilon (L-inf): the largest origin-centred ball when every finger may push with normal force up to 1 at once, 0 unless force closure; higher is better.
+        pub epsilon_inf: f64,
+        /// Volume of the L1 wrench hull conv(W) (normalised wrench units cubed); higher is better.
+        pub volume: f64,
+        /// Smallest singular value of the grasp matrix (3 x 2k, unit normal and tangential forces); higher is better.
+        pub min_singular: f64,
+        /// Isotropy of the grasp matrix, smallest over largest singular value, 0 to 1; higher is better.
+        pub isotropy: f64,
+        /// Area of the convex hull of the contact points, in the polygon's units squared; higher is better.
+        pub contact_polygon_area: f64,
+        /// Distance from the contacts' centroid to the polygon's centroid over rho; lower is better.
+        pub contact_centroid_offset: f64,
     }
 }
 
@@ -141,6 +153,7 @@ pub fn analyze(
             f64::INFINITY
         }
     });
+    let standard = super::standard::measures(&frame, contacts, &w, force_closure);
     Ok(Analysis {
         contacts: contacts.to_vec(),
         mu,
@@ -161,6 +174,12 @@ pub fn analyze(
         q1,
         q2,
         q3,
+        epsilon_inf: standard.epsilon_inf,
+        volume: standard.volume,
+        min_singular: standard.min_singular,
+        isotropy: standard.isotropy,
+        contact_polygon_area: standard.contact_polygon_area,
+        contact_centroid_offset: standard.contact_centroid_offset,
     })
 }
 
