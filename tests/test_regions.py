@@ -191,3 +191,47 @@ def test_bad_input_names_the_argument():
         fcgrasp.contact_regions(SQUARE, [[0.5, 0.5], [0.5, 1]])
     with pytest.raises(InvalidArgumentError, match="contacts"):
         fcgrasp.contact_regions(SQUARE, [[0.5, 0]] * 17)
+
+
+def test_the_robust_objective_maximises_the_region_radius():
+    v = fcgrasp.shapes.get("rectangle")
+    perimeter = fcgrasp.Polygon(v).perimeter
+    robust = fcgrasp.solve(v, objective="robust", seed=1, generations=40)
+    assert robust.objective == "robust" and robust.force_closure
+    regions = fcgrasp.contact_regions(v, robust.contacts, mu=robust.mu)
+    # fitness = -(min(radius, room on the edges) / perimeter) - 1e-6 epsilon.
+    lengths = np.hypot(*(np.roll(v, -1, axis=0) - v).T)[robust.edges]
+    room = np.min(np.minimum(robust.t, 1 - robust.t) * lengths)
+    tolerance = min(regions.radius, room)
+    assert abs(robust.fitness + tolerance / perimeter + 1e-6 * robust.epsilon) < 1e-6 * tolerance
+    by_epsilon = fcgrasp.solve(v, objective="epsilon", seed=1, generations=40)
+    other = fcgrasp.contact_regions(v, by_epsilon.contacts, mu=by_epsilon.mu)
+    other_room = np.min(np.minimum(by_epsilon.t, 1 - by_epsilon.t) * np.hypot(*(np.roll(v, -1, axis=0) - v).T)[by_epsilon.edges])
+    assert tolerance >= min(other.radius, other_room)
+
+
+def test_the_cli_prints_regions_and_p_force_closure():
+    import subprocess
+    import sys
+
+    out = subprocess.run(
+        [sys.executable, "-m", "fcgrasp", "solve", "square", "--seed", "1", "--generations", "10",
+         "--regions", "--robust", "0.01"],
+        capture_output=True, text=True, check=True,
+    ).stdout
+    assert "contact regions: radius = " in out and "finger 2: edge" in out
+    assert "p_force_closure = " in out
+
+
+def test_the_plot_draws_the_regions():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import fcgrasp.plot
+
+    r = fcgrasp.solve(fcgrasp.shapes.get("square"), seed=1, generations=10)
+    ax = fcgrasp.plot.grasp(r, regions=True)
+    assert "contact regions" in ax.get_legend_handles_labels()[1]
+    regions = fcgrasp.contact_regions(r.vertices, r.contacts, mu=r.mu)
+    lines = [line for line in ax.lines if line.get_label() == "contact regions"]
+    np.testing.assert_allclose(np.c_[lines[0].get_xdata(), lines[0].get_ydata()], regions.ends[0])

@@ -122,7 +122,26 @@ def _solve(args: argparse.Namespace) -> int:
     if image_options:
         raise FcgraspError(f"--{next(iter(image_options)).replace('_', '-')} applies to image files only")
     result = solve(load_shape(args.shape), **_ga_options(args))
-    return _report(result, args)
+    status = _report(result, args)
+    _report_robustness(result, args)
+    return status
+
+
+def _report_robustness(result: Any, args: argparse.Namespace) -> None:
+    """--regions: the independent contact regions; --robust SIGMA: p_force_closure."""
+    if getattr(args, "regions", False):
+        from .regions import contact_regions
+
+        r = contact_regions(result.vertices, result.contacts, mu=result.mu)
+        print(f"contact regions: radius = {r.radius:.6g}{' (saturated)' if r.saturated else ''}")
+        for i, (e, lo, hi, length) in enumerate(zip(r.edges, r.t_low, r.t_high, r.lengths)):
+            print(f"  finger {i}: edge {e}, t in [{lo:.6g}, {hi:.6g}], length {length:.6g}")
+    if getattr(args, "robust", None) is not None:
+        from .robust import robust_quality
+
+        q = robust_quality(result.vertices, result.contacts, mu=result.mu, position_sigma=args.robust, seed=result.seed)
+        print(f"p_force_closure = {q.p_force_closure:.4f} +- {q.standard_error:.4f} "
+              f"(position sigma {args.robust:g}, {q.samples} samples), epsilon mean {q.epsilon_mean:.6g}")
 
 
 def _image(args: argparse.Namespace) -> int:
@@ -357,6 +376,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_ga_arguments(solve)
     _add_image_arguments(solve)
     _add_output_arguments(solve)
+    solve.add_argument("--regions", action="store_true", help="print the independent contact regions of the grasp")
+    solve.add_argument("--robust", metavar="SIGMA", type=float,
+                       help="print p_force_closure with each finger sliding N(0, SIGMA^2) along the boundary")
     solve.set_defaults(run=_solve)
 
     image = commands.add_parser(

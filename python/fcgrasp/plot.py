@@ -85,6 +85,7 @@ def grasp(
     title: Any = True,
     legend: bool = True,
     background: Any = None,
+    regions: Any = False,
 ) -> Any:
     """Draw a grasp: polygon, contacts, friction cones, equilibrium forces (arrows),
     centroid and focus, with a legend and the key numbers in the title.
@@ -103,6 +104,10 @@ def grasp(
     background : ImageOutline or image array, optional
         An image drawn under the grasp, in the polygon's pixel coordinates (y up),
         e.g. the :class:`fcgrasp.ImageOutline` the polygon came from.
+    regions : bool or ContactRegions
+        True: draw the grasp's independent contact regions
+        (:func:`fcgrasp.contact_regions`, uniform) as thick segments along the edges;
+        or the :class:`fcgrasp.ContactRegions` to draw.
 
     Returns
     -------
@@ -114,6 +119,7 @@ def grasp(
     >>> r = fcgrasp.solve(fcgrasp.shapes.get("l_shape"), seed=1)
     >>> ax = fcgrasp.plot.grasp(r)
     >>> ax.figure.savefig("/tmp/l_shape_grasp.png")
+    >>> ax = fcgrasp.plot.grasp(r, regions=True)
     """
     ax = _axes(ax)
     vertices = np.asarray(result.vertices)
@@ -166,6 +172,8 @@ def grasp(
     else:
         ax.set_xlim(lo[0] - pad, hi[0] + pad)
         ax.set_ylim(lo[1] - pad, hi[1] + pad)
+    if regions is not False and regions is not None:
+        _draw_regions(ax, result, regions)
     if legend:
         handles, labels = ax.get_legend_handles_labels()
         order = sorted(range(len(labels)), key=lambda i: _LEGEND_ORDER.index(labels[i]) if labels[i] in _LEGEND_ORDER else 99)
@@ -361,3 +369,16 @@ def nguyen(vertices: Any, construction: Any, ax: Any = None, *, title: bool = Tr
         else:
             ax.set_title(f"Nguyen ({e[0]}, {e[1]} | {e[2]}, {e[3]}): fails at step {g.failed_step}")
     return ax
+
+
+def _draw_regions(ax: Any, result: Any, regions: Any) -> None:
+    """The independent contact regions as thick segments along the edges."""
+    if regions is True:
+        from .regions import contact_regions
+
+        regions = contact_regions(np.asarray(result.vertices), np.asarray(result.contacts), mu=float(result.mu))
+    ends = np.asarray(regions.ends)
+    for i, (a, b) in enumerate(ends):
+        if np.all(np.isfinite([a, b])):
+            ax.plot([a[0], b[0]], [a[1], b[1]], color="#27ae60", linewidth=6, alpha=0.7, solid_capstyle="butt",
+                    zorder=4, label="contact regions" if i == 0 else None)

@@ -88,7 +88,7 @@ class GraspResult:
 
     @property
     def objective(self) -> str:
-        """The objective the GA minimised: ``"paper"`` or ``"epsilon"``."""
+        """The objective the GA minimised: ``"paper"``, ``"epsilon"`` or ``"robust"``."""
         return self._solution.settings["objective"]
 
     @property

@@ -1,7 +1,8 @@
 //! The evaluation of a generation: the contact of a gene, the evaluator and its per-thread buffers, and the generation-time estimate.
 
 use super::objective::{approach_penalty, objective_value};
-use super::options::SolveSettings;
+use super::options::{Objective, SolveSettings};
+use super::robust::robust_value;
 use crate::approach::blocked_count;
 use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
@@ -87,7 +88,10 @@ impl<'a> Evaluator<'a> {
             let tangent = polygon.edge_direction(edge);
             push_contact_wrenches(&self.frame, point, normal, tangent, mu, wrenches);
         }
-        let value = objective_value(&self.options, wrenches, margin, genes.len());
+        let value = match self.options.objective {
+            Objective::Robust => robust_value(polygon, genes, &self.options, wrenches),
+            _ => objective_value(&self.options, wrenches, margin, genes.len()),
+        };
         if self.blocked_penalty > 0.0 {
             scratch.contacts.clear();
             scratch

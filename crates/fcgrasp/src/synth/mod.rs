@@ -10,6 +10,7 @@ pub mod ga;
 mod objective;
 mod options;
 mod partner;
+mod robust;
 
 use crate::error::{Error, Result};
 use crate::geometry::Polygon;

@@ -20,6 +20,8 @@ impl SolveSettings {
         let range = match self.objective {
             Objective::Paper => 2.0 * self.quality.static_penalty + self.quality.dynamic_penalty,
             Objective::Epsilon => 2.0 * (2.0 * (1.0 + self.mu * self.mu)).sqrt(),
+            // Minus the signed epsilon above, down to -1 - 1e-6 epsilon below.
+            Objective::Robust => 2.0 * (2.0 * (1.0 + self.mu * self.mu)).sqrt() + 2.0,
         };
         range + 1.0
     }
@@ -50,6 +52,7 @@ pub(super) fn objective_value(
             let mean_margin = margin / fingers as f64;
             fitness_from_tests(equilibrium, force_closure, mean_margin, &options.quality)
         }
-        Objective::Epsilon => -signed_epsilon(wrenches),
+        // Without the contacts (the evaluator passes them): the epsilon objective.
+        Objective::Epsilon | Objective::Robust => -signed_epsilon(wrenches),
     }
 }

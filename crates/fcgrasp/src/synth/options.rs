@@ -15,6 +15,8 @@ pub enum Objective {
     /// Minus the signed Ferrari–Canny epsilon: maximises epsilon, and for grasps that
     /// are not force closure rewards getting the wrench hull closer to the origin.
     Epsilon,
+    /// Maximises the independent-contact-region radius (ties broken by epsilon).
+    Robust,
 }
 
 impl Objective {
@@ -33,9 +35,10 @@ impl Objective {
         match name {
             "paper" => Ok(Objective::Paper),
             "epsilon" => Ok(Objective::Epsilon),
+            "robust" => Ok(Objective::Robust),
             other => Err(Error::argument(
                 "objective",
-                format!("unknown objective {other:?}; expected \"paper\" or \"epsilon\""),
+                format!("unknown objective {other:?}; expected \"paper\", \"epsilon\" or \"robust\""),
             )),
         }
     }
@@ -51,7 +54,7 @@ impl Objective {
     pub fn default_immigrant_rate(self) -> f64 {
         match self {
             Objective::Paper => 0.1,
-            Objective::Epsilon => 0.3,
+            Objective::Epsilon | Objective::Robust => 0.3,
         }
     }
 
@@ -60,6 +63,7 @@ impl Objective {
         match self {
             Objective::Paper => "paper",
             Objective::Epsilon => "epsilon",
+            Objective::Robust => "robust",
         }
     }
 }
