@@ -53,7 +53,10 @@ fn bench(c: &mut Criterion) {
     let set = grasps(&p);
     let mut group = c.benchmark_group("regions");
     group.measurement_time(Duration::from_secs(5));
-    for (name, mode) in [("uniform", RegionMode::Uniform), ("maximal", RegionMode::Maximal)] {
+    for (name, mode) in [
+        ("uniform", RegionMode::Uniform),
+        ("maximal", RegionMode::Maximal),
+    ] {
         let mut i = 0;
         group.bench_function(format!("contact_regions_3_fingers_{name}"), |b| {
             b.iter(|| {
@@ -65,9 +68,7 @@ fn bench(c: &mut Criterion) {
     let sigma = 0.01 * p.perimeter();
     group.bench_function("robust_quality_3_fingers_10k_samples", |b| {
         b.iter(|| {
-            black_box(
-                robust_quality(&p, &set[0], MU, sigma, 0.1, 10_000, 1, None).expect("valid"),
-            )
+            black_box(robust_quality(&p, &set[0], MU, sigma, 0.1, 10_000, 1, None).expect("valid"))
         })
     });
     group.finish();

@@ -20,6 +20,6 @@ pub use robust::{check_uncertainty, robust_quality, RobustQuality, MAX_SAMPLES};
 
 mod standard;
 pub use standard::{
-    check_wrench, contact_centroid_offset, contact_polygon_area, epsilon_inf,
-    grasp_resistance, grasp_singular_values, resistance, wrench_volume, ForceNorm,
+    check_wrench, contact_centroid_offset, contact_polygon_area, epsilon_inf, grasp_resistance,
+    grasp_singular_values, resistance, wrench_volume, ForceNorm,
 };

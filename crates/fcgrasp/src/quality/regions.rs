@@ -336,7 +336,11 @@ pub fn contact_regions(
         radius,
         saturated,
         t_low: slots.iter().zip(&low).map(|(s, &u)| u / s.length).collect(),
-        t_high: slots.iter().zip(&high).map(|(s, &u)| u / s.length).collect(),
+        t_high: slots
+            .iter()
+            .zip(&high)
+            .map(|(s, &u)| u / s.length)
+            .collect(),
         low_points: slots.iter().zip(&low).map(|(s, &u)| point(s, u)).collect(),
         high_points: slots.iter().zip(&high).map(|(s, &u)| point(s, u)).collect(),
         lengths: low.iter().zip(&high).map(|(&a, &b)| b - a).collect(),
@@ -430,7 +434,10 @@ mod tests {
         assert!(r.saturated);
         let half = tri.edge_length(0) * (0.5 - REGION_VERTEX_MARGIN);
         assert!((r.radius - half).abs() < 1e-12);
-        assert!(r.t_low.iter().all(|&t| (t - REGION_VERTEX_MARGIN).abs() < 1e-15));
+        assert!(r
+            .t_low
+            .iter()
+            .all(|&t| (t - REGION_VERTEX_MARGIN).abs() < 1e-15));
     }
 
     #[test]
@@ -466,14 +473,33 @@ mod tests {
             checked += 1;
             let grasp = Grasp::new(&p, &cs, mu);
             let mut buffer = Vec::new();
-            let low: Vec<f64> = r.t_low.iter().zip(&grasp.slots).map(|(t, s)| t * s.length).collect();
-            let high: Vec<f64> = r.t_high.iter().zip(&grasp.slots).map(|(t, s)| t * s.length).collect();
+            let low: Vec<f64> = r
+                .t_low
+                .iter()
+                .zip(&grasp.slots)
+                .map(|(t, s)| t * s.length)
+                .collect();
+            let high: Vec<f64> = r
+                .t_high
+                .iter()
+                .zip(&grasp.slots)
+                .map(|(t, s)| t * s.length)
+                .collect();
             // Every corner of the box, and random points inside it.
             for corner in 0..(1usize << k) {
                 let u: Vec<f64> = (0..k)
-                    .map(|i| if corner >> i & 1 == 1 { high[i] } else { low[i] })
+                    .map(|i| {
+                        if corner >> i & 1 == 1 {
+                            high[i]
+                        } else {
+                            low[i]
+                        }
+                    })
                     .collect();
-                assert!(grasp.closure_at(&u, &mut buffer), "case {case} corner {corner}");
+                assert!(
+                    grasp.closure_at(&u, &mut buffer),
+                    "case {case} corner {corner}"
+                );
             }
             for _ in 0..20 {
                 let u: Vec<f64> = (0..k)
@@ -494,8 +520,18 @@ mod tests {
             for i in 0..k {
                 assert!(m.t_low[i] <= r.t_low[i] && m.t_high[i] >= r.t_high[i]);
             }
-            let mlow: Vec<f64> = m.t_low.iter().zip(&grasp.slots).map(|(t, s)| t * s.length).collect();
-            let mhigh: Vec<f64> = m.t_high.iter().zip(&grasp.slots).map(|(t, s)| t * s.length).collect();
+            let mlow: Vec<f64> = m
+                .t_low
+                .iter()
+                .zip(&grasp.slots)
+                .map(|(t, s)| t * s.length)
+                .collect();
+            let mhigh: Vec<f64> = m
+                .t_high
+                .iter()
+                .zip(&grasp.slots)
+                .map(|(t, s)| t * s.length)
+                .collect();
             assert!(box_is_force_closure(&grasp, &mlow, &mhigh, &mut buffer));
             for i in 0..k {
                 let s = grasp.slots[i];

@@ -73,7 +73,10 @@ pub fn check_uncertainty(position_sigma: f64, mu_sigma: f64, samples: usize) -> 
     if !(position_sigma.is_finite() && position_sigma >= 0.0) {
         return Err(Error::argument(
             "position_sigma",
-            format!("must be a finite number >= 0, got {}", short(position_sigma)),
+            format!(
+                "must be a finite number >= 0, got {}",
+                short(position_sigma)
+            ),
         ));
     }
     if !(mu_sigma.is_finite() && mu_sigma >= 0.0) {

@@ -43,11 +43,7 @@ impl ForceNorm {
 /// The primitive wrenches grouped by contact: `per` (2 with friction, 1 without)
 /// consecutive wrenches per contact.
 fn per_contact(w: &[Vector3<f64>], contacts: usize) -> usize {
-    if contacts == 0 {
-        1
-    } else {
-        (w.len() / contacts).max(1)
-    }
+    w.len().checked_div(contacts).unwrap_or(1).max(1)
 }
 
 /// The edge directions of the summands `conv({0} ∪ W_i)` of the L∞ wrench space.
@@ -203,10 +199,9 @@ pub fn contact_polygon_area(contacts: &[Contact]) -> f64 {
 /// The distance from the contacts' centroid to the polygon's centroid, over `rho`.
 pub fn contact_centroid_offset(frame: &WrenchFrame, contacts: &[Contact]) -> f64 {
     let k = contacts.len().max(1) as f64;
-    let mean = contacts
-        .iter()
-        .fold(Vector3::zeros(), |s, c| s + Vector3::new(c.point.x, c.point.y, 0.0))
-        / k;
+    let mean = contacts.iter().fold(Vector3::zeros(), |s, c| {
+        s + Vector3::new(c.point.x, c.point.y, 0.0)
+    }) / k;
     (Point2::new(mean.x, mean.y) - frame.centroid).norm() / frame.rho
 }
 

@@ -38,7 +38,9 @@ impl Objective {
             "robust" => Ok(Objective::Robust),
             other => Err(Error::argument(
                 "objective",
-                format!("unknown objective {other:?}; expected \"paper\", \"epsilon\" or \"robust\""),
+                format!(
+                    "unknown objective {other:?}; expected \"paper\", \"epsilon\" or \"robust\""
+                ),
             )),
         }
     }

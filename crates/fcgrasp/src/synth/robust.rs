@@ -29,7 +29,10 @@ pub(super) fn robust_value(
     if !(eps > 0.0) {
         return -signed_epsilon(wrenches);
     }
-    let contacts: Vec<_> = genes.iter().map(|&s| contact_for_gene(polygon, s)).collect();
+    let contacts: Vec<_> = genes
+        .iter()
+        .map(|&s| contact_for_gene(polygon, s))
+        .collect();
     let room = contacts
         .iter()
         .map(|c| c.t.min(1.0 - c.t) * polygon.edge_length(c.edge))
