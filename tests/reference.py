@@ -521,3 +521,19 @@ def lp_max_min_normal(w, per_finger):
     res = _linprog(c, A_ub=a_ub, b_ub=np.zeros(k), A_eq=a_eq, b_eq=[0, 0, 0, 1],
                    bounds=[(0, None)] * m + [(None, None)])
     return float(res.x[-1]) if res is not None and res.status == 0 else None
+
+def slide_along_boundary(v, edges, t, delta):
+    """Contacts (edge, t) moved by arc lengths ``delta`` (any shape ending in k) along
+    the boundary, across vertices and round the perimeter: the new (edges, t)."""
+    v = np.asarray(v, dtype=float)
+    lengths = np.hypot(*(np.roll(v, -1, axis=0) - v).T)
+    cum = np.r_[0.0, np.cumsum(lengths)]
+    arc = cum[np.asarray(edges)] + np.asarray(t) * lengths[np.asarray(edges)]
+    a = np.mod(arc + np.asarray(delta), cum[-1])
+    e = np.clip(np.searchsorted(cum, a, side="right") - 1, 0, len(v) - 1)
+    return e, (a - cum[e]) / lengths[e]
+
+
+def lp_epsilon(w):
+    """Epsilon by SciPy: the hull inradius when lp_force_closure, else 0."""
+    return max(hull_epsilon(w), 0.0) if lp_force_closure(w) else 0.0

@@ -35,6 +35,10 @@ from .geometry import BoundaryProjection, snap_contacts
 from .synth import GraspResult, derive_seed, solve, solve_many
 from . import svg  # notebook pictures: _repr_svg_ and _repr_png_ of the result types
 
+from .regions import ContactRegions, contact_regions
+from .robust import RobustQuality, robust_quality
+from .standard import resistance
+
 __all__ = [
     "__version__",
     "Polygon",
@@ -56,6 +60,11 @@ __all__ = [
     "solve_many",
     "derive_seed",
     "GraspResult",
+    "contact_regions",
+    "ContactRegions",
+    "robust_quality",
+    "RobustQuality",
+    "resistance",
     "shapes",
     "io",
     "batch",

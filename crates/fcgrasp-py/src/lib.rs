@@ -14,6 +14,7 @@ mod nguyen;
 mod quality;
 mod record;
 mod snap;
+mod regions;
 mod synth;
 
 use fcgrasp::record::Record;
@@ -34,9 +35,11 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "ThreeForceEquilibrium" => equilibrium::PyThreeForceEquilibrium::fields().to_vec(),
         "NguyenGrasp" => nguyen::PyNguyenGrasp::fields().to_vec(),
         "Alternative" => synth::PyAlternative::fields().to_vec(),
+        "ContactRegions" => regions::PyContactRegions::fields().to_vec(),
+        "RobustQuality" => regions::PyRobustQuality::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\" or \"Alternative\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\", \"Alternative\", \"ContactRegions\" or \"RobustQuality\""
             )))
         }
     };
@@ -81,6 +84,14 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
         fcgrasp::grasp::DEFAULT_SNAP_FRACTION,
     )?;
     m.add("CORNER_OFFSET", fcgrasp::grasp::CORNER_OFFSET)?;
+    m.add_class::<regions::PyContactRegions>()?;
+    m.add_function(wrap_pyfunction!(regions::contact_regions, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::contact_regions_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::_restore_regions, m)?)?;
+    m.add_class::<regions::PyRobustQuality>()?;
+    m.add_function(wrap_pyfunction!(regions::robust_quality, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::_restore_robust, m)?)?;
+    m.add_function(wrap_pyfunction!(regions::resistance, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;
@@ -93,6 +104,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<synth::PyAlternative>()?;
     m.add_function(wrap_pyfunction!(synth::_restore_alternative, m)?)?;
     synth::install_alternative(py)?;
+    record::install::<regions::PyContactRegions>(py, 0)?;
+    record::install::<regions::PyRobustQuality>(py, 0)?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
     // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
     // panic out of a process's first call; during the import it becomes an ImportError.

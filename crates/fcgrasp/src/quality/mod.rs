@@ -10,3 +10,17 @@ pub use friction::{required_friction, MAX_REQUIRED_FRICTION};
 pub use measures::{
     fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualitySettings,
 };
+
+mod regions;
+pub use regions::{
+    contact_regions, ContactRegions, RegionMode, REGION_BACKOFF, REGION_VERTEX_MARGIN,
+};
+
+mod robust;
+pub use robust::{check_uncertainty, robust_quality, RobustQuality, MAX_SAMPLES};
+
+mod standard;
+pub use standard::{
+    check_wrench, contact_centroid_offset, contact_polygon_area, epsilon_inf, grasp_resistance,
+    grasp_singular_values, resistance, wrench_volume, ForceNorm,
+};

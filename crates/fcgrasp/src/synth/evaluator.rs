@@ -2,7 +2,8 @@
 
 use super::limits::{Limits, LIMIT_SLACK};
 use super::objective::{approach_penalty, objective_value};
-use super::options::SolveSettings;
+use super::options::{Objective, SolveSettings};
+use super::robust::robust_value;
 use crate::approach::blocked_count;
 use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
@@ -143,7 +144,10 @@ impl<'a> Evaluator<'a> {
             let tangent = polygon.edge_direction(edge);
             push_contact_wrenches(&self.frame, point, normal, tangent, mu, wrenches);
         }
-        let mut value = objective_value(&self.options, wrenches, margin, genes.len());
+        let mut value = match self.options.objective {
+            Objective::Robust => robust_value(polygon, genes, &self.options, wrenches),
+            _ => objective_value(&self.options, wrenches, margin, genes.len()),
+        };
         if limited {
             let penalty = self.limits_penalty(&scratch.located);
             // Added only when there is one: `x + 0.0` is not `x` for x = -0.0.

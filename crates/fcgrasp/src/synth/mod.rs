@@ -12,6 +12,7 @@ mod limits;
 mod objective;
 mod options;
 mod partner;
+mod robust;
 
 use crate::error::{Error, Result};
 use crate::geometry::Polygon;
