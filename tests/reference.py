@@ -489,3 +489,62 @@ def random_contacts(rng, v, k):
                 break
         edges[f], ts[f] = e, t
     return edges, ts
+
+
+# --------------------------------------------------------------------------------------
+# Antipodal (parallel-jaw) regions
+# --------------------------------------------------------------------------------------
+
+
+def antipodal_region(v, i, j, mu, direction="close", margin=0.0):
+    """The exact region of (t_i, t_j) where contacts on edges i, j make a 2-finger
+    force-closure jaw grasp closing (or opening) along ab, as a shapely polygon: the
+    unit square (less the margin) cut by the four cone half-planes, each built as a
+    large shapely half-plane polygon."""
+    from shapely.geometry import Polygon as ShapelyPolygon, box
+
+    v, tau, length, normal = edge_frames(v)
+    c0 = v[j] - v[i]
+    u = -tau[i] * length[i]
+    w = tau[j] * length[j]
+    mi, mj = margin / length[i], margin / length[j]
+    region = box(mi, mj, 1 - mi, 1 - mj)
+    sign = 1.0 if direction == "close" else -1.0
+    axes = [sign * normal[i], -sign * normal[j]]
+    big = 1e3
+    for side, k in enumerate((i, j)):
+        for s in (1.0, -1.0):
+            g = mu * axes[side] + s * tau[k]
+            a, b, c = g @ u, g @ w, g @ c0  # a x + b y + c >= 0
+            norm = math.hypot(a, b)
+            if norm == 0:
+                if c < 0:
+                    return ShapelyPolygon()
+                continue
+            nx, ny = a / norm, b / norm
+            px, py = -nx * c / norm, -ny * c / norm  # a point on the line
+            tx, ty = -ny, nx
+            half = ShapelyPolygon([
+                (px - big * tx, py - big * ty),
+                (px + big * tx, py + big * ty),
+                (px + big * tx + big * nx, py + big * ty + big * ny),
+                (px - big * tx + big * nx, py - big * ty + big * ny),
+            ])
+            region = region.intersection(half)
+    return region
+
+
+def opening_disc_preimage(v, i, j, radius, segments=20000):
+    """The set of (t_i, t_j) with |b - a| <= radius (edges i, j not parallel), as a
+    shapely polygon: a fine regular polygon around the disc |d| <= radius mapped back
+    through d = c0 - t_i e_i + t_j e_j (circumscribed, so it holds the true set)."""
+    from shapely.geometry import Polygon as ShapelyPolygon
+
+    v, tau, length, _ = edge_frames(v)
+    c0 = v[j] - v[i]
+    m = np.column_stack([-tau[i] * length[i], tau[j] * length[j]])
+    ang = np.linspace(0, 2 * np.pi, segments, endpoint=False)
+    r = radius / np.cos(np.pi / segments)
+    d = np.c_[r * np.cos(ang), r * np.sin(ang)]
+    t = np.linalg.solve(m, (d - c0).T).T
+    return ShapelyPolygon(t)

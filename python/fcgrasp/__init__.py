@@ -27,6 +27,7 @@ from .errors import (
 from . import batch, io, record, shapes
 from .imaging import ImageOutline, image_outline, polygon_from_image, read_image
 from .approach import approachable
+from .antipodal import AntipodalGrasps, AntipodalRegion, antipodal_grasps
 from .equilibrium import ThreeForceEquilibrium, three_force_equilibrium
 from .nguyen import NguyenGrasp, nguyen_grasp, nguyen_grasps
 from .geometry import Polygon, contacts_at
@@ -44,6 +45,9 @@ __all__ = [
     "analyze",
     "GraspAnalysis",
     "approachable",
+    "antipodal_grasps",
+    "AntipodalGrasps",
+    "AntipodalRegion",
     "nguyen_grasp",
     "nguyen_grasps",
     "NguyenGrasp",

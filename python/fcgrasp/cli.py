@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import sys
 import textwrap
@@ -444,7 +445,59 @@ def build_parser() -> argparse.ArgumentParser:
     )
     batch.add_argument("--quiet", action="store_true", help="no progress bar")
     batch.set_defaults(run=_batch)
+
+    antipodal = commands.add_parser(
+        "antipodal",
+        help="every parallel-jaw grasp of a shape, exactly (regions per edge pair)",
+        description=_wrap(
+            "List every antipodal (parallel-jaw) force-closure grasp region of a shape, best first: "
+            "per edge pair, the exact polygon of contact parameters (t_i, t_j), with its best grasp."
+        ),
+        epilog="examples:\n  fcgrasp antipodal l_shape\n  fcgrasp antipodal part.json --max-opening 2 --plot jaws.png\n"
+        "  fcgrasp antipodal u_shape --direction both --json",
+        formatter_class=raw,
+    )
+    antipodal.add_argument("shape", metavar="PART", help="a gallery name, a JSON or 'x y' text file, or an image")
+    antipodal.add_argument("--mu", type=float, default=None, help="friction coefficient (default 0.3)")
+    antipodal.add_argument("--max-opening", type=float, default=None, metavar="W", help="largest jaw opening")
+    antipodal.add_argument("--min-opening", type=float, default=None, metavar="W", help="smallest jaw opening")
+    antipodal.add_argument("--jaw-width", type=float, default=None, metavar="P", help="width of each jaw's pad")
+    antipodal.add_argument("--direction", choices=["close", "open", "both"], default=None,
+                           help="jaws closing on the part (default), opening inside it, or both")
+    antipodal.add_argument("--approach", choices=["normal", "none"], default=None,
+                           help="keep only grasps the jaws can reach (normal, default) or all (none)")
+    antipodal.add_argument("--top", type=int, default=10, metavar="K", help="regions to print and draw (default 10)")
+    antipodal.add_argument("--plot", metavar="PNG", default=None, help="draw the best grasps into this PNG")
+    antipodal.add_argument("--json", action="store_true", help="print every region as JSON instead of a table")
+    antipodal.set_defaults(run=_antipodal)
     return parser
+
+
+def _antipodal(args: argparse.Namespace) -> int:
+    from .antipodal import antipodal_grasps
+
+    vertices = load_shape(args.shape)
+    grasps = antipodal_grasps(
+        vertices, args.mu, max_opening=args.max_opening, min_opening=args.min_opening,
+        jaw_width=args.jaw_width, direction=args.direction, approach=args.approach,
+    )
+    if args.json:
+        json.dump(grasps.to_dict(), sys.stdout)
+        print()
+    else:
+        print(f"{len(grasps)} antipodal regions, mu = {grasps.mu:g}; the best {min(args.top, len(grasps))}:\n")
+        print("  rank  edges     dir      area    angle°  opening   epsilon   t_i      t_j")
+        for rank, r in enumerate(list(grasps)[: args.top]):
+            i, j = (int(e) for e in r.edges)
+            print(f"  {rank + 1:>4}  {i:>3} {j:>3}  {r.direction:<6} {r.area:8.4f}  {math.degrees(r.angle):6.2f}  "
+                  f"{r.opening:7.4f}  {r.epsilon:8.4g}  {r.t[0]:.4f}   {r.t[1]:.4f}")
+    if args.plot:
+        from . import plot
+
+        ax = plot.antipodal(vertices, grasps, top=args.top)
+        ax.figure.savefig(args.plot, dpi=120, bbox_inches="tight")
+        print(f"wrote {args.plot}", file=sys.stderr)
+    return 0
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

@@ -7,7 +7,7 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
-__all__ = ["grasp", "convergence", "figure6", "nguyen"]
+__all__ = ["grasp", "convergence", "figure6", "nguyen", "antipodal"]
 
 
 def _pyplot() -> Any:
@@ -360,4 +360,64 @@ def nguyen(vertices: Any, construction: Any, ax: Any = None, *, title: bool = Tr
             ax.set_title(f"Nguyen ({e[0]}, {e[1]} | {e[2]}, {e[3]}): depth {g.depth:.3g}, epsilon {g.epsilon:.3g}")
         else:
             ax.set_title(f"Nguyen ({e[0]}, {e[1]} | {e[2]}, {e[3]}): fails at step {g.failed_step}")
+    return ax
+
+
+def antipodal(vertices: Any, grasps: Any, top: int = 10, ax: Any = None, *, title: bool = True) -> Any:
+    """Draw the part with the best grasp of each of the ``top`` best regions of
+    :func:`fcgrasp.antipodal_grasps` as a jaw line: the segment ``ab`` with a short
+    jaw across it at each contact (the pad's width when ``jaw_width > 0``),
+    numbered by rank; the best is drawn boldest.
+
+    Parameters
+    ----------
+    vertices : array-like (n, 2) or Polygon
+        The part the regions were computed on.
+    grasps : AntipodalGrasps
+    top : int
+        How many regions to draw (the best first).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    matplotlib Axes
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.plot
+    >>> part = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [0, 2]]
+    >>> ax = fcgrasp.plot.antipodal(part, fcgrasp.antipodal_grasps(part), top=5)
+    >>> ax.figure.savefig("/tmp/antipodal_l.png")
+    """
+    from ._coerce import core_polygon
+
+    ax = _axes(ax)
+    polygon = core_polygon(vertices)
+    vertices = np.asarray(polygon.vertices)
+    closed = np.vstack([vertices, vertices[:1]])
+    ax.fill(closed[:, 0], closed[:, 1], color="#dfe7f2", zorder=0)
+    ax.plot(closed[:, 0], closed[:, 1], color="#34495e", lw=1.5, zorder=1, label="object")
+    size = float(np.ptp(vertices, axis=0).max())
+    half = max(0.5 * float(grasps.jaw_width), 0.04 * size)
+    regions = list(grasps)[: max(int(top), 0)]
+    colors = ("#c0392b", "#2980b9", "#27ae60", "#8e44ad", "#e67e22", "#16a085", "#d35400", "#2c3e50")
+    for rank, region in reversed(list(enumerate(regions))):
+        a, b = np.asarray(region.contacts)
+        u = (b - a) / max(float(np.linalg.norm(b - a)), 1e-300)
+        across = np.array([-u[1], u[0]]) * half
+        color = colors[rank % len(colors)]
+        width = 2.5 if rank == 0 else 1.2
+        edges = tuple(int(e) for e in region.edges)
+        label = f"{rank + 1}: edges {edges}, {region.direction}, angle {np.degrees(region.angle):.1f}°"
+        ax.plot(*np.stack([a, b]).T, color=color, lw=width, ls="-" if region.direction == "close" else "--",
+                zorder=3 + (rank == 0), label=label)
+        for p in (a, b):
+            ax.plot(*np.stack([p - across, p + across]).T, color=color, lw=width + 1.5, zorder=4,
+                    solid_capstyle="butt")
+        ax.annotate(str(rank + 1), 0.5 * (a + b), color=color, fontsize="small", ha="center", va="bottom")
+    ax.set_aspect("equal")
+    ax.legend(loc="best", fontsize="x-small")
+    if title:
+        limits = "" if grasps.max_opening is None else f", max opening {grasps.max_opening:g}"
+        ax.set_title(f"{len(grasps)} antipodal regions, mu = {grasps.mu:g}{limits}; best {len(regions)}")
     return ax

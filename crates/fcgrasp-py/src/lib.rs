@@ -3,6 +3,7 @@
 //! Every entry point follows the same pattern: copy the numpy input into owned Rust
 //! data, run the core with the GIL released (`Python::detach`), convert back.
 
+mod antipodal;
 mod approach;
 mod closure;
 mod equilibrium;
@@ -32,9 +33,11 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "QualitySettings" => fcgrasp::QualitySettings::fields(),
         "ThreeForceEquilibrium" => equilibrium::PyThreeForceEquilibrium::fields().to_vec(),
         "NguyenGrasp" => nguyen::PyNguyenGrasp::fields().to_vec(),
+        "AntipodalRegion" => antipodal::PyAntipodalRegion::fields().to_vec(),
+        "AntipodalSettings" => antipodal::PyAntipodalGrasps::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\" or \"NguyenGrasp\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\", \"AntipodalRegion\" or \"AntipodalSettings\""
             )))
         }
     };
@@ -71,6 +74,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(nguyen::nguyen_grasps, m)?)?;
     m.add_function(wrap_pyfunction!(equilibrium::three_force_equilibrium, m)?)?;
     m.add_function(wrap_pyfunction!(approach::approachable, m)?)?;
+    m.add_class::<antipodal::PyAntipodalGrasps>()?;
+    m.add_class::<antipodal::PyAntipodalRegion>()?;
+    m.add_function(wrap_pyfunction!(antipodal::antipodal_grasps, m)?)?;
+    m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal, m)?)?;
+    m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal_region, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;
@@ -80,6 +88,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     record::install::<synth::PySolveSettings>(py, 0)?;
     record::install::<equilibrium::PyThreeForceEquilibrium>(py, 0)?;
     record::install::<nguyen::PyNguyenGrasp>(py, 0)?;
+    record::install::<antipodal::PyAntipodalRegion>(py, 0)?;
+    record::install::<antipodal::PyAntipodalGrasps>(py, 0)?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
     // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
     // panic out of a process's first call; during the import it becomes an ImportError.

@@ -14,6 +14,7 @@
 //! * [`nguyen`]: Nguyen's frictionless 4-finger construction;
 //! * [`equilibrium`]: the equilibrium analysis of three applied forces (Mishra);
 //! * [`approach`]: whether a finger can reach a contact along its outward normal;
+//! * [`antipodal`]: every antipodal (parallel-jaw) grasp region of a polygon, exactly;
 //! * `imaging` (cargo feature `image`): polygons from images;
 //! * [`record`]: the field tables of the result and settings types, declared once
 //!   with [`record!`] and read by the bindings.
@@ -33,6 +34,7 @@
 // `!(x > y)` is deliberate throughout: it is true for NaN, which must be rejected.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod antipodal;
 pub mod approach;
 pub mod batch;
 pub mod closure;

@@ -1,0 +1,590 @@
+//! Every antipodal (parallel-jaw) grasp of a polygon, exactly: per pair of edges,
+//! the region of contact parameters `(t_i, t_j)` where two jaws make a
+//! force-closure grasp.
+//!
+//! Two contacts `a` on edge `i` and `b` on edge `j` are force closure exactly when
+//! `b - a` lies strictly inside the friction cone at `a` and `a - b` inside the one
+//! at `b` (jaws closing on the part, [`Direction::Close`]), or the mirrored
+//! condition (jaws opening inside a slot or bore, [`Direction::Open`]). On a fixed
+//! edge pair `d = b - a = v_j - v_i - t_i e_i + t_j e_j` is affine in `(t_i, t_j)`,
+//! and each cone condition `|d · tau| < mu (d · n)` is two linear inequalities, so
+//! the region is the unit square (less the edge margin) clipped by four
+//! half-planes: a convex polygon, computed exactly. Edge pairs whose normals are
+//! farther than `2 atan(mu)` from opposite hold no grasp and are skipped before any
+//! clipping. The opening limits are conics in `(t_i, t_j)` (see [`limits`]): a
+//! limited region is reported as a polygon inside it that misses at most
+//! [`limits::AREA_LOSS`] of its area. With jaws of a width, or closing from outside
+//! a non-convex part, a region is kept where [`reach`] certifies every grasp of it
+//! reachable (the whole region, or else the cells of a 32 x 32 grid over it, merged
+//! along rows).
+//!
+//! Each region's best grasp minimises the larger of the two angles between `ab`
+//! and the cone axes. That angle depends only on the direction of `d`, which over a
+//! region ranges over an interval of angles, so the best direction is the bisector
+//! of the two axes clamped to that interval; the grasps of that direction form a
+//! chord of the region, and of these the one farthest from the region's border
+//! (in arc length along the two edges) is taken.
+
+pub mod limits;
+pub mod plane;
+pub mod reach;
+
+use crate::error::{check_mu, short, Error, Result};
+use crate::geometry::Polygon;
+use crate::grasp::{primitive_wrenches, Contact};
+use plane::Pt;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Cells per side of the grid on which a region cut by reachability is certified.
+pub const REACH_GRID: usize = 32;
+
+crate::record! {
+    /// The settings of [`antipodal_grasps`].
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct AntipodalSettings {
+        /// Friction coefficient at both jaws (>= 0).
+        pub mu: f64,
+        /// Largest jaw opening |b - a|, in the part's units (None: no limit).
+        pub max_opening: Option<f64>,
+        /// Smallest jaw opening |b - a|, in the part's units.
+        pub min_opening: f64,
+        /// Width of each jaw's pad, perpendicular to ab, in the part's units (0: a line).
+        pub jaw_width: f64,
+        /// Which jaw grasps: "close" (squeezing the part), "open" (pushing outward inside a slot) or "both".
+        pub direction: String,
+        /// "normal": keep only grasps the jaws can reach along ab; "none": no reachability check.
+        pub approach: String,
+        /// Smallest arc length between a contact and either end of its edge, in the part's units.
+        pub edge_margin: f64,
+    }
+}
+
+impl Default for AntipodalSettings {
+    fn default() -> Self {
+        AntipodalSettings {
+            mu: 0.3,
+            max_opening: None,
+            min_opening: 0.0,
+            jaw_width: 0.0,
+            direction: "close".to_string(),
+            approach: "normal".to_string(),
+            edge_margin: 0.0,
+        }
+    }
+}
+
+/// Which way the jaws push.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Direction {
+    /// The jaws close on the part from outside.
+    Close,
+    /// The jaws open inside a slot or bore and push outward.
+    Open,
+}
+
+impl Direction {
+    /// `"close"` or `"open"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Direction::Close => "close",
+            Direction::Open => "open",
+        }
+    }
+}
+
+impl AntipodalSettings {
+    /// The directions asked for.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `direction` unless it is "close", "open" or "both".
+    pub fn directions(&self) -> Result<Vec<Direction>> {
+        match self.direction.as_str() {
+            "close" => Ok(vec![Direction::Close]),
+            "open" => Ok(vec![Direction::Open]),
+            "both" => Ok(vec![Direction::Close, Direction::Open]),
+            other => Err(Error::argument(
+                "direction",
+                format!("must be \"close\", \"open\" or \"both\", got {other:?}"),
+            )),
+        }
+    }
+
+    /// Whether reachability is checked.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `approach` unless it is "normal" or "none".
+    pub fn checks_reach(&self) -> Result<bool> {
+        match self.approach.as_str() {
+            "normal" => Ok(true),
+            "none" => Ok(false),
+            other => Err(Error::argument(
+                "approach",
+                format!("must be \"normal\" or \"none\", got {other:?}"),
+            )),
+        }
+    }
+
+    /// Checks every setting against `polygon`.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `mu`, `max_opening` (unless None or > 0),
+    /// `min_opening` (unless finite, >= 0 and at most `max_opening`), `jaw_width`
+    /// (unless finite and >= 0), `direction`, `approach`, or `edge_margin` (unless
+    /// finite, >= 0 and leaving some point on the longest edge, whose index and
+    /// length the message gives).
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{antipodal::AntipodalSettings, Polygon};
+    /// let square = Polygon::new(&[[0., 0.], [1., 0.], [1., 1.], [0., 1.]]).unwrap();
+    /// let bad = AntipodalSettings { max_opening: Some(0.0), ..Default::default() };
+    /// assert!(bad.validate(&square).unwrap_err().to_string().contains("max_opening"));
+    /// ```
+    pub fn validate(&self, polygon: &Polygon) -> Result<()> {
+        check_mu(self.mu)?;
+        if let Some(max) = self.max_opening {
+            if !(max > 0.0) {
+                return Err(Error::argument(
+                    "max_opening",
+                    format!("must be a number > 0 (or None for no limit), got {max}"),
+                ));
+            }
+        }
+        if !(self.min_opening.is_finite() && self.min_opening >= 0.0) {
+            return Err(Error::argument(
+                "min_opening",
+                format!("must be a finite number >= 0, got {}", self.min_opening),
+            ));
+        }
+        if let Some(max) = self.max_opening {
+            if self.min_opening > max {
+                return Err(Error::argument(
+                    "min_opening",
+                    format!(
+                        "is {}, above max_opening = {}",
+                        short(self.min_opening),
+                        short(max)
+                    ),
+                ));
+            }
+        }
+        if !(self.jaw_width.is_finite() && self.jaw_width >= 0.0) {
+            return Err(Error::argument(
+                "jaw_width",
+                format!("must be a finite number >= 0, got {}", self.jaw_width),
+            ));
+        }
+        self.directions()?;
+        self.checks_reach()?;
+        let (longest, length) = (0..polygon.n_edges())
+            .map(|k| (k, polygon.edge_length(k)))
+            .fold((0, 0.0), |best, e| if e.1 > best.1 { e } else { best });
+        if !(self.edge_margin.is_finite() && self.edge_margin >= 0.0) {
+            return Err(Error::argument(
+                "edge_margin",
+                format!("must be a finite number >= 0, got {}", self.edge_margin),
+            ));
+        }
+        if 2.0 * self.edge_margin > length {
+            return Err(Error::argument(
+                "edge_margin",
+                format!(
+                    "{} leaves no admissible point on any edge: the longest, edge {longest}, is {} long (at most {})",
+                    short(self.edge_margin),
+                    short(length),
+                    short(0.5 * length)
+                ),
+            ));
+        }
+        Ok(())
+    }
+}
+
+crate::record! {
+    /// One region of antipodal grasps on a pair of edges, with its best grasp.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct AntipodalRegion {
+        /// The two edges (i, j), i < j: contact a on edge i, b on edge j.
+        pub edges: Vec<usize>,
+        /// "close" (the jaws squeeze the part) or "open" (they push outward).
+        pub direction: String,
+        /// The region's polygon (m, 2) in (t_i, t_j), counter-clockwise; every point inside is force closure.
+        pub polygon: Vec<[f64; 2]>,
+        /// Its area in the (t_i, t_j) plane.
+        pub area: f64,
+        /// Whether the polygon is the whole region on this edge pair (no opening limit or reachability cut it).
+        pub exact: bool,
+        /// The best grasp's parameters (t_i, t_j).
+        pub t: Vec<f64>,
+        /// The best grasp's contacts a, b (2, 2).
+        pub contacts: Vec<[f64; 2]>,
+        /// The best grasp's jaw opening |b - a|, in the part's units.
+        pub opening: f64,
+        /// The larger of the best grasp's two angles between ab and the cone axes, in radians (smaller is better).
+        pub angle: f64,
+        /// The best grasp's required friction (tan of its angle).
+        pub required_friction: f64 => null_is_inf,
+        /// The best grasp's Ferrari-Canny epsilon at mu.
+        pub epsilon: f64,
+        /// The best grasp's distance to the region's border, in arc length along the two edges.
+        pub margin: f64,
+    }
+}
+
+/// What [`antipodal_grasps`] returns: the settings and the regions, best first.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct AntipodalGrasps {
+    /// The settings used.
+    pub settings: AntipodalSettings,
+    /// The regions, by their best grasp's angle (then widest margin first).
+    pub regions: Vec<AntipodalRegion>,
+}
+
+fn dot(a: Pt, b: Pt) -> f64 {
+    a[0] * b[0] + a[1] * b[1]
+}
+fn cross(a: Pt, b: Pt) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+fn pt(v: nalgebra::Vector2<f64>) -> Pt {
+    [v.x, v.y]
+}
+
+/// The edge pair's frame: the map `t -> d`, the normals and tangents.
+struct Pair {
+    edges: [usize; 2],
+    map: limits::Map,
+    normal: [Pt; 2],
+    tangent: [Pt; 2],
+    length: [f64; 2],
+}
+
+impl Pair {
+    fn of(polygon: &Polygon, i: usize, j: usize) -> Pair {
+        let (vi, _) = polygon.edge(i);
+        let (vj, _) = polygon.edge(j);
+        let (li, lj) = (polygon.edge_length(i), polygon.edge_length(j));
+        let (ti, tj) = (pt(polygon.edge_direction(i)), pt(polygon.edge_direction(j)));
+        Pair {
+            edges: [i, j],
+            map: limits::Map {
+                c0: [vj.x - vi.x, vj.y - vi.y],
+                u: [-ti[0] * li, -ti[1] * li],
+                v: [tj[0] * lj, tj[1] * lj],
+            },
+            normal: [pt(polygon.inward_normal(i)), pt(polygon.inward_normal(j))],
+            tangent: [ti, tj],
+            length: [li, lj],
+        }
+    }
+
+    /// The cone axes that `d` should follow: at a, and (reversed) at b.
+    fn axes(&self, direction: Direction) -> [Pt; 2] {
+        let [ni, nj] = self.normal;
+        match direction {
+            Direction::Close => [ni, [-nj[0], -nj[1]]],
+            Direction::Open => [[-ni[0], -ni[1]], nj],
+        }
+    }
+
+    /// The exact region: the box clipped by the four cone half-planes.
+    fn region(&self, direction: Direction, mu: f64, margin: f64, scratch: &mut Vec<Pt>) -> Vec<Pt> {
+        let (mi, mj) = (margin / self.length[0], margin / self.length[1]);
+        let mut ring = vec![[mi, mj], [1.0 - mi, mj], [1.0 - mi, 1.0 - mj], [mi, 1.0 - mj]];
+        let axes = self.axes(direction);
+        for side in 0..2 {
+            let (n, t) = (self.normal[side], self.tangent[side]);
+            // d inside the cone around axes[side] = ±n: |d · t| < mu (d · ±n).
+            let s = dot(axes[side], n);
+            for sign in [1.0, -1.0] {
+                let g = [mu * s * n[0] + sign * t[0], mu * s * n[1] + sign * t[1]];
+                let gu = dot(g, self.map.u);
+                let gv = dot(g, self.map.v);
+                let gc = dot(g, self.map.c0);
+                plane::clip(&mut ring, gu, gv, gc, scratch);
+                if ring.len() < 3 {
+                    return Vec::new();
+                }
+            }
+        }
+        ring
+    }
+}
+
+/// The best grasp of a region `ring` of `pair`: its `(t_i, t_j)`, angle and margin.
+fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64, f64)> {
+    let map = &pair.map;
+    let ds: Vec<Pt> = ring.iter().map(|&t| map.d(t)).collect();
+    let scale = ds.iter().map(|d| d[0].hypot(d[1])).fold(0.0, f64::max);
+    let mut axis = [0.0, 0.0];
+    for d in &ds {
+        let len = d[0].hypot(d[1]);
+        if len > 1e-12 * scale {
+            axis = [axis[0] + d[0] / len, axis[1] + d[1] / len];
+        }
+    }
+    let angle = |d: Pt| cross(axis, d).atan2(dot(axis, d));
+    let (first, last) = ds
+        .iter()
+        .filter(|d| d[0].hypot(d[1]) > 1e-12 * scale)
+        .map(|&d| angle(d))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)));
+    if !(first <= last) {
+        return None;
+    }
+    let [c1, c2] = pair.axes(direction);
+    let (g1, g2) = (angle(c1), angle(c2));
+    let best = (0.5 * (g1 + g2)).clamp(first, last);
+    let worst = (best - g1).abs().max((best - g2).abs());
+    let base = axis[1].atan2(axis[0]);
+    let u = [(base + best).cos(), (base + best).sin()];
+    let (p, q) = plane::chord(ring, cross(u, map.u), cross(u, map.v), cross(u, map.c0))
+        .unwrap_or_else(|| {
+            let k = (0..ring.len())
+                .min_by(|&x, &y| {
+                    (angle(ds[x]) - best)
+                        .abs()
+                        .total_cmp(&(angle(ds[y]) - best).abs())
+                })
+                .unwrap_or(0);
+            (ring[k], ring[k])
+        });
+    let (mut t, mut margin) = plane::widest_on_segment(ring, p, q, pair.length);
+    let size = pair.length[0].max(pair.length[1]);
+    if !(margin > 1e-9 * size) {
+        // The best direction only touches the region's border (at a corner): step
+        // a hundredth of the way to the region's vertex mean, into force closure.
+        let n = ring.len() as f64;
+        let mean = ring
+            .iter()
+            .fold([0.0, 0.0], |s, r| [s[0] + r[0] / n, s[1] + r[1] / n]);
+        t = [t[0] + 0.01 * (mean[0] - t[0]), t[1] + 0.01 * (mean[1] - t[1])];
+        margin = plane::border_distance(ring, t, pair.length);
+    }
+    let d = map.d(t);
+    let worst = if d[0].hypot(d[1]) > 0.0 {
+        let between = |c: Pt| cross(c, d).atan2(dot(c, d)).abs();
+        between(c1).max(between(c2))
+    } else {
+        worst
+    };
+    Some((t, worst, margin))
+}
+
+/// The region record of `ring`, with its best grasp (None when no contact can be
+/// placed in it, a sliver at a vertex).
+fn region_record(
+    polygon: &Polygon,
+    pair: &Pair,
+    direction: Direction,
+    ring: Vec<Pt>,
+    exact: bool,
+    mu: f64,
+) -> Option<AntipodalRegion> {
+    let (t, angle, margin) = best_grasp(pair, direction, &ring)?;
+    let [i, j] = pair.edges;
+    let a = Contact::on_edge(polygon, i, t[0]).ok()?;
+    let b = Contact::on_edge(polygon, j, t[1]).ok()?;
+    let contacts = [a, b];
+    let epsilon = crate::closure::epsilon(&primitive_wrenches(polygon, &contacts, mu));
+    let (required_friction, _) = crate::quality::required_friction(polygon, &contacts);
+    let mut ring = ring;
+    if plane::twice_area(&ring) < 0.0 {
+        ring.reverse();
+    }
+    Some(AntipodalRegion {
+        edges: vec![i, j],
+        direction: direction.name().to_string(),
+        area: plane::area(&ring),
+        polygon: ring,
+        exact,
+        t: t.to_vec(),
+        contacts: vec![[a.point.x, a.point.y], [b.point.x, b.point.y]],
+        opening: (b.point - a.point).norm(),
+        angle,
+        required_friction,
+        epsilon,
+        margin,
+    })
+}
+
+/// The parts of `ring` that the jaws certainly reach: all of it, or the rows of
+/// certified cells of a [`REACH_GRID`] grid over it.
+fn reachable_parts(
+    polygon: &Polygon,
+    pair: &Pair,
+    direction: Direction,
+    ring: Vec<Pt>,
+    jaw_width: f64,
+    cancel: Option<&AtomicBool>,
+) -> Result<(Vec<Vec<Pt>>, bool)> {
+    let close = direction == Direction::Close;
+    if reach::reachable(polygon, pair.edges, close, &ring, jaw_width) {
+        return Ok((vec![ring], false));
+    }
+    let (lo, hi) = ring.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    );
+    let g = REACH_GRID;
+    let step = [(hi[0] - lo[0]) / g as f64, (hi[1] - lo[1]) / g as f64];
+    let mut scratch = Vec::new();
+    let cell = |x0: f64, x1: f64, y0: f64, y1: f64, scratch: &mut Vec<Pt>| {
+        let mut piece = ring.clone();
+        plane::clip(&mut piece, 1.0, 0.0, -x0, scratch);
+        plane::clip(&mut piece, -1.0, 0.0, x1, scratch);
+        plane::clip(&mut piece, 0.0, 1.0, -y0, scratch);
+        plane::clip(&mut piece, 0.0, -1.0, y1, scratch);
+        piece
+    };
+    let mut parts = Vec::new();
+    for row in 0..g {
+        if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return Err(Error::Cancelled);
+        }
+        let (y0, y1) = (lo[1] + row as f64 * step[1], lo[1] + (row + 1) as f64 * step[1]);
+        let mut run: Option<usize> = None;
+        for col in 0..=g {
+            let ok = col < g && {
+                let (x0, x1) = (lo[0] + col as f64 * step[0], lo[0] + (col + 1) as f64 * step[0]);
+                let piece = cell(x0, x1, y0, y1, &mut scratch);
+                piece.len() >= 3
+                    && plane::area(&piece) > 0.0
+                    && reach::reachable(polygon, pair.edges, close, &piece, jaw_width)
+            };
+            match (ok, run) {
+                (true, None) => run = Some(col),
+                (false, Some(start)) => {
+                    let x0 = lo[0] + start as f64 * step[0];
+                    let x1 = lo[0] + col as f64 * step[0];
+                    let piece = cell(x0, x1, y0, y1, &mut scratch);
+                    if piece.len() >= 3 && plane::area(&piece) > 0.0 {
+                        parts.push(piece);
+                    }
+                    run = None;
+                }
+                _ => {}
+            }
+        }
+    }
+    Ok((parts, true))
+}
+
+/// Every antipodal grasp region of `polygon` (see the module docs), best first.
+///
+/// `cancel`, when given, is checked every 256 edge pairs: soon after it is set the
+/// call returns [`Error::Cancelled`].
+///
+/// # Errors
+/// Those of [`AntipodalSettings::validate`]; [`Error::Cancelled`].
+///
+/// # Example
+/// ```
+/// use fcgrasp::{antipodal::{antipodal_grasps, AntipodalSettings}, Polygon};
+/// let rect = Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [0., 1.]]).unwrap();
+/// let grasps = antipodal_grasps(&rect, &AntipodalSettings::default(), None).unwrap();
+/// // The long sides (edges 0 and 2) and the short ones (1 and 3).
+/// let pairs: Vec<_> = grasps.regions.iter().map(|r| r.edges.clone()).collect();
+/// assert_eq!(pairs, [vec![0, 2], vec![1, 3]]);
+/// assert!(grasps.regions[0].angle.abs() < 1e-12 && grasps.regions[0].epsilon > 0.0);
+/// ```
+pub fn antipodal_grasps(
+    polygon: &Polygon,
+    settings: &AntipodalSettings,
+    cancel: Option<&AtomicBool>,
+) -> Result<AntipodalGrasps> {
+    settings.validate(polygon)?;
+    let directions = settings.directions()?;
+    // On a convex part every jaw reaches its contact (see `reach`'s own-edge rule).
+    let reach = settings.checks_reach()? && !polygon.is_convex();
+    let mu = settings.mu;
+    let mut regions = Vec::new();
+    if mu == 0.0 {
+        return Ok(AntipodalGrasps {
+            settings: settings.clone(),
+            regions,
+        });
+    }
+    let n = polygon.n_edges();
+    let normals: Vec<Pt> = (0..n).map(|k| pt(polygon.inward_normal(k))).collect();
+    // Cones of half-angle atan(mu) around n_i and -n_j overlap iff the angle
+    // between n_i and -n_j is below 2 atan(mu).
+    let cos_limit = (1.0 - mu * mu) / (1.0 + mu * mu) - 1e-12;
+    let (min, max) = (
+        settings.min_opening,
+        settings.max_opening.unwrap_or(f64::INFINITY),
+    );
+    let limited = min > 0.0 || max.is_finite();
+    let mut scratch = Vec::with_capacity(16);
+    let mut visited = 0usize;
+    for i in 0..n {
+        for j in i + 1..n {
+            visited += 1;
+            if visited % 256 == 0 && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Error::Cancelled);
+            }
+            if -dot(normals[i], normals[j]) <= cos_limit {
+                continue;
+            }
+            let pair = Pair::of(polygon, i, j);
+            for &direction in &directions {
+                let ring = pair.region(direction, mu, settings.edge_margin, &mut scratch);
+                if ring.len() < 3 || !(plane::area(&ring) > 1e-15) {
+                    continue;
+                }
+                let (parts, mut exact) = if limited {
+                    match limits::limit(&ring, &pair.map, min, max) {
+                        None => (vec![ring], true),
+                        Some(parts) => (parts, false),
+                    }
+                } else {
+                    (vec![ring], true)
+                };
+                let mut kept = Vec::new();
+                for part in parts {
+                    if reach {
+                        let (pieces, cut) = reachable_parts(
+                            polygon,
+                            &pair,
+                            direction,
+                            part,
+                            settings.jaw_width,
+                            cancel,
+                        )?;
+                        exact &= !cut;
+                        kept.extend(pieces);
+                    } else {
+                        kept.push(part);
+                    }
+                }
+                let single = kept.len() == 1;
+                for part in kept {
+                    if let Some(r) =
+                        region_record(polygon, &pair, direction, part, exact && single, mu)
+                    {
+                        regions.push(r);
+                    }
+                }
+            }
+        }
+    }
+    regions.sort_by(|a, b| {
+        a.angle
+            .total_cmp(&b.angle)
+            .then(b.margin.total_cmp(&a.margin))
+            .then(a.edges.cmp(&b.edges))
+    });
+    Ok(AntipodalGrasps {
+        settings: settings.clone(),
+        regions,
+    })
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,185 @@
+//! Convex and star-shaped polygons in the plane of the two contact parameters:
+//! half-plane clipping, areas, chords and distances.
+
+/// A point of the `(t_i, t_j)` plane (or of the plane of `d = b - a`).
+pub type Pt = [f64; 2];
+
+/// Twice the signed area of a closed ring (counter-clockwise positive).
+pub fn twice_area(ring: &[Pt]) -> f64 {
+    let n = ring.len();
+    (0..n)
+        .map(|k| {
+            let (p, q) = (ring[k], ring[(k + 1) % n]);
+            p[0] * q[1] - p[1] * q[0]
+        })
+        .sum()
+}
+
+/// Area of a closed ring (absolute).
+pub fn area(ring: &[Pt]) -> f64 {
+    0.5 * twice_area(ring).abs()
+}
+
+/// Keeps the part of the convex `ring` where `a x + b y + c >= 0`
+/// (Sutherland–Hodgman, one half-plane), writing it to `out`.
+pub fn clip_into(ring: &[Pt], a: f64, b: f64, c: f64, out: &mut Vec<Pt>) {
+    out.clear();
+    let n = ring.len();
+    for k in 0..n {
+        let p = ring[k];
+        let q = ring[(k + 1) % n];
+        let fp = a * p[0] + b * p[1] + c;
+        let fq = a * q[0] + b * q[1] + c;
+        if fp >= 0.0 {
+            out.push(p);
+        }
+        if (fp >= 0.0) != (fq >= 0.0) {
+            let u = fp / (fp - fq);
+            out.push([p[0] + u * (q[0] - p[0]), p[1] + u * (q[1] - p[1])]);
+        }
+    }
+}
+
+/// [`clip_into`] in place, through `scratch`.
+pub fn clip(ring: &mut Vec<Pt>, a: f64, b: f64, c: f64, scratch: &mut Vec<Pt>) {
+    clip_into(ring, a, b, c, scratch);
+    std::mem::swap(ring, scratch);
+}
+
+/// Drops consecutive points closer than `tolerance` (and a last point equal to the first).
+pub fn dedup(ring: &mut Vec<Pt>, tolerance: f64) {
+    ring.dedup_by(|q, p| (q[0] - p[0]).abs() <= tolerance && (q[1] - p[1]).abs() <= tolerance);
+    while ring.len() > 1 {
+        let (p, q) = (ring[0], ring[ring.len() - 1]);
+        if (q[0] - p[0]).abs() <= tolerance && (q[1] - p[1]).abs() <= tolerance {
+            ring.pop();
+        } else {
+            break;
+        }
+    }
+}
+
+/// The chord of `ring` on the line `f(p) = a x + b y + c = 0`: the first and last
+/// point where the boundary meets it, along the line's direction `(-b, a)`.
+pub fn chord(ring: &[Pt], a: f64, b: f64, c: f64) -> Option<(Pt, Pt)> {
+    let n = ring.len();
+    let dir = [-b, a];
+    let mut lo: Option<(f64, Pt)> = None;
+    let mut hi: Option<(f64, Pt)> = None;
+    let mut take = |p: Pt| {
+        let s = p[0] * dir[0] + p[1] * dir[1];
+        if lo.is_none_or(|(v, _)| s < v) {
+            lo = Some((s, p));
+        }
+        if hi.is_none_or(|(v, _)| s > v) {
+            hi = Some((s, p));
+        }
+    };
+    for k in 0..n {
+        let p = ring[k];
+        let q = ring[(k + 1) % n];
+        let fp = a * p[0] + b * p[1] + c;
+        let fq = a * q[0] + b * q[1] + c;
+        if fp == 0.0 {
+            take(p);
+        }
+        if (fp > 0.0 && fq < 0.0) || (fp < 0.0 && fq > 0.0) {
+            let u = fp / (fp - fq);
+            take([p[0] + u * (q[0] - p[0]), p[1] + u * (q[1] - p[1])]);
+        }
+    }
+    Some((lo?.1, hi?.1))
+}
+
+/// Distance from `p` to the segment `a b`, with the axes scaled by `scale`.
+pub fn segment_distance(p: Pt, a: Pt, b: Pt, scale: Pt) -> f64 {
+    let (px, py) = (p[0] * scale[0], p[1] * scale[1]);
+    let (ax, ay) = (a[0] * scale[0], a[1] * scale[1]);
+    let (bx, by) = (b[0] * scale[0], b[1] * scale[1]);
+    let (ex, ey) = (bx - ax, by - ay);
+    let len2 = ex * ex + ey * ey;
+    let u = if len2 > 0.0 {
+        (((px - ax) * ex + (py - ay) * ey) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let (dx, dy) = (px - ax - u * ex, py - ay - u * ey);
+    (dx * dx + dy * dy).sqrt()
+}
+
+/// Distance from `p` (inside `ring`) to the ring's border, axes scaled by `scale`.
+pub fn border_distance(ring: &[Pt], p: Pt, scale: Pt) -> f64 {
+    let n = ring.len();
+    (0..n)
+        .map(|k| segment_distance(p, ring[k], ring[(k + 1) % n], scale))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The point of the segment `p q` farthest from the border of `ring` (which holds
+/// the segment), by golden-section search, and that distance.
+pub fn widest_on_segment(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
+    let at = |u: f64| [p[0] + u * (q[0] - p[0]), p[1] + u * (q[1] - p[1])];
+    let margin = |u: f64| border_distance(ring, at(u), scale);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (0.0f64, 1.0f64);
+    let mut c = b - g * (b - a);
+    let mut d = a + g * (b - a);
+    let (mut fc, mut fd) = (margin(c), margin(d));
+    for _ in 0..40 {
+        if fc >= fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - g * (b - a);
+            fc = margin(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + g * (b - a);
+            fd = margin(d);
+        }
+    }
+    let u = 0.5 * (a + b);
+    let best = margin(u);
+    // Many points can tie (a band of constant width): take the middle of the ties.
+    let level = best - 1e-9 * best.abs();
+    let edge = |mut inside: f64, mut outside: f64| {
+        if margin(outside) >= level {
+            return outside;
+        }
+        for _ in 0..40 {
+            let mid = 0.5 * (inside + outside);
+            if margin(mid) >= level {
+                inside = mid;
+            } else {
+                outside = mid;
+            }
+        }
+        inside
+    };
+    let u = 0.5 * (edge(u, 0.0) + edge(u, 1.0));
+    (at(u), margin(u))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clipping_a_square_by_a_diagonal_leaves_a_triangle() {
+        let mut ring = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let mut scratch = Vec::new();
+        clip(&mut ring, -1.0, 1.0, 0.0, &mut scratch); // y >= x
+        assert!((area(&ring) - 0.5).abs() < 1e-15);
+        let (p, q) = chord(&ring, 0.0, 1.0, -0.5).unwrap_or(([9.0; 2], [9.0; 2]));
+        assert_eq!((p, q), ([0.5, 0.5], [0.0, 0.5]));
+    }
+
+    #[test]
+    fn the_widest_point_of_a_square_diagonal_is_its_centre() {
+        let ring = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let (p, m) = widest_on_segment(&ring, [0.0, 0.0], [1.0, 1.0], [1.0, 1.0]);
+        assert!((p[0] - 0.5).abs() < 1e-6 && (m - 0.5).abs() < 1e-6);
+    }
+}
