@@ -305,7 +305,7 @@ def test_records_are_immutable_serialisable_and_pickle():
     assert repr(g).startswith("AntipodalGrasps(regions=")
     assert "edges=" in repr(g[0])
     # Sorted: the best grasp's angle, then its margin.
-    keys = [(r.angle, -r.margin) for r in g]
+    keys = [(round(r.angle * 1e12), -r.margin) for r in g]
     assert keys == sorted(keys)
 
 

@@ -237,7 +237,7 @@ crate::record! {
 pub struct AntipodalGrasps {
     /// The settings used.
     pub settings: AntipodalSettings,
-    /// The regions, by their best grasp's angle (then widest margin first).
+    /// The regions, by their best grasp's angle (to 1e-12 rad; then widest margin first).
     pub regions: Vec<AntipodalRegion>,
 }
 
@@ -574,9 +574,11 @@ pub fn antipodal_grasps(
             }
         }
     }
+    // Angles within 1e-12 rad tie (rounding), and go to the widest margin.
+    let key = |r: &AntipodalRegion| (r.angle * 1e12).round();
     regions.sort_by(|a, b| {
-        a.angle
-            .total_cmp(&b.angle)
+        key(a)
+            .total_cmp(&key(b))
             .then(b.margin.total_cmp(&a.margin))
             .then(a.edges.cmp(&b.edges))
     });
