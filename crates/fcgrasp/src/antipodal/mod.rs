@@ -16,7 +16,7 @@
 //! [`limits::AREA_LOSS`] of its area. With jaws of a width, or closing from outside
 //! a non-convex part, a region is kept where [`reach`] certifies every grasp of it
 //! reachable (the whole region, or else the cells of a 32 x 32 grid over it, merged
-//! along rows).
+//! into rectangles).
 //!
 //! Each region's best grasp minimises the larger of the two angles between `ab`
 //! and the cone axes. That angle depends only on the direction of `d`, which over a
@@ -33,7 +33,11 @@ use crate::error::{check_mu, short, Error, Result};
 use crate::geometry::Polygon;
 use crate::grasp::{primitive_wrenches, Contact};
 use plane::Pt;
+use rayon::prelude::*;
 use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Parts with at least this many edges are searched on rayon's pool.
+pub const PARALLEL_EDGES: usize = 64;
 
 /// Cells per side of the grid on which a region cut by reachability is certified.
 pub const REACH_GRID: usize = 32;
@@ -222,7 +226,7 @@ crate::record! {
         pub opening: f64,
         /// The larger of the best grasp's two angles between ab and the cone axes, in radians (smaller is better).
         pub angle: f64,
-        /// The best grasp's required friction (tan of its angle).
+        /// The best grasp's required friction: tan of its angle (the two-finger cone rule).
         pub required_friction: f64 => null_is_inf,
         /// The best grasp's Ferrari-Canny epsilon at mu.
         pub epsilon: f64,
@@ -388,7 +392,9 @@ fn region_record(
     let b = Contact::on_edge(polygon, j, t[1]).ok()?;
     let contacts = [a, b];
     let epsilon = crate::closure::epsilon(&primitive_wrenches(polygon, &contacts, mu));
-    let (required_friction, _) = crate::quality::required_friction(polygon, &contacts);
+    // Two fingers: the least friction is the two-finger cone rule of
+    // `quality::required_friction`, the tan of the larger angle (tested against it).
+    let required_friction = angle.tan();
     let mut ring = ring;
     if plane::twice_area(&ring) < 0.0 {
         ring.reverse();
@@ -409,8 +415,9 @@ fn region_record(
     })
 }
 
-/// The parts of `ring` that the jaws certainly reach: all of it, or the rows of
-/// certified cells of a [`REACH_GRID`] grid over it.
+/// The parts of `ring` that the jaws certainly reach: all of it, or the rectangles
+/// of certified cells of a [`REACH_GRID`] grid over it (runs along rows, merged
+/// with equal runs of the rows next to them), each clipped to the region.
 fn reachable_parts(
     polygon: &Polygon,
     pair: &Pair,
@@ -443,34 +450,61 @@ fn reachable_parts(
         plane::clip(&mut piece, 0.0, -1.0, y1, scratch);
         piece
     };
-    let mut parts = Vec::new();
+    // Per row, the runs of columns whose cells hold no part of the region or only
+    // certified grasps; runs of equal columns in consecutive rows merge.
+    let mut rectangles: Vec<(usize, usize, usize, usize)> = Vec::new(); // col0, col1, row0, row1
+    let mut open: Vec<(usize, usize, usize)> = Vec::new(); // col0, col1, row0 of the rows above
     for row in 0..g {
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return Err(Error::Cancelled);
         }
         let (y0, y1) = (lo[1] + row as f64 * step[1], lo[1] + (row + 1) as f64 * step[1]);
+        let mut runs = Vec::new();
         let mut run: Option<usize> = None;
         for col in 0..=g {
             let ok = col < g && {
                 let (x0, x1) = (lo[0] + col as f64 * step[0], lo[0] + (col + 1) as f64 * step[0]);
                 let piece = cell(x0, x1, y0, y1, &mut scratch);
-                piece.len() >= 3
-                    && plane::area(&piece) > 0.0
-                    && reach::reachable(polygon, pair.edges, close, &piece, jaw_width)
+                piece.len() < 3
+                    || !(plane::area(&piece) > 0.0)
+                    || reach::reachable(polygon, pair.edges, close, &piece, jaw_width)
             };
             match (ok, run) {
                 (true, None) => run = Some(col),
                 (false, Some(start)) => {
-                    let x0 = lo[0] + start as f64 * step[0];
-                    let x1 = lo[0] + col as f64 * step[0];
-                    let piece = cell(x0, x1, y0, y1, &mut scratch);
-                    if piece.len() >= 3 && plane::area(&piece) > 0.0 {
-                        parts.push(piece);
-                    }
+                    runs.push((start, col));
                     run = None;
                 }
                 _ => {}
             }
+        }
+        let mut next = Vec::new();
+        for &(c0, c1, r0) in &open {
+            if runs.contains(&(c0, c1)) {
+                next.push((c0, c1, r0));
+            } else {
+                rectangles.push((c0, c1, r0, row));
+            }
+        }
+        for &(c0, c1) in &runs {
+            if !next.iter().any(|&(a, b, _)| (a, b) == (c0, c1)) {
+                next.push((c0, c1, row));
+            }
+        }
+        open = next;
+    }
+    rectangles.extend(open.into_iter().map(|(c0, c1, r0)| (c0, c1, r0, g)));
+    let mut parts = Vec::new();
+    for (c0, c1, r0, r1) in rectangles {
+        let piece = cell(
+            lo[0] + c0 as f64 * step[0],
+            lo[0] + c1 as f64 * step[0],
+            lo[1] + r0 as f64 * step[1],
+            lo[1] + r1 as f64 * step[1],
+            &mut scratch,
+        );
+        if piece.len() >= 3 && plane::area(&piece) > 0.0 {
+            parts.push(piece);
         }
     }
     Ok((parts, true))
@@ -478,8 +512,10 @@ fn reachable_parts(
 
 /// Every antipodal grasp region of `polygon` (see the module docs), best first.
 ///
-/// `cancel`, when given, is checked every 256 edge pairs: soon after it is set the
-/// call returns [`Error::Cancelled`].
+/// `cancel`, when given, is checked once per edge (and per grid row of a region
+/// cut by reachability): soon after it is set the call returns [`Error::Cancelled`].
+/// Parts of [`PARALLEL_EDGES`] edges or more run on rayon's pool; the result does
+/// not depend on the number of threads.
 ///
 /// # Errors
 /// Those of [`AntipodalSettings::validate`]; [`Error::Cancelled`].
@@ -521,14 +557,15 @@ pub fn antipodal_grasps(
         settings.max_opening.unwrap_or(f64::INFINITY),
     );
     let limited = min > 0.0 || max.is_finite();
-    let mut scratch = Vec::with_capacity(16);
-    let mut visited = 0usize;
-    for i in 0..n {
+    let cancelled = || cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+    // The regions of the pairs (i, j > i).
+    let row = |i: usize| -> Result<Vec<AntipodalRegion>> {
+        if cancelled() {
+            return Err(Error::Cancelled);
+        }
+        let mut scratch = Vec::with_capacity(16);
+        let mut out = Vec::new();
         for j in i + 1..n {
-            visited += 1;
-            if visited % 256 == 0 && cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                return Err(Error::Cancelled);
-            }
             if -dot(normals[i], normals[j]) <= cos_limit {
                 continue;
             }
@@ -568,12 +605,21 @@ pub fn antipodal_grasps(
                     if let Some(r) =
                         region_record(polygon, &pair, direction, part, exact && single, mu)
                     {
-                        regions.push(r);
+                        out.push(r);
                     }
                 }
             }
         }
-    }
+        Ok(out)
+    };
+    // Large parts run on rayon's pool; the sort below makes the order independent
+    // of the threads.
+    let rows: Vec<Vec<AntipodalRegion>> = if n >= PARALLEL_EDGES {
+        (0..n).into_par_iter().map(row).collect::<Result<_>>()?
+    } else {
+        (0..n).map(row).collect::<Result<_>>()?
+    };
+    regions.extend(rows.into_iter().flatten());
     // Angles within 1e-12 rad tie (rounding), and go to the widest margin.
     let key = |r: &AntipodalRegion| (r.angle * 1e12).round();
     regions.sort_by(|a, b| {
@@ -581,6 +627,9 @@ pub fn antipodal_grasps(
             .total_cmp(&key(b))
             .then(b.margin.total_cmp(&a.margin))
             .then(a.edges.cmp(&b.edges))
+            .then(a.direction.cmp(&b.direction))
+            .then(a.t[0].total_cmp(&b.t[0]))
+            .then(a.t[1].total_cmp(&b.t[1]))
     });
     Ok(AntipodalGrasps {
         settings: settings.clone(),

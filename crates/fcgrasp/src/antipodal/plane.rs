@@ -115,9 +115,74 @@ pub fn border_distance(ring: &[Pt], p: Pt, scale: Pt) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// Whether the closed `ring` is convex (counter-clockwise or clockwise).
+pub fn is_convex(ring: &[Pt]) -> bool {
+    let n = ring.len();
+    let (mut pos, mut neg) = (false, false);
+    for k in 0..n {
+        let (a, b, c) = (ring[k], ring[(k + 1) % n], ring[(k + 2) % n]);
+        let z = (b[0] - a[0]) * (c[1] - b[1]) - (b[1] - a[1]) * (c[0] - b[0]);
+        pos |= z > 0.0;
+        neg |= z < 0.0;
+    }
+    !(pos && neg)
+}
+
 /// The point of the segment `p q` farthest from the border of `ring` (which holds
-/// the segment), by golden-section search, and that distance.
+/// the segment), and that distance; the middle of the ties. Exact for a convex
+/// ring (the distance is the least of the distances to the edges' lines, each
+/// linear along the segment); a golden-section search otherwise.
 pub fn widest_on_segment(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
+    if is_convex(ring) && ring.len() <= 64 {
+        return widest_in_convex(ring, p, q, scale);
+    }
+    widest_by_search(ring, p, q, scale)
+}
+
+fn widest_in_convex(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
+    let n = ring.len();
+    let sign = if twice_area(ring) >= 0.0 { 1.0 } else { -1.0 };
+    let s = |x: Pt| [x[0] * scale[0], x[1] * scale[1]];
+    let (ps, qs) = (s(p), s(q));
+    // Signed distance to edge k's line at u: f0 + u f1.
+    let mut lines: Vec<(f64, f64)> = Vec::with_capacity(n);
+    for k in 0..n {
+        let (a, b) = (s(ring[k]), s(ring[(k + 1) % n]));
+        let e = [b[0] - a[0], b[1] - a[1]];
+        let len = e[0].hypot(e[1]);
+        if !(len > 0.0) {
+            continue;
+        }
+        let at = |x: Pt| sign * (e[0] * (x[1] - a[1]) - e[1] * (x[0] - a[0])) / len;
+        let (f0, f1) = (at(ps), at(qs));
+        lines.push((f0, f1 - f0));
+    }
+    let g = |u: f64| lines.iter().fold(f64::INFINITY, |m, &(a, b)| m.min(a + b * u));
+    let mut candidates = vec![0.0, 1.0];
+    for x in 0..lines.len() {
+        for y in x + 1..lines.len() {
+            let (a0, b0) = lines[x];
+            let (a1, b1) = lines[y];
+            if b0 != b1 {
+                let u = (a1 - a0) / (b0 - b1);
+                if (0.0..=1.0).contains(&u) {
+                    candidates.push(u);
+                }
+            }
+        }
+    }
+    let best = candidates.iter().map(|&u| g(u)).fold(f64::NEG_INFINITY, f64::max);
+    let level = best - 1e-9 * best.abs().max(1e-300);
+    let (lo, hi) = candidates
+        .iter()
+        .filter(|&&u| g(u) >= level)
+        .fold((1.0f64, 0.0f64), |(l, h), &u| (l.min(u), h.max(u)));
+    let u = if lo <= hi { 0.5 * (lo + hi) } else { 0.5 };
+    let at = [p[0] + u * (q[0] - p[0]), p[1] + u * (q[1] - p[1])];
+    (at, g(u).max(0.0))
+}
+
+fn widest_by_search(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
     let at = |u: f64| [p[0] + u * (q[0] - p[0]), p[1] + u * (q[1] - p[1])];
     let margin = |u: f64| border_distance(ring, at(u), scale);
     let g = 0.5 * (5f64.sqrt() - 1.0);
@@ -181,5 +246,15 @@ mod tests {
         let ring = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
         let (p, m) = widest_on_segment(&ring, [0.0, 0.0], [1.0, 1.0], [1.0, 1.0]);
         assert!((p[0] - 0.5).abs() < 1e-6 && (m - 0.5).abs() < 1e-6);
+        let (p, m) = widest_by_search(&ring, [0.0, 0.0], [1.0, 1.0], [1.0, 1.0]);
+        assert!((p[0] - 0.5).abs() < 1e-6 && (m - 0.5).abs() < 1e-6);
+    }
+
+    #[test]
+    fn ties_along_a_band_go_to_the_middle() {
+        // A long strip 0.2 wide: the margin is 0.1 over most of its mid-line.
+        let ring = [[0.0, 0.0], [4.0, 0.0], [4.0, 0.2], [0.0, 0.2]];
+        let (p, m) = widest_on_segment(&ring, [0.0, 0.1], [4.0, 0.1], [1.0, 1.0]);
+        assert!((p[0] - 2.0).abs() < 1e-9 && (m - 0.1).abs() < 1e-12, "{p:?} {m}");
     }
 }

@@ -230,3 +230,24 @@ fn a_best_direction_at_a_corner_of_the_region_still_gives_a_contact_inside() {
     assert!(inside(&ring, [r.t[0], r.t[1]], 1e-6), "{:?}", r.t);
     assert!(r.epsilon > 0.0 && r.angle < mu.atan());
 }
+
+#[test]
+fn the_reported_friction_is_the_cores_required_friction() {
+    let polygon = Polygon::new(&[[0.0, 0.0], [3.0, 0.2], [2.2, 2.0], [0.4, 1.6], [-0.5, 0.7]]).unwrap();
+    let g = run(
+        &polygon,
+        AntipodalSettings {
+            mu: 0.8,
+            ..Default::default()
+        },
+    );
+    assert!(!g.regions.is_empty());
+    for r in &g.regions {
+        let cs = [
+            Contact::on_edge(&polygon, r.edges[0], r.t[0]).unwrap(),
+            Contact::on_edge(&polygon, r.edges[1], r.t[1]).unwrap(),
+        ];
+        let (core, _) = crate::quality::required_friction(&polygon, &cs);
+        assert!((core - r.required_friction).abs() <= 1e-9 * (1.0 + core), "{core} {r:?}");
+    }
+}
