@@ -326,3 +326,26 @@ def test_plot_and_command_line(tmp_path, capsys):
     assert d["jaw_width"] == 0.1 and len(d["regions"]) == 2
     assert main(["antipodal", "rectangle", "--max-opening", "-1"]) == 2
     assert "max_opening" in capsys.readouterr().err
+
+
+def test_the_stubs_and_docs_follow_the_cores_columns():
+    import ast
+    from pathlib import Path
+
+    tree = ast.parse(Path(fcgrasp.__file__).with_name("_core.pyi").read_text())
+
+    def properties(name):
+        cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == name)
+        return [
+            f.name
+            for f in cls.body
+            if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "property" for d in f.decorator_list)
+        ]
+
+    assert properties("AntipodalRegion") == [f.name for f in fields_of("AntipodalRegion")]
+    assert [p for p in properties("AntipodalGrasps") if p != "regions"] == [f.name for f in fields_of("AntipodalSettings")]
+    for record in ("AntipodalRegion", "AntipodalSettings"):
+        for field in fields_of(record):
+            assert len(field.doc) > 10, (record, field.name)
+    for field in fields_of("AntipodalRegion"):
+        assert getattr(fcgrasp.AntipodalRegion, field.name).__doc__.startswith(field.doc)

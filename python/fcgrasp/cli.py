@@ -454,7 +454,7 @@ def build_parser() -> argparse.ArgumentParser:
             "per edge pair, the exact polygon of contact parameters (t_i, t_j), with its best grasp."
         ),
         epilog="examples:\n  fcgrasp antipodal l_shape\n  fcgrasp antipodal part.json --max-opening 2 --plot jaws.png\n"
-        "  fcgrasp antipodal u_shape --direction both --json",
+        "  fcgrasp antipodal t_shape --direction both --json",
         formatter_class=raw,
     )
     antipodal.add_argument("shape", metavar="PART", help="a gallery name, a JSON or 'x y' text file, or an image")

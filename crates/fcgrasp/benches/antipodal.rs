@@ -28,9 +28,11 @@ fn bench_antipodal(c: &mut Criterion) {
             max_opening: Some(1.99),
             ..AntipodalSettings::default()
         };
-        group.bench_with_input(BenchmarkId::new("regular_max_opening", n), &polygon, |b, p| {
-            b.iter(|| antipodal_grasps(black_box(p), &limited, None))
-        });
+        group.bench_with_input(
+            BenchmarkId::new("regular_max_opening", n),
+            &polygon,
+            |b, p| b.iter(|| antipodal_grasps(black_box(p), &limited, None)),
+        );
     }
     group.finish();
 }

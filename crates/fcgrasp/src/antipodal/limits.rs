@@ -167,15 +167,19 @@ struct Slice {
 
 fn polar(ds: &[Pt], map: &Map, min: f64, max: f64) -> Vec<Vec<Pt>> {
     let n = ds.len();
-    let centre = ds
-        .iter()
-        .fold([0.0, 0.0], |s, d| [s[0] + d[0] / n as f64, s[1] + d[1] / n as f64]);
+    let centre = ds.iter().fold([0.0, 0.0], |s, d| {
+        [s[0] + d[0] / n as f64, s[1] + d[1] / n as f64]
+    });
     let reference = centre[1].atan2(centre[0]);
     let axis = direction(reference, 0.0);
     let angle = |d: Pt| cross(axis, d).atan2(dot(axis, d));
     let scale = ds.iter().map(|&d| norm(d)).fold(0.0, f64::max);
     let tiny = 1e-12 * scale;
-    let mut breaks: Vec<f64> = ds.iter().filter(|&&d| norm(d) > tiny).map(|&d| angle(d)).collect();
+    let mut breaks: Vec<f64> = ds
+        .iter()
+        .filter(|&&d| norm(d) > tiny)
+        .map(|&d| angle(d))
+        .collect();
     for k in 0..n {
         let (p, q) = (ds[k], ds[(k + 1) % n]);
         let e = [q[0] - p[0], q[1] - p[1]];
@@ -187,7 +191,10 @@ fn polar(ds: &[Pt], map: &Map, min: f64, max: f64) -> Vec<Vec<Pt>> {
             let (a, b, c) = (dot(e, e), 2.0 * dot(p, e), dot(p, p) - radius * radius);
             let disc = b * b - 4.0 * a * c;
             if a > 0.0 && disc >= 0.0 {
-                for s in [(-b - disc.sqrt()) / (2.0 * a), (-b + disc.sqrt()) / (2.0 * a)] {
+                for s in [
+                    (-b - disc.sqrt()) / (2.0 * a),
+                    (-b + disc.sqrt()) / (2.0 * a),
+                ] {
                     if s > 0.0 && s < 1.0 {
                         breaks.push(angle([p[0] + s * e[0], p[1] + s * e[1]]));
                     }
@@ -314,8 +321,14 @@ fn build(slices: &[Option<Slice>], reference: f64, step: f64) -> (Vec<Vec<Pt>>, 
             } else {
                 s.start + (k + 1) as f64 * width
             };
-            let (na, fa) = (s.low.point(reference, a, width), s.high.point(reference, a, width));
-            let (nb, fb) = (s.low.point(reference, b, width), s.high.point(reference, b, width));
+            let (na, fa) = (
+                s.low.point(reference, a, width),
+                s.high.point(reference, a, width),
+            );
+            let (nb, fb) = (
+                s.low.point(reference, b, width),
+                s.high.point(reference, b, width),
+            );
             let pinched_a = norm(na) >= norm(fa);
             let pinched_b = norm(nb) >= norm(fb);
             if pinched_a && pinched_b {

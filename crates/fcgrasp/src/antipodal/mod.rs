@@ -295,7 +295,12 @@ impl Pair {
     /// The exact region: the box clipped by the four cone half-planes.
     fn region(&self, direction: Direction, mu: f64, margin: f64, scratch: &mut Vec<Pt>) -> Vec<Pt> {
         let (mi, mj) = (margin / self.length[0], margin / self.length[1]);
-        let mut ring = vec![[mi, mj], [1.0 - mi, mj], [1.0 - mi, 1.0 - mj], [mi, 1.0 - mj]];
+        let mut ring = vec![
+            [mi, mj],
+            [1.0 - mi, mj],
+            [1.0 - mi, 1.0 - mj],
+            [mi, 1.0 - mj],
+        ];
         let axes = self.axes(direction);
         for side in 0..2 {
             let (n, t) = (self.normal[side], self.tangent[side]);
@@ -333,7 +338,9 @@ fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64
         .iter()
         .filter(|d| d[0].hypot(d[1]) > 1e-12 * scale)
         .map(|&d| angle(d))
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| (l.min(x), h.max(x)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+            (l.min(x), h.max(x))
+        });
     if !(first <= last) {
         return None;
     }
@@ -363,7 +370,10 @@ fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64
         let mean = ring
             .iter()
             .fold([0.0, 0.0], |s, r| [s[0] + r[0] / n, s[1] + r[1] / n]);
-        t = [t[0] + 0.01 * (mean[0] - t[0]), t[1] + 0.01 * (mean[1] - t[1])];
+        t = [
+            t[0] + 0.01 * (mean[0] - t[0]),
+            t[1] + 0.01 * (mean[1] - t[1]),
+        ];
         margin = plane::border_distance(ring, t, pair.length);
     }
     let d = map.d(t);
@@ -458,12 +468,18 @@ fn reachable_parts(
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return Err(Error::Cancelled);
         }
-        let (y0, y1) = (lo[1] + row as f64 * step[1], lo[1] + (row + 1) as f64 * step[1]);
+        let (y0, y1) = (
+            lo[1] + row as f64 * step[1],
+            lo[1] + (row + 1) as f64 * step[1],
+        );
         let mut runs = Vec::new();
         let mut run: Option<usize> = None;
         for col in 0..=g {
             let ok = col < g && {
-                let (x0, x1) = (lo[0] + col as f64 * step[0], lo[0] + (col + 1) as f64 * step[0]);
+                let (x0, x1) = (
+                    lo[0] + col as f64 * step[0],
+                    lo[0] + (col + 1) as f64 * step[0],
+                );
                 let piece = cell(x0, x1, y0, y1, &mut scratch);
                 piece.len() < 3
                     || !(plane::area(&piece) > 0.0)

@@ -157,7 +157,11 @@ fn widest_in_convex(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
         let (f0, f1) = (at(ps), at(qs));
         lines.push((f0, f1 - f0));
     }
-    let g = |u: f64| lines.iter().fold(f64::INFINITY, |m, &(a, b)| m.min(a + b * u));
+    let g = |u: f64| {
+        lines
+            .iter()
+            .fold(f64::INFINITY, |m, &(a, b)| m.min(a + b * u))
+    };
     let mut candidates = vec![0.0, 1.0];
     for x in 0..lines.len() {
         for y in x + 1..lines.len() {
@@ -171,7 +175,10 @@ fn widest_in_convex(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
             }
         }
     }
-    let best = candidates.iter().map(|&u| g(u)).fold(f64::NEG_INFINITY, f64::max);
+    let best = candidates
+        .iter()
+        .map(|&u| g(u))
+        .fold(f64::NEG_INFINITY, f64::max);
     let level = best - 1e-9 * best.abs().max(1e-300);
     let (lo, hi) = candidates
         .iter()
@@ -255,6 +262,9 @@ mod tests {
         // A long strip 0.2 wide: the margin is 0.1 over most of its mid-line.
         let ring = [[0.0, 0.0], [4.0, 0.0], [4.0, 0.2], [0.0, 0.2]];
         let (p, m) = widest_on_segment(&ring, [0.0, 0.1], [4.0, 0.1], [1.0, 1.0]);
-        assert!((p[0] - 2.0).abs() < 1e-9 && (m - 0.1).abs() < 1e-12, "{p:?} {m}");
+        assert!(
+            (p[0] - 2.0).abs() < 1e-9 && (m - 0.1).abs() < 1e-12,
+            "{p:?} {m}"
+        );
     }
 }

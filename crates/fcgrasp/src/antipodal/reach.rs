@@ -171,7 +171,9 @@ pub fn reachable(
         .collect();
     let (first, last) = angles
         .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| (l.min(x), h.max(x)));
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+            (l.min(x), h.max(x))
+        });
     let spread = last - first;
     if !(spread < std::f64::consts::PI - 0.01) {
         return false;

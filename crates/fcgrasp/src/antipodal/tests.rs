@@ -51,7 +51,9 @@ fn every_region_point_is_force_closure_and_every_grasp_is_in_a_region() {
     ];
     let mut state = 12345u64;
     let mut rand = move || {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (state >> 11) as f64 / (1u64 << 53) as f64
     };
     for polygon in &shapes {
@@ -163,7 +165,9 @@ fn bad_settings_name_the_argument() {
         ),
     ];
     for (settings, word) in cases {
-        let err = antipodal_grasps(&rect, &settings, None).unwrap_err().to_string();
+        let err = antipodal_grasps(&rect, &settings, None)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains(word), "{err}");
     }
 }
@@ -194,15 +198,22 @@ fn the_slot_of_a_u_holds_opening_grasps_that_closing_jaws_cannot_reach() {
     // Only from high on the wall (y > 3 - tan(atan(0.3)) = 2.7) can it pass over the
     // right arm, tilted by up to atan(0.3).
     let area = |g: &AntipodalGrasps| -> f64 {
-        g.regions.iter().filter(|r| r.edges == [5, 7]).map(|r| r.area).sum()
+        g.regions
+            .iter()
+            .filter(|r| r.edges == [5, 7])
+            .map(|r| r.area)
+            .sum()
     };
     assert!(area(&unchecked) > 0.0);
     assert!(area(&close) < 0.1 * area(&unchecked));
     for r in close.regions.iter().filter(|r| r.edges == [5, 7]) {
-        assert!(r.polygon.iter().all(|t| 1.0 + 2.0 * t[0] > 2.7 - 1e-9), "{:?}", r.polygon);
+        assert!(
+            r.polygon.iter().all(|t| 1.0 + 2.0 * t[0] > 2.7 - 1e-9),
+            "{:?}",
+            r.polygon
+        );
     }
 }
-
 
 #[test]
 fn a_best_direction_at_a_corner_of_the_region_still_gives_a_contact_inside() {
@@ -233,7 +244,8 @@ fn a_best_direction_at_a_corner_of_the_region_still_gives_a_contact_inside() {
 
 #[test]
 fn the_reported_friction_is_the_cores_required_friction() {
-    let polygon = Polygon::new(&[[0.0, 0.0], [3.0, 0.2], [2.2, 2.0], [0.4, 1.6], [-0.5, 0.7]]).unwrap();
+    let polygon =
+        Polygon::new(&[[0.0, 0.0], [3.0, 0.2], [2.2, 2.0], [0.4, 1.6], [-0.5, 0.7]]).unwrap();
     let g = run(
         &polygon,
         AntipodalSettings {
@@ -248,6 +260,9 @@ fn the_reported_friction_is_the_cores_required_friction() {
             Contact::on_edge(&polygon, r.edges[1], r.t[1]).unwrap(),
         ];
         let (core, _) = crate::quality::required_friction(&polygon, &cs);
-        assert!((core - r.required_friction).abs() <= 1e-9 * (1.0 + core), "{core} {r:?}");
+        assert!(
+            (core - r.required_friction).abs() <= 1e-9 * (1.0 + core),
+            "{core} {r:?}"
+        );
     }
 }
