@@ -302,10 +302,9 @@ impl Pair {
             [mi, 1.0 - mj],
         ];
         let axes = self.axes(direction);
-        for side in 0..2 {
-            let (n, t) = (self.normal[side], self.tangent[side]);
-            // d inside the cone around axes[side] = ±n: |d · t| < mu (d · ±n).
-            let s = dot(axes[side], n);
+        for ((axis, n), t) in axes.iter().zip(self.normal).zip(self.tangent) {
+            // d inside the cone around axis = ±n: |d · t| < mu (d · ±n).
+            let s = dot(*axis, n);
             for sign in [1.0, -1.0] {
                 let g = [mu * s * n[0] + sign * t[0], mu * s * n[1] + sign * t[1]];
                 let gu = dot(g, self.map.u);
