@@ -540,9 +540,10 @@ fn reachable_parts(
 /// use fcgrasp::{antipodal::{antipodal_grasps, AntipodalSettings}, Polygon};
 /// let rect = Polygon::new(&[[0., 0.], [2., 0.], [2., 1.], [0., 1.]]).unwrap();
 /// let grasps = antipodal_grasps(&rect, &AntipodalSettings::default(), None).unwrap();
-/// // The long sides (edges 0 and 2) and the short ones (1 and 3).
+/// // The short sides (edges 1 and 3: the wider band, so the wider margin) and
+/// // the long ones (0 and 2), both squeezed perpendicularly.
 /// let pairs: Vec<_> = grasps.regions.iter().map(|r| r.edges.clone()).collect();
-/// assert_eq!(pairs, [vec![0, 2], vec![1, 3]]);
+/// assert_eq!(pairs, [vec![1, 3], vec![0, 2]]);
 /// assert!(grasps.regions[0].angle.abs() < 1e-12 && grasps.regions[0].epsilon > 0.0);
 /// ```
 pub fn antipodal_grasps(
