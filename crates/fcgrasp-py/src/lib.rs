@@ -3,6 +3,7 @@
 //! Every entry point follows the same pattern: copy the numpy input into owned Rust
 //! data, run the core with the GIL released (`Python::detach`), convert back.
 
+mod antipodal;
 mod approach;
 mod closure;
 mod equilibrium;
@@ -37,9 +38,11 @@ fn record_fields<'py>(py: Python<'py>, record: &str) -> PyResult<Bound<'py, PyTu
         "Alternative" => synth::PyAlternative::fields().to_vec(),
         "ContactRegions" => regions::PyContactRegions::fields().to_vec(),
         "RobustQuality" => regions::PyRobustQuality::fields().to_vec(),
+        "AntipodalRegion" => antipodal::PyAntipodalRegion::fields().to_vec(),
+        "AntipodalSettings" => antipodal::PyAntipodalGrasps::fields().to_vec(),
         other => {
             return Err(pyo3::exceptions::PyValueError::new_err(format!(
-                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\", \"Alternative\", \"ContactRegions\" or \"RobustQuality\""
+                "no record {other:?}; expected \"GraspAnalysis\", \"Solution\", \"SolveSettings\", \"QualitySettings\", \"ThreeForceEquilibrium\", \"NguyenGrasp\", \"Alternative\", \"ContactRegions\", \"RobustQuality\", \"AntipodalRegion\" or \"AntipodalSettings\""
             )))
         }
     };
@@ -92,6 +95,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(regions::robust_quality, m)?)?;
     m.add_function(wrap_pyfunction!(regions::_restore_robust, m)?)?;
     m.add_function(wrap_pyfunction!(regions::resistance, m)?)?;
+    m.add_class::<antipodal::PyAntipodalGrasps>()?;
+    m.add_class::<antipodal::PyAntipodalRegion>()?;
+    m.add_function(wrap_pyfunction!(antipodal::antipodal_grasps, m)?)?;
+    m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal, m)?)?;
+    m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal_region, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;
@@ -106,6 +114,8 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     synth::install_alternative(py)?;
     record::install::<regions::PyContactRegions>(py, 0)?;
     record::install::<regions::PyRobustQuality>(py, 0)?;
+    record::install::<antipodal::PyAntipodalRegion>(py, 0)?;
+    record::install::<antipodal::PyAntipodalGrasps>(py, 0)?;
     // The numpy crate reads numpy's version (Python code) the first time it touches
     // an array, and panics if that fails (a Ctrl-C there). Doing it now keeps such a
     // panic out of a process's first call; during the import it becomes an ImportError.
