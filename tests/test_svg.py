@@ -115,3 +115,36 @@ def test_register_gives_a_new_result_type_a_picture():
     root = ET.fromstring(Regions()._repr_svg_())
     assert len(_labelled(root, "polyline", "contact region")) == 2
     assert len(_labelled(root, "polygon", "object")) == 1
+
+
+def _pixel_map(root: ET.Element, vertices: np.ndarray):
+    """The picture's map from part coordinates to pixels, read off its outline."""
+    (outline,) = _labelled(root, "polygon", "object")
+    px = _pts(outline)
+    ones = np.ones(len(vertices))
+    ax = np.linalg.lstsq(np.column_stack([vertices[:, 0], ones]), px[:, 0], rcond=None)[0]
+    ay = np.linalg.lstsq(np.column_stack([vertices[:, 1], ones]), px[:, 1], rcond=None)[0]
+    return lambda p: np.array([ax[0] * p[0] + ax[1], ay[0] * p[1] + ay[1]])
+
+
+def test_contact_regions_svg_draws_each_region_on_its_edge():
+    # Two opposite fingers on the unit square at mu = 0.5: contacts (x1, 0), (x2, 1) are
+    # force closure while |x2 - x1| < mu, so each region reaches r = mu / 2 either side.
+    r = fcgrasp.contact_regions(SQUARE, [[0.5, 0], [0.5, 1]], mu=0.5)
+    assert r.radius == pytest.approx(0.25, rel=1e-5)
+    root = ET.fromstring(r._repr_svg_())
+    to_px = _pixel_map(root, np.asarray(SQUARE, dtype=float))
+    pieces = _labelled(root, "polyline", "contact region")
+    assert len(pieces) == 2
+    for piece, y in zip(pieces, [0.0, 1.0]):
+        drawn = _pts(piece)
+        expected = np.array([to_px([0.5 - r.radius, y]), to_px([0.5 + r.radius, y])])
+        assert np.allclose(np.sort(drawn, axis=0), np.sort(expected, axis=0), atol=0.02)
+    assert len(_labelled(root, "circle", "contact")) == 2
+
+
+def test_antipodal_svg_draws_a_jaw_line_per_region():
+    grasps = fcgrasp.antipodal_grasps(SQUARE)
+    root = ET.fromstring(grasps._repr_svg_())
+    lines = _labelled(root, "polyline", "region")
+    assert len(lines) == min(20, len(grasps)) > 0

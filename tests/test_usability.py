@@ -73,8 +73,9 @@ def test_every_solve_setting_has_a_flag(command):
 
 
 def test_finger_flags_reach_the_solver():
-    out = run("solve", "l_shape", "--finger-width", "12", "--finger-length", "30", "--seed", "1",
+    # The gallery's L is 2 x 3 units: a finger 0.25 wide and 0.5 long.
+    out = run("solve", "l_shape", "--finger-width", "0.25", "--finger-length", "0.5", "--seed", "1",
               "--generations", "3", "--json")
     assert out.returncode == 0, out.stderr
     settings = json.loads(out.stdout)["settings"]
-    assert settings["finger_width"] == 12 and settings["finger_length"] == 30
+    assert settings["finger_width"] == 0.25 and settings["finger_length"] == 0.5

@@ -384,21 +384,6 @@ def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, na
     names : sequence of str, optional
         A label per grasp (default ``part 0``, ``part 1``, ...).
 
-def antipodal(vertices: Any, grasps: Any, top: int = 10, ax: Any = None, *, title: bool = True) -> Any:
-    """Draw the part with the best grasp of each of the ``top`` best regions of
-    :func:`fcgrasp.antipodal_grasps` as a jaw line: the segment ``ab`` with a short
-    jaw across it at each contact (the pad's width when ``jaw_width > 0``),
-    numbered by rank; the best is drawn boldest.
-
-    Parameters
-    ----------
-    vertices : array-like (n, 2) or Polygon
-        The part the regions were computed on.
-    grasps : AntipodalGrasps
-    top : int
-        How many regions to draw (the best first).
-    ax : matplotlib Axes, optional
-
     Returns
     -------
     matplotlib Axes
@@ -450,6 +435,29 @@ def _draw_regions(ax: Any, result: Any, regions: Any) -> None:
             ax.plot([a[0], b[0]], [a[1], b[1]], color="#27ae60", linewidth=6, alpha=0.7, solid_capstyle="butt",
                     zorder=4, label="contact regions" if i == 0 else None)
 
+
+def antipodal(vertices: Any, grasps: Any, top: int = 10, ax: Any = None, *, title: bool = True) -> Any:
+    """Draw the part with the best grasp of each of the ``top`` best regions of
+    :func:`fcgrasp.antipodal_grasps` as a jaw line: the segment ``ab`` with a short
+    jaw across it at each contact (the pad's width when ``jaw_width > 0``),
+    numbered by rank; the best is drawn boldest.
+
+    Parameters
+    ----------
+    vertices : array-like (n, 2) or Polygon
+        The part the regions were computed on.
+    grasps : AntipodalGrasps
+    top : int
+        How many regions to draw (the best first).
+    ax : matplotlib Axes, optional
+
+    Returns
+    -------
+    matplotlib Axes
+
+    Examples
+    --------
+    >>> import fcgrasp, fcgrasp.plot
     >>> part = [[0, 0], [3, 0], [3, 1], [1, 1], [1, 2], [0, 2]]
     >>> ax = fcgrasp.plot.antipodal(part, fcgrasp.antipodal_grasps(part), top=5)
     >>> ax.figure.savefig("/tmp/antipodal_l.png")

@@ -427,6 +427,29 @@ def _nguyen_figure(g: Any) -> Figure:
     return Figure([panel], caption="force closure (mu = 0)" if g.ok else str(g.reason)[:90])
 
 
+def _regions_figure(r: Any) -> Figure:
+    panel = Panel()
+    draw_polygon(panel, r.vertices)
+    for low, high in np.asarray(r.ends, dtype=float):
+        if np.all(np.isfinite([low, high])):
+            panel.line([low, high], stroke=REGION, width=4, label="contact region")
+    for k, c in enumerate(np.asarray(r.contacts, dtype=float)):
+        panel.marker(c, "dot", color=CONTACT, label=f"contact {k}")
+    state = f"radius {r.radius:.3g}" + (" (whole edges)" if r.saturated else "")
+    return Figure([panel], caption=f"{r.n_fingers} fingers, mu = {r.mu:g}: " + (
+        state if r.force_closure else "not force closure: no regions"))
+
+
+def _antipodal_figure(grasps: Any, top: int = 20) -> Figure:
+    panel = Panel(title=f"{len(grasps)} antipodal regions, mu = {grasps.mu:g}")
+    for i, region in enumerate(list(grasps)[:top]):
+        a, b = np.asarray(region.contacts, dtype=float)
+        panel.line([a, b], stroke=FORCE if i else BEST, width=1.8 if i == 0 else 0.8, label=f"region {i}")
+        for p in (a, b):
+            panel.marker(p, "dot", color=CONTACT, size=2.5)
+    return Figure([panel], caption=f"the best grasp of each of the top {min(top, len(grasps))} regions")
+
+
 def _generic_figure(obj: Any) -> Figure:
     panel = Panel(title=type(obj).__name__)
     draw_generic(panel, obj)
@@ -521,13 +544,16 @@ def _span(points: np.ndarray) -> float:
 
 
 def _register_builtin() -> None:
+    from .antipodal import AntipodalGrasps
     from .geometry import Polygon
     from .nguyen import NguyenGrasp
     from .quality import GraspAnalysis
+    from .regions import ContactRegions
     from .synth import GraspResult
 
     for cls, make in ((Polygon, _polygon_figure), (GraspAnalysis, _analysis_figure),
-                      (GraspResult, _result_figure), (NguyenGrasp, _nguyen_figure)):
+                      (GraspResult, _result_figure), (NguyenGrasp, _nguyen_figure),
+                      (ContactRegions, _regions_figure), (AntipodalGrasps, _antipodal_figure)):
         register(cls, make)
 
 

@@ -14,8 +14,8 @@ mod interrupt;
 mod nguyen;
 mod quality;
 mod record;
-mod snap;
 mod regions;
+mod snap;
 mod synth;
 
 use fcgrasp::record::Record;
