@@ -349,3 +349,21 @@ def test_the_stubs_and_docs_follow_the_cores_columns():
             assert len(field.doc) > 10, (record, field.name)
     for field in fields_of("AntipodalRegion"):
         assert getattr(fcgrasp.AntipodalRegion, field.name).__doc__.startswith(field.doc)
+
+
+def test_cli_edge_margin_clips_the_regions():
+    """`fcgrasp antipodal --edge-margin`: on the unit square at mu = 0.3 the bottom-top
+    region is {t in [m, 1 - m]^2 : 1 - mu <= t_i + t_j <= 1 + mu} (the top edge runs
+    backwards), of area (1 - 2m)^2 - 2 (1/2 - m - mu/2)^2 = 0.27 at m = 0.2 (by hand)."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-m", "fcgrasp", "antipodal", "square", "--edge-margin", "0.2", "--json"],
+                         capture_output=True, text=True, check=True)
+    regions = json.loads(out.stdout)["regions"]
+    assert json.loads(out.stdout)["edge_margin"] == 0.2
+    assert sorted(tuple(r["edges"]) for r in regions) == [(0, 2), (1, 3)]
+    for r in regions:
+        t = np.asarray(r["polygon"])
+        assert t.min() >= 0.2 - 1e-12 and t.max() <= 0.8 + 1e-12
+        assert r["area"] == pytest.approx(0.27, rel=1e-9)

@@ -62,7 +62,7 @@ def shapes_to_check():
         yield f"random {k}", random_polygon(rng, int(rng.integers(4, 12)))
 
 
-@pytest.mark.parametrize("objective", ["paper", "epsilon"])
+@pytest.mark.parametrize("objective", ["paper", "epsilon", "robust"])
 def test_default_results_keep_fingers_apart_and_off_the_corners(objective):
     for name, v in shapes_to_check():
         lengths = edge_lengths(v)

@@ -662,6 +662,8 @@ def build_parser() -> argparse.ArgumentParser:
     antipodal.add_argument("--max-opening", type=float, default=None, metavar="W", help="largest jaw opening")
     antipodal.add_argument("--min-opening", type=float, default=None, metavar="W", help="smallest jaw opening")
     antipodal.add_argument("--jaw-width", type=float, default=None, metavar="P", help="width of each jaw's pad")
+    antipodal.add_argument("--edge-margin", type=float, default=None, metavar="D",
+                           help="least arc length between a contact and either end of its edge (default 0)")
     antipodal.add_argument("--direction", choices=["close", "open", "both"], default=None,
                            help="jaws closing on the part (default), opening inside it, or both")
     antipodal.add_argument("--approach", choices=["normal", "none"], default=None,
@@ -680,6 +682,7 @@ def _antipodal(args: argparse.Namespace) -> int:
     grasps = antipodal_grasps(
         vertices, args.mu, max_opening=args.max_opening, min_opening=args.min_opening,
         jaw_width=args.jaw_width, direction=args.direction, approach=args.approach,
+        edge_margin=args.edge_margin,
     )
     if args.json:
         json.dump(grasps.to_dict(), sys.stdout)
