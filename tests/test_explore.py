@@ -55,6 +55,15 @@ def test_analyze_answers_what_fcgrasp_analyze_does(server):
     assert body["force_closure"] == expected.force_closure
     assert body["epsilon"] == pytest.approx(expected.epsilon)
     np.testing.assert_allclose(body["forces"], expected.forces)
+    regions = fcgrasp.contact_regions(SQUARE, contacts, mu=0.3)
+    assert body["regions"]["radius"] == pytest.approx(regions.radius)
+    np.testing.assert_allclose(body["regions"]["ends"], regions.ends)
+
+
+def test_analyze_of_a_grasp_without_closure_has_no_regions(server):
+    status, body = _post(server, "/api/analyze", {"vertices": SQUARE, "contacts": [[0.5, 0], [1, 0.5]], "mu": 0.0})
+    assert status == 200 and not body["force_closure"]
+    assert body["regions"] == {"radius": 0.0, "ends": None}
 
 
 @pytest.mark.parametrize(

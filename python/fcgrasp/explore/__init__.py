@@ -115,13 +115,23 @@ def _points(body: dict[str, Any], name: str, lo: int, hi: int) -> np.ndarray:
 
 
 def analyze_request(body: dict[str, Any]) -> dict[str, Any]:
-    """``{"vertices", "contacts", "mu"}`` -> the analysis (``GraspAnalysis.to_dict()``)."""
+    """``{"vertices", "contacts", "mu"}`` -> the analysis (``GraspAnalysis.to_dict()``)
+    with the grasp's independent contact regions under ``"regions"`` (their ``radius``
+    and their ``ends``, (k, 2, 2); no ends when the grasp is not force closure)."""
     from ..quality import analyze
+    from ..regions import contact_regions
 
     vertices = _points(body, "vertices", 3, MAX_VERTICES)
     contacts = _points(body, "contacts", 1, 16)
     mu = _number(body, "mu", 0.3, 0.0, 1e6)
-    return analyze(vertices, contacts, mu=mu).to_dict()
+    out = analyze(vertices, contacts, mu=mu).to_dict()
+    regions = contact_regions(vertices, contacts, mu=mu) if len(contacts) >= 2 else None
+    ends = np.asarray(regions.ends) if regions is not None and regions.force_closure else None
+    out["regions"] = {
+        "radius": float(regions.radius) if regions is not None else 0.0,
+        "ends": ends.tolist() if ends is not None else None,
+    }
+    return out
 
 
 def solve_request(body: dict[str, Any]) -> dict[str, Any]:
@@ -131,8 +141,8 @@ def solve_request(body: dict[str, Any]) -> dict[str, Any]:
 
     vertices = _points(body, "vertices", 3, MAX_VERTICES)
     objective = body.get("objective", "paper")
-    if objective not in ("paper", "epsilon"):
-        raise RequestError(422, f"`objective` must be \"paper\" or \"epsilon\", got {objective!r}")
+    if not isinstance(objective, str):
+        raise RequestError(400, f"`objective` must be a string, got {objective!r}")
     result = solve(vertices, fingers=_number(body, "fingers", 3, 1, 16, integer=True),
                    mu=_number(body, "mu", 0.3, 0.0, 1e6), objective=objective,
                    generations=_number(body, "generations", None, 1, MAX_GENERATIONS, integer=True),

@@ -83,6 +83,12 @@ function draw() {
                   "fill-opacity": part.image ? 0.3 : 1, stroke: "#34495e", "stroke-width": 1.5,
                   "vector-effect": "non-scaling-stroke" }, world);
   const rho = a ? a.rho : scale;
+  if (a && a.regions && a.regions.ends) {
+    a.regions.ends.forEach(([lo, hi]) => {
+      el("line", { ...line, x1: lo[0], y1: lo[1], x2: hi[0], y2: hi[1], stroke: "#27ae60", "stroke-width": 7,
+                   "stroke-opacity": 0.55, class: "region" }, world);
+    });
+  }
   if (a) {
     const half = Math.atan(a.mu);
     a.contacts.forEach((p, k) => {
@@ -119,7 +125,7 @@ function draw() {
                    "stroke-width": 1.5, "vector-effect": "non-scaling-stroke" }, g);
     const label = el("text", { x: p[0], y: -p[1] + 0.012 * scale, transform: "scale(1,-1)", "font-size": 0.035 * scale,
                                "text-anchor": "middle", fill: "white" }, g);
-    label.textContent = String(k + 1);
+    label.textContent = String(k);  // fingers are numbered from 0, as in the tables and plots
     g.addEventListener("pointerdown", (e) => startDrag(e, k));
   });
 }
@@ -134,6 +140,7 @@ function verdicts() {
   $("mustar").textContent = num(a.required_friction, 4);
   $("focus").textContent = a.focus ? num(a.focus_offset, 3) : "none";
   $("fitness").textContent = num(a.paper_fitness, 4);
+  $("radius").textContent = a.regions ? num(a.regions.radius, 4) : "–";
 }
 
 // One analysis request in flight; the latest finger positions wait for it.
