@@ -273,6 +273,39 @@ mod tests {
         None
     }
 
+    /// Checks both sweeps against [`brute_force`] on a closed polyline the validation
+    /// would hand to the sweep (at least 3 distinct vertices, no fold-back; `None`
+    /// otherwise): the same verdict, and a named pair that does touch. Returns whether
+    /// the polyline is simple.
+    fn check_against_every_pair(v: &[Point2<f64>]) -> Option<bool> {
+        let n = v.len();
+        let folds = (0..n).any(|i| {
+            let (a, b, c) = (&v[i], &v[(i + 1) % n], &v[(i + 2) % n]);
+            orient(a, b, c) == 0.0 && (b - a).dot(&(c - b)) < 0.0
+        });
+        let repeated = (0..n).any(|i| v[..i].contains(&v[i]));
+        if n < 3 || folds || repeated {
+            return None;
+        }
+        let expected = brute_force(v);
+        assert_eq!(shamos_hoey(v).is_some(), expected.is_some(), "{v:?}");
+        let got = first_touching_pair(v);
+        assert_eq!(
+            got.is_some(),
+            expected.is_some(),
+            "{v:?}: {got:?} vs {expected:?}"
+        );
+        if let Some((i, j)) = got {
+            assert!(segments_touch(
+                &v[i],
+                &v[(i + 1) % n],
+                &v[j],
+                &v[(j + 1) % n]
+            ));
+        }
+        Some(got.is_none())
+    }
+
     fn points(v: &[[f64; 2]]) -> Vec<Point2<f64>> {
         v.iter().map(|p| Point2::new(p[0], p[1])).collect()
     }
@@ -342,34 +375,7 @@ mod tests {
             if v[0] == v[n - 1] {
                 continue;
             }
-            let folds = (0..n).any(|i| {
-                let (a, b, c) = (&v[i], &v[(i + 1) % n], &v[(i + 2) % n]);
-                orient(a, b, c) == 0.0 && (b - a).dot(&(c - b)) < 0.0
-            });
-            if folds {
-                continue;
-            }
-            let repeated = (0..v.len()).any(|i| v[..i].contains(&v[i]));
-            if repeated {
-                continue;
-            }
-            let expected = brute_force(&v);
-            assert_eq!(shamos_hoey(&v).is_some(), expected.is_some(), "{v:?}");
-            let got = first_touching_pair(&v);
-            assert_eq!(
-                got.is_some(),
-                expected.is_some(),
-                "{v:?}: {got:?} vs {expected:?}"
-            );
-            if let Some((i, j)) = got {
-                assert!(segments_touch(
-                    &v[i],
-                    &v[(i + 1) % n],
-                    &v[j],
-                    &v[(j + 1) % n]
-                ));
-            }
-            if got.is_none() {
+            if check_against_every_pair(&v) == Some(true) {
                 simple += 1;
             }
         }
@@ -403,37 +409,10 @@ mod tests {
             while v.len() > 3 && v[0] == v[v.len() - 1] {
                 v.pop();
             }
-            let m = v.len();
-            let folds = (0..m).any(|i| {
-                let (a, b, c) = (&v[i], &v[(i + 1) % m], &v[(i + 2) % m]);
-                orient(a, b, c) == 0.0 && (b - a).dot(&(c - b)) < 0.0
-            });
-            if m < 3 || folds {
-                continue;
-            }
-            let repeated = (0..v.len()).any(|i| v[..i].contains(&v[i]));
-            if repeated {
-                continue;
-            }
-            let expected = brute_force(&v);
-            assert_eq!(shamos_hoey(&v).is_some(), expected.is_some(), "{v:?}");
-            let got = first_touching_pair(&v);
-            assert_eq!(
-                got.is_some(),
-                expected.is_some(),
-                "{v:?}: {got:?} vs {expected:?}"
-            );
-            if let Some((i, j)) = got {
-                assert!(segments_touch(
-                    &v[i],
-                    &v[(i + 1) % m],
-                    &v[j],
-                    &v[(j + 1) % m]
-                ));
-            }
-            match got {
-                Some(_) => not_simple += 1,
-                None => simple += 1,
+            match check_against_every_pair(&v) {
+                Some(true) => simple += 1,
+                Some(false) => not_simple += 1,
+                None => {}
             }
         }
         assert!(
