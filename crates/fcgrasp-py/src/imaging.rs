@@ -15,6 +15,25 @@ pub fn decode_image<'py>(py: Python<'py>, data: &[u8]) -> PyResult<Bound<'py, Py
     PyArray1::from_vec(py, image.into_raw()).reshape([h as usize, w as usize])
 }
 
+/// The width, height and an owned copy of an `(h, w)` `uint8` grey image's pixels.
+fn owned_pixels(
+    py: Python<'_>,
+    pixels: &PyReadonlyArray2<'_, u8>,
+) -> PyResult<(u32, u32, Vec<u8>)> {
+    let view = pixels.as_array();
+    let (h, w) = view.dim();
+    let too_big = |n: usize| {
+        u32::try_from(n).map_err(|_| {
+            crate::error::to_py_err(
+                py,
+                fcgrasp::Error::InvalidImage(format!("the image is too large ({w} x {h} pixels)")),
+            )
+        })
+    };
+    let (w32, h32) = (too_big(w)?, too_big(h)?);
+    Ok((w32, h32, view.iter().copied().collect()))
+}
+
 /// The largest object's outline in an `(h, w)` `uint8` grey image:
 /// `(vertices, threshold, tolerance, border_pixels)`.
 #[pyfunction]
@@ -27,18 +46,7 @@ pub fn outline<'py>(
     max_vertices: Option<usize>,
     invert: bool,
 ) -> PyResult<(Bound<'py, PyArray2<f64>>, f64, f64, usize)> {
-    let view = pixels.as_array();
-    let (h, w) = view.dim();
-    let too_big = |n: usize| {
-        u32::try_from(n).map_err(|_| {
-            crate::error::to_py_err(
-                py,
-                fcgrasp::Error::InvalidImage(format!("the image is too large ({w} x {h} pixels)")),
-            )
-        })
-    };
-    let (w32, h32) = (too_big(w)?, too_big(h)?);
-    let raw: Vec<u8> = view.iter().copied().collect();
+    let (w32, h32, raw) = owned_pixels(py, &pixels)?;
     let options = OutlineOptions {
         threshold,
         tolerance,
@@ -83,18 +91,7 @@ pub fn outlines<'py>(
     max_vertices: Option<usize>,
     invert: bool,
 ) -> PyResult<(f64, Vec<PartTuple<'py>>)> {
-    let view = pixels.as_array();
-    let (h, w) = view.dim();
-    let too_big = |n: usize| {
-        u32::try_from(n).map_err(|_| {
-            crate::error::to_py_err(
-                py,
-                fcgrasp::Error::InvalidImage(format!("the image is too large ({w} x {h} pixels)")),
-            )
-        })
-    };
-    let (w32, h32) = (too_big(w)?, too_big(h)?);
-    let raw: Vec<u8> = view.iter().copied().collect();
+    let (w32, h32, raw) = owned_pixels(py, &pixels)?;
     let options = OutlineOptions {
         threshold,
         tolerance,
