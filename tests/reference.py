@@ -594,3 +594,19 @@ def opening_disc_preimage(v, i, j, radius, segments=20000):
     d = np.c_[r * np.cos(ang), r * np.sin(ang)]
     t = np.linalg.solve(m, (d - c0).T).T
     return ShapelyPolygon(t)
+
+
+def stub_properties(class_name):
+    """The properties the stub file declares for ``class_name``, in order."""
+    import ast
+    from pathlib import Path
+
+    import fcgrasp
+
+    tree = ast.parse(Path(fcgrasp.__file__).with_name("_core.pyi").read_text())
+    cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == class_name)
+    return [
+        f.name
+        for f in cls.body
+        if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "property" for d in f.decorator_list)
+    ]

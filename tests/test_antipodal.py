@@ -329,21 +329,8 @@ def test_plot_and_command_line(tmp_path, capsys):
 
 
 def test_the_stubs_and_docs_follow_the_cores_columns():
-    import ast
-    from pathlib import Path
-
-    tree = ast.parse(Path(fcgrasp.__file__).with_name("_core.pyi").read_text())
-
-    def properties(name):
-        cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == name)
-        return [
-            f.name
-            for f in cls.body
-            if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "property" for d in f.decorator_list)
-        ]
-
-    assert properties("AntipodalRegion") == [f.name for f in fields_of("AntipodalRegion")]
-    assert [p for p in properties("AntipodalGrasps") if p != "regions"] == [f.name for f in fields_of("AntipodalSettings")]
+    assert ref.stub_properties("AntipodalRegion") == [f.name for f in fields_of("AntipodalRegion")]
+    assert [p for p in ref.stub_properties("AntipodalGrasps") if p != "regions"] == [f.name for f in fields_of("AntipodalSettings")]
     for record in ("AntipodalRegion", "AntipodalSettings"):
         for field in fields_of(record):
             assert len(field.doc) > 10, (record, field.name)

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import ast
 import json
 import math
 import pickle
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -22,33 +20,20 @@ from fcgrasp.io import ResultRecord
 from fcgrasp.record import fields_of
 from fcgrasp.synth import RESULT_COLUMNS, SETTINGS
 
-from reference import SQUARE
-
-STUB = Path(fcgrasp.__file__).with_name("_core.pyi")
-
-
-def _stub_properties(class_name: str) -> list[str]:
-    tree = ast.parse(STUB.read_text())
-    cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == class_name)
-    return [
-        f.name
-        for f in cls.body
-        if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "property" for d in f.decorator_list)
-    ]
-
+from reference import SQUARE, stub_properties
 
 def _names(record: str) -> list[str]:
     return [f.name for f in fields_of(record)]
 
 
 def test_the_stubs_list_the_cores_columns_in_order():
-    assert [n for n in _stub_properties("GraspAnalysis") if n != "fitness"] == _names("GraspAnalysis")
+    assert [n for n in stub_properties("GraspAnalysis") if n != "fitness"] == _names("GraspAnalysis")
     own = _names("Solution")[len(_names("GraspAnalysis")):]
     assert own == ["fitness", "history", "generations", "evaluations", "seed", "elapsed_s", "alternatives", "settings"]
-    assert [n for n in _stub_properties("Solution") if n != "analysis"] == own
-    assert _stub_properties("SolveSettings") == _names("SolveSettings")
-    assert _stub_properties("ThreeForceEquilibrium") == _names("ThreeForceEquilibrium")
-    assert _stub_properties("NguyenGrasp") == _names("NguyenGrasp")
+    assert [n for n in stub_properties("Solution") if n != "analysis"] == own
+    assert stub_properties("SolveSettings") == _names("SolveSettings")
+    assert stub_properties("ThreeForceEquilibrium") == _names("ThreeForceEquilibrium")
+    assert stub_properties("NguyenGrasp") == _names("NguyenGrasp")
 
 
 def test_a_solution_holds_the_analysis_columns_then_its_own():

@@ -21,6 +21,7 @@ from reference import (
     nearest_edges,
     primitive_wrenches,
     slide_along_boundary,
+    stub_properties,
 )
 
 
@@ -118,18 +119,5 @@ def test_bad_arguments_are_named(kwargs, name):
 
 
 def test_the_stubs_list_the_cores_columns_in_order():
-    import ast
-    from pathlib import Path
-
-    tree = ast.parse(Path(fcgrasp.__file__).with_name("_core.pyi").read_text())
-
-    def properties(name):
-        cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == name)
-        return [
-            f.name
-            for f in cls.body
-            if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "property" for d in f.decorator_list)
-        ]
-
-    assert properties("RobustQuality") == [f.name for f in fields_of("RobustQuality")]
-    assert [p for p in properties("ContactRegions") if p != "ends"] == [f.name for f in fields_of("ContactRegions")]
+    assert stub_properties("RobustQuality") == [f.name for f in fields_of("RobustQuality")]
+    assert [p for p in stub_properties("ContactRegions") if p != "ends"] == [f.name for f in fields_of("ContactRegions")]
