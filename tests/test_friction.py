@@ -19,6 +19,7 @@ from reference import (
     random_star,
     rotation,
     whitened,
+    wrench_matrix,
     wrenches_at,
 )
 
@@ -111,3 +112,47 @@ def test_four_fingers_on_the_square_share_the_load():
     mids = [[0.5, 0], [1, 0.5], [0.5, 1], [0, 0.5]]
     a = fcgrasp.analyze(SQUARE, mids, mu=0.3)
     np.testing.assert_allclose(_normal_parts(SQUARE, mids, a.forces), 0.25, atol=1e-12)
+
+
+def test_grip_forces_press_every_finger_most_at_the_given_friction():
+    # grip_forces: at the analysis' own mu, the equilibrium maximising the smallest
+    # normal force (normal parts summing to 1), against SciPy's LP; they balance and
+    # stay in their cones; a force-closure grasp always has every finger pressing.
+    seen_closure = seen_open = 0
+    for case, (v, pts) in enumerate(_grasps(21, 240, [2, 3, 3, 4, 5])):
+        mu = (0.15, 0.4, 0.8)[case % 3]
+        a = fcgrasp.analyze(v, pts, mu=mu)
+        want = lp_max_min_normal(wrenches_at(v, pts, mu), 2)
+        if want is None:
+            assert np.isnan(a.min_normal_force) and np.isnan(a.grip_forces).all()
+            seen_open += 1
+            continue
+        f = a.grip_forces
+        normal = np.einsum("ij,ij->i", f, a.normals)
+        tangential = np.abs(f[:, 0] * a.normals[:, 1] - f[:, 1] * a.normals[:, 0])
+        assert normal.sum() == pytest.approx(1.0, abs=1e-9)
+        assert (tangential <= mu * normal + 1e-9).all()
+        np.testing.assert_allclose(wrench_matrix(v, pts, f).sum(axis=1), 0.0, atol=1e-9)
+        assert a.min_normal_force == pytest.approx(normal.min(), abs=1e-12)
+        assert a.min_normal_force == pytest.approx(want, abs=1e-7)
+        if lp_force_closure(wrenches_at(v, pts, mu)):
+            assert a.min_normal_force > 1e-6
+            seen_closure += 1
+    assert seen_closure >= 40 and seen_open >= 20
+
+
+def test_every_finger_of_a_solved_grasp_presses():
+    # The forces at mu* may leave a finger idle; the grip forces at mu never do
+    # on a force-closure grasp.
+    rng = np.random.default_rng(8)
+    solved = 0
+    for case in range(40):
+        v = random_convex(rng) if case % 2 else random_star(rng)
+        r = fcgrasp.solve(v, seed=case)
+        if not r.force_closure:
+            continue
+        solved += 1
+        normal = np.einsum("ij,ij->i", r.grip_forces, r.normals)
+        assert normal.min() > 1e-6, case
+        assert r.min_normal_force == pytest.approx(normal.min(), abs=1e-12)
+    assert solved >= 30

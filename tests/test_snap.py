@@ -47,6 +47,10 @@ def test_measured_contacts_on_the_bracket_are_snapped():
     np.testing.assert_allclose(s.points, want, atol=1e-12)
     np.testing.assert_allclose(s.distances, dist, atol=1e-12)
     assert s.edges.tolist() == a.edges.tolist() == [5, 3, 1]
+    # The analysis says how far each measured point moved.
+    np.testing.assert_allclose(a.snap_distances, dist, atol=1e-12)
+    assert fcgrasp.analyze(L_SHAPE, want).snap_distances.max() < 1e-12
+    assert a.to_dict()["snap_distances"] == a.snap_distances.tolist()
     # True: 1 % of rho.
     rho = fcgrasp.Polygon(L_SHAPE).rho
     assert fcgrasp.analyze(L_SHAPE, measured, snap=True).n_fingers == 3

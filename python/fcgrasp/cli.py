@@ -35,8 +35,10 @@ def _wrap(text: str) -> str:
 
 #: The table's legend: which way each figure is better (the fields' docs say more).
 LEGEND = (
-    "  fingers and edges count from 0; force normal parts sum to 1. Better: force closure True;"
+    "  fingers and edges count from 0; force: the equilibrium at the required friction, grip: at mu"
+    " pressing every finger most, normal parts summing to 1. Better: force closure True;"
     " epsilon higher (at mu 0.3: 0.17 a pinched square, 0.21 its four edge midpoints, 0.01 fragile);"
+    " min normal force higher (1/k when all press equally);"
     " required friction, fitness (0 best), grasping margin, focus offset, Q1 Q2 Q3 lower."
 )
 
@@ -45,13 +47,15 @@ def _table(result: Any) -> str:
     lines = [
         f"{result.n_fingers}-finger grasp, mu = {result.mu:g}, objective = {result.objective!r}, seed = {result.seed}",
         "",
-        "  finger  edge       t         x          y        force_x    force_y",
+        "  finger  edge       t         x          y        force_x    force_y     grip_x     grip_y",
     ]
     for k in range(result.n_fingers):
         x, y = result.contacts[k]
         fx, fy = result.forces[k]
+        gx, gy = result.grip_forces[k]
         lines.append(
             f"  {k:>6}  {result.edges[k]:>4}  {result.t[k]:8.4f}  {x:9.4f}  {y:9.4f}  {fx:9.4f}  {fy:9.4f}"
+            f"  {gx:9.4f}  {gy:9.4f}"
         )
     focus = "none" if result.focus is None else f"({result.focus[0]:.4f}, {result.focus[1]:.4f})"
     lines += [
@@ -60,6 +64,7 @@ def _table(result: Any) -> str:
         f"  equilibrium        {result.equilibrium}",
         f"  epsilon            {result.epsilon:.6g}",
         f"  required friction  {result.required_friction:.6g}",
+        f"  min normal force   {result.min_normal_force:.4g}",
         f"  fitness            {result.fitness:.6g}   (paper: {result.paper_fitness:.6g})",
         f"  grasping margin    {result.grasping_margin:.6g}",
         f"  focus              {focus}   offset {result.focus_offset:.4g}",

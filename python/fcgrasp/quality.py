@@ -6,7 +6,7 @@ import warnings
 from typing import Any
 
 from . import _core
-from ._coerce import contact_array, core_polygon, real
+from ._coerce import contact_array, core_polygon, real, snap_distance
 from .closure import DEFAULT_MU, FloatResult, _batch
 from .record import coerce_settings, fields_of
 from .errors import InvalidContactError
@@ -63,7 +63,8 @@ def analyze(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, snap: Any = No
         Measured contacts: points within this distance (in the polygon's units;
         ``True``: 1 % of ``rho``) of the boundary are projected onto it first, see
         :func:`fcgrasp.snap_contacts`. Default None: within ``1e-6 rho`` only.
-        The result's ``contacts`` are the snapped points.
+        The result's ``contacts`` are the snapped points and its
+        ``snap_distances`` how far each point moved.
     **options
         The analysis settings, as in :func:`fcgrasp.solve` (left out: the default):
         ``static_penalty`` and ``dynamic_penalty`` (the paper's ``U_s`` and ``U_d``
@@ -89,11 +90,13 @@ def analyze(vertices: Any, contacts: Any, mu: float = DEFAULT_MU, snap: Any = No
     >>> a.force_closure, a.paper_fitness, a.edges.tolist()
     (True, 0.0, [0, 2])
     >>> # Contacts measured 0.004 off the boundary, snapped within 1 % of rho:
-    >>> fcgrasp.analyze(square, [[0.5, -0.004], [0.5, 1.003]], snap=True).contacts.tolist()
-    [[0.5, 0.0], [0.5, 1.0]]
+    >>> snapped = fcgrasp.analyze(square, [[0.5, -0.004], [0.5, 1.003]], snap=True)
+    >>> snapped.contacts.tolist(), snapped.snap_distances.round(6).tolist()
+    ([[0.5, 0.0], [0.5, 1.0]], [0.004, 0.003])
     """
     polygon = core_polygon(vertices)
-    arr = contact_array(contacts, polygon, snap)
+    arr = contact_array(contacts)
     if arr.ndim != 2:
         raise InvalidContactError(f"analyze takes one grasp: contacts of shape (k, 2), got shape {arr.shape}")
-    return _core.analyze(polygon, arr, real(mu, "mu"), **coerce_settings(SETTINGS, options))
+    distance = snap_distance(polygon, snap)
+    return _core.analyze(polygon, arr, real(mu, "mu"), distance, **coerce_settings(SETTINGS, options))

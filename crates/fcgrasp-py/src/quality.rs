@@ -31,15 +31,17 @@ pub fn required_friction<'py>(
     })
 }
 
-/// Full analysis of one grasp; `options` are the quality settings over the core's
+/// Full analysis of one grasp given as points, snapped within `snap` (in the
+/// polygon's units) when given; `options` are the quality settings over the core's
 /// defaults.
 #[pyfunction]
-#[pyo3(signature = (polygon, contacts, mu, **options))]
+#[pyo3(signature = (polygon, contacts, mu, snap=None, **options))]
 pub fn analyze(
     py: Python<'_>,
     polygon: &PyPolygon,
     contacts: PyReadonlyArray2<'_, f64>,
     mu: f64,
+    snap: Option<f64>,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<PyGraspAnalysis> {
     let points = crate::geometry::points_of(&contacts)?;
@@ -48,9 +50,7 @@ pub fn analyze(
     let analysis = py
         .detach(|| {
             options.validate()?;
-            fcgrasp::quality::check_finger_count(points.len())?;
-            let cs = fcgrasp::grasp::contacts_at_points(inner, &points)?;
-            fcgrasp::analyze(inner, &cs, mu, &options)
+            fcgrasp::quality::analyze_points(inner, &points, mu, &options, snap)
         })
         .py(py)?;
     Ok(PyGraspAnalysis::new(analysis, inner))

@@ -1,6 +1,6 @@
 //! The full analysis of one grasp (`analyze`, `Analysis`) and the finger-count check.
 
-use super::friction::required_friction;
+use super::friction::{grip_forces, required_friction};
 use super::measures::{
     fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualitySettings,
 };
@@ -8,7 +8,8 @@ use crate::approach;
 use crate::closure::{self, closure_and_equilibrium};
 use crate::error::{check_mu, Error, Result};
 use crate::geometry::Polygon;
-use crate::grasp::contact::Contact;
+use crate::grasp::contact::{contacts_at_points, Contact};
+use crate::grasp::snap::snap_points;
 use crate::grasp::wrench::{push_primitive_wrenches, WrenchFrame};
 use nalgebra::{Point2, Vector2};
 
@@ -71,6 +72,12 @@ crate::record! {
         pub contact_polygon_area: f64,
         /// Distance from the contacts' centroid to the polygon's centroid over rho; lower is better.
         pub contact_centroid_offset: f64,
+        /// Equilibrium forces at mu that press every finger most (k, 2): the smallest normal force maximised, normal parts summing to 1 (NaN without an equilibrium at mu).
+        pub grip_forces: Option<Vec<Vector2<f64>>> => nan_rows,
+        /// Smallest finger's normal force in grip_forces, 0 to 1/k (NaN without an equilibrium at mu); higher is better: every finger presses.
+        pub min_normal_force: f64,
+        /// How far each given contact point was moved onto the boundary (k,), in the polygon's units: 0 on the boundary, at most snap= for measured points.
+        pub snap_distances: Vec<f64>,
     }
 }
 
@@ -154,6 +161,13 @@ pub fn analyze(
         }
     });
     let standard = super::standard::measures(&frame, contacts, &w, force_closure);
+    let grip_forces = grip_forces(polygon, contacts, mu);
+    let min_normal_force = grip_forces.as_ref().map_or(f64::NAN, |f| {
+        f.iter()
+            .zip(contacts)
+            .map(|(f, c)| f.dot(&c.normal))
+            .fold(f64::INFINITY, f64::min)
+    });
     Ok(Analysis {
         contacts: contacts.to_vec(),
         mu,
@@ -180,6 +194,57 @@ pub fn analyze(
         isotropy: standard.isotropy,
         contact_polygon_area: standard.contact_polygon_area,
         contact_centroid_offset: standard.contact_centroid_offset,
+        grip_forces,
+        min_normal_force,
+        snap_distances: vec![0.0; contacts.len()],
+    })
+}
+
+/// [`analyze`] for user-given points: each point becomes its contact as
+/// [`contacts_at_points`] makes it (within `1e-6 rho` of the boundary, off the
+/// vertices) or, with `snap`, as [`snap_points`] makes it (within `snap` in the
+/// polygon's units, moved off a corner), and `snap_distances` says how far each one
+/// moved.
+///
+/// # Errors
+/// As [`analyze`], [`contacts_at_points`] and [`snap_points`].
+///
+/// # Example
+/// ```
+/// use fcgrasp::{quality::analyze_points, Polygon, QualitySettings};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let measured = [[0.5, -0.004], [0.5, 1.003]];
+/// let a = analyze_points(&square, &measured, 0.3, &QualitySettings::default(), Some(0.01)).unwrap();
+/// assert!(a.force_closure);
+/// assert!((a.snap_distances[0] - 0.004).abs() < 1e-15 && (a.snap_distances[1] - 0.003).abs() < 1e-15);
+/// assert!(analyze_points(&square, &measured, 0.3, &QualitySettings::default(), None).is_err());
+/// ```
+pub fn analyze_points(
+    polygon: &Polygon,
+    points: &[[f64; 2]],
+    mu: f64,
+    options: &QualitySettings,
+    snap: Option<f64>,
+) -> Result<Analysis> {
+    check_finger_count(points.len())?;
+    let (contacts, snap_distances): (Vec<Contact>, Vec<f64>) = match snap {
+        Some(distance) => snap_points(polygon, points, distance)?
+            .into_iter()
+            .map(|s| (s.contact, s.distance))
+            .unzip(),
+        None => {
+            let contacts = contacts_at_points(polygon, points)?;
+            let distances = contacts
+                .iter()
+                .zip(points)
+                .map(|(c, &[x, y])| (c.point - Point2::new(x, y)).norm())
+                .collect();
+            (contacts, distances)
+        }
+    };
+    Ok(Analysis {
+        snap_distances,
+        ..analyze(polygon, &contacts, mu, options)?
     })
 }
 

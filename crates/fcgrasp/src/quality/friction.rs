@@ -87,6 +87,38 @@ pub fn required_friction(
     (mu_star, Some(equilibrium_forces(&pairs, contacts, mu_star)))
 }
 
+/// The equilibrium forces at the given friction `mu` that press every finger most
+/// (`grip_forces` of docs/conventions.md §3): the same rule as the forces at the
+/// required friction, the smallest finger's normal force maximised with normal
+/// components summing to 1, but with every cone at `mu`. `None` without an
+/// equilibrium at `mu` (and for a single finger). For a force-closure grasp every
+/// finger then presses: the origin is interior to the wrench hull, so some
+/// equilibrium has every weight positive.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{grasp::contacts_at_points, quality::grip_forces, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// // Two fingers squeezing across and a third on the side: all three can press.
+/// let cs = contacts_at_points(&square, &[[0.5, 0.0], [0.5, 1.0], [1.0, 0.5]]).unwrap();
+/// let f = grip_forces(&square, &cs, 0.5).unwrap();
+/// assert!(f.iter().zip(&cs).all(|(f, c)| f.dot(&c.normal) > 0.1));
+/// assert!(grip_forces(&square, &cs[2..], 0.5).is_none());
+/// ```
+pub fn grip_forces(polygon: &Polygon, contacts: &[Contact], mu: f64) -> Option<Vec<Vector2<f64>>> {
+    if contacts.len() < 2 || !(mu >= 0.0 && mu.is_finite()) {
+        return None;
+    }
+    let frame = WrenchFrame::of(polygon);
+    let pairs = normal_and_tangent_wrenches(&frame, contacts);
+    let mut w = Vec::with_capacity(2 * contacts.len());
+    cone_wrenches(&pairs, mu, &mut w);
+    if !is_equilibrium(&w) {
+        return None;
+    }
+    Some(equilibrium_forces(&pairs, contacts, mu))
+}
+
 /// The two-finger cone rule: the least friction at which contacts `a` and `b` hold
 /// each other in equilibrium. The two forces are opposite and on the line through
 /// the contacts (direction `d`); both have a positive normal component, squeezing or

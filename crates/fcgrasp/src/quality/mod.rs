@@ -5,8 +5,8 @@ mod friction;
 mod measures;
 mod simplex;
 
-pub use analyze::{analyze, check_finger_count, Analysis, MAX_FINGERS};
-pub use friction::{required_friction, MAX_REQUIRED_FRICTION};
+pub use analyze::{analyze, analyze_points, check_finger_count, Analysis, MAX_FINGERS};
+pub use friction::{grip_forces, required_friction, MAX_REQUIRED_FRICTION};
 pub use measures::{
     fitness_from_tests, focus, q1_grasping_margin, q2_force_arrangement, QualitySettings,
 };
