@@ -597,16 +597,24 @@ def opening_disc_preimage(v, i, j, radius, segments=20000):
 
 
 def stub_properties(class_name):
-    """The properties the stub file declares for ``class_name``, in order."""
+    """The properties the stub file declares for ``class_name``, in order: its own,
+    then those of its base classes declared in the stub."""
     import ast
     from pathlib import Path
 
     import fcgrasp
 
     tree = ast.parse(Path(fcgrasp.__file__).with_name("_core.pyi").read_text())
-    cls = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == class_name)
-    return [
-        f.name
-        for f in cls.body
-        if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "property" for d in f.decorator_list)
-    ]
+    classes = {n.name: n for n in tree.body if isinstance(n, ast.ClassDef)}
+
+    def properties(name):
+        cls = classes[name]
+        own = [
+            f.name
+            for f in cls.body
+            if isinstance(f, ast.FunctionDef) and any(getattr(d, "id", None) == "property" for d in f.decorator_list)
+        ]
+        inherited = [p for base in cls.bases if getattr(base, "id", None) in classes for p in properties(base.id)]
+        return own + inherited
+
+    return properties(class_name)

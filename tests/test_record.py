@@ -34,6 +34,7 @@ def test_the_stubs_list_the_cores_columns_in_order():
     assert stub_properties("SolveSettings") == _names("SolveSettings")
     assert stub_properties("ThreeForceEquilibrium") == _names("ThreeForceEquilibrium")
     assert stub_properties("NguyenGrasp") == _names("NguyenGrasp")
+    assert [n for n in stub_properties("Alternative") if n != "analysis"] == _names("Alternative")
 
 
 def test_a_solution_holds_the_analysis_columns_then_its_own():
