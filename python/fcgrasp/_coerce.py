@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from . import _core
-from .errors import InvalidContactError, InvalidPolygonError
+from .errors import InvalidArgumentError, InvalidContactError, InvalidPolygonError
 
 
 def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
@@ -97,3 +97,44 @@ def real(value: Any, name: str) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
     return float(value)
+
+
+def perimeter_array(s: Any) -> np.ndarray:
+    """Perimeter coordinates as a float64 ``(k,)`` or ``(B, k)`` array (each contact's
+    arc length from vertex 0 over the perimeter; wrapped into [0, 1) by the core)."""
+    arr = _float_array(s, "s", InvalidContactError)
+    if arr.ndim not in (1, 2):
+        raise InvalidContactError(
+            f"s must be a (k,) array of perimeter coordinates or a (B, k) batch, got shape {arr.shape}"
+        )
+    if arr.shape[-1] == 0:
+        raise InvalidContactError("s is empty; a grasp needs at least one contact")
+    return arr
+
+
+def edge_arrays(edges: Any, t: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Edge indices (int64) and parameters along them (float64), both ``(k,)`` or
+    ``(B, k)`` of the same shape."""
+    if edges is None or t is None:
+        missing = "t" if t is None else "edges"
+        raise InvalidArgumentError(f"contacts on edges need both edges and t; {missing} is missing")
+    if isinstance(edges, (str, bytes)):
+        raise TypeError(f"edges must be an array of edge indices, got {type(edges).__name__}")
+    try:
+        edge_arr = np.asarray(edges)
+    except ValueError as exc:  # ragged nested sequences
+        raise InvalidContactError(f"edges must be a rectangular array of edge indices ({exc})") from None
+    if edge_arr.dtype.kind not in "iu":
+        raise TypeError(f"edges must contain integers (edge indices), got dtype {edge_arr.dtype}")
+    t_arr = _float_array(t, "t", InvalidContactError)
+    if edge_arr.shape != t_arr.shape:
+        raise InvalidContactError(
+            f"edges and t must have the same shape, got {edge_arr.shape} and {t_arr.shape}"
+        )
+    if t_arr.ndim not in (1, 2):
+        raise InvalidContactError(f"edges and t must be (k,) arrays or a (B, k) batch, got shape {t_arr.shape}")
+    if t_arr.shape[-1] == 0:
+        raise InvalidContactError("edges and t are empty; a grasp needs at least one contact")
+    if edge_arr.dtype.kind == "u" and edge_arr.size and int(edge_arr.max()) > np.iinfo(np.int64).max:
+        raise InvalidContactError(f"edges holds {int(edge_arr.max())}, which is no edge of any polygon")
+    return np.ascontiguousarray(edge_arr, dtype=np.int64), t_arr

@@ -38,6 +38,9 @@ __all__ = [
     "_restore_solution",
     "_restore_settings",
     "_restore_nguyen",
+    "_is_force_closure_direct",
+    "_is_equilibrium_direct",
+    "_epsilon_direct",
     "record_fields",
     "solve",
     "solve_many",
@@ -314,9 +317,37 @@ def _restore_nguyen(state: Any) -> NguyenGrasp: ...
 def record_fields(record: str) -> tuple[tuple[str, str, bool, float, str, bool], ...]: ...
 def contacts_at(polygon: Polygon, s: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]: ...
 def wrenches(polygon: Polygon, contacts: npt.NDArray[np.float64], mu: float) -> npt.NDArray[np.float64]: ...
-def is_force_closure(polygon: Polygon, contacts: npt.NDArray[np.float64], mu: float) -> npt.NDArray[np.bool_]: ...
-def is_equilibrium(polygon: Polygon, contacts: npt.NDArray[np.float64], mu: float) -> npt.NDArray[np.bool_]: ...
-def epsilon(polygon: Polygon, contacts: npt.NDArray[np.float64], mu: float, signed: bool) -> npt.NDArray[np.float64]: ...
+def is_force_closure(
+    polygon: Polygon,
+    contacts: Optional[npt.NDArray[np.float64]],
+    mu: float,
+    *,
+    s: Optional[npt.NDArray[np.float64]] = None,
+    edges: Optional[npt.NDArray[np.int64]] = None,
+    t: Optional[npt.NDArray[np.float64]] = None,
+) -> npt.NDArray[np.bool_]: ...
+def is_equilibrium(
+    polygon: Polygon,
+    contacts: Optional[npt.NDArray[np.float64]],
+    mu: float,
+    *,
+    s: Optional[npt.NDArray[np.float64]] = None,
+    edges: Optional[npt.NDArray[np.int64]] = None,
+    t: Optional[npt.NDArray[np.float64]] = None,
+) -> npt.NDArray[np.bool_]: ...
+def epsilon(
+    polygon: Polygon,
+    contacts: Optional[npt.NDArray[np.float64]],
+    mu: float,
+    signed: bool,
+    *,
+    s: Optional[npt.NDArray[np.float64]] = None,
+    edges: Optional[npt.NDArray[np.int64]] = None,
+    t: Optional[npt.NDArray[np.float64]] = None,
+) -> npt.NDArray[np.float64]: ...
+def _is_force_closure_direct(vertices: Any, contacts: Any, mu: Any) -> Optional[bool]: ...
+def _is_equilibrium_direct(vertices: Any, contacts: Any, mu: Any) -> Optional[bool]: ...
+def _epsilon_direct(vertices: Any, contacts: Any, mu: Any, signed: Any) -> Optional[float]: ...
 def required_friction(
     polygon: Polygon, contacts: npt.NDArray[np.float64], mu: float
 ) -> npt.NDArray[np.float64]: ...

@@ -100,6 +100,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(antipodal::antipodal_grasps, m)?)?;
     m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal, m)?)?;
     m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal_region, m)?)?;
+    m.add_function(wrap_pyfunction!(closure::_is_force_closure_direct, m)?)?;
+    m.add_function(wrap_pyfunction!(closure::_is_equilibrium_direct, m)?)?;
+    m.add_function(wrap_pyfunction!(closure::_epsilon_direct, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;

@@ -3,7 +3,9 @@
 use crate::error::{Error, Result};
 use crate::geometry::Polygon;
 use crate::grasp::contact::{contacts_at_points_into, Contact};
-use crate::grasp::wrench::{push_primitive_wrenches, push_wrenches_at_points, WrenchFrame};
+use crate::grasp::wrench::{
+    push_contact_wrenches, push_primitive_wrenches, push_wrenches_at_points, WrenchFrame,
+};
 use nalgebra::Vector3;
 use rayon::prelude::*;
 
@@ -60,26 +62,165 @@ where
     T: Send,
     F: Fn(&[Vector3<f64>]) -> T + Sync,
 {
-    crate::error::check_mu(mu)?;
-    check_split(points.len(), fingers)?;
-    let frame = WrenchFrame::of(polygon);
-    let results: Vec<Result<T>> = points
-        .par_chunks(fingers)
-        .enumerate()
-        .map_init(
-            || Vec::with_capacity(2 * fingers),
-            |wrenches, (index, grasp)| {
-                wrenches.clear();
-                if !push_wrenches_at_points(polygon, &frame, grasp, mu, wrenches) {
+    evaluate_placed(polygon, Placements::Points(points), fingers, mu, measure)
+}
+
+/// Batches of fewer grasps than this run on the calling thread: handing work to
+/// rayon's pool and waiting for it costs microseconds, more than such a batch takes.
+/// The results are the same either way.
+pub const SEQUENTIAL_GRASPS: usize = 32;
+
+/// Where the contacts of a batch are: `B` grasps of `fingers` contacts each, grasp
+/// after grasp (row-major `(B, k)` data).
+#[derive(Debug, Clone, Copy)]
+pub enum Placements<'a> {
+    /// Points on the boundary (within `1e-6 rho`), projected onto it
+    /// ([`Contact::at_point`]).
+    Points(&'a [[f64; 2]]),
+    /// Perimeter coordinates `s`, wrapped into `[0, 1)` ([`Contact::at_perimeter`]):
+    /// no projection.
+    Perimeter(&'a [f64]),
+    /// Edge indices and parameters `t` along them ([`Contact::on_edge`]): no
+    /// projection. Both slices have the same length.
+    Edges {
+        /// The edge of each contact.
+        edges: &'a [usize],
+        /// The parameter of each contact along its edge.
+        t: &'a [f64],
+    },
+}
+
+impl Placements<'_> {
+    /// The number of contacts.
+    pub fn len(&self) -> usize {
+        match self {
+            Placements::Points(points) => points.len(),
+            Placements::Perimeter(s) => s.len(),
+            Placements::Edges { edges, .. } => edges.len(),
+        }
+    }
+
+    /// Whether there are no contacts.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Appends the primitive wrenches of grasp `index` (contacts `index * fingers ..`)
+    /// to `out`, or names the first contact that is not valid.
+    fn push_wrenches(
+        &self,
+        polygon: &Polygon,
+        frame: &WrenchFrame,
+        index: usize,
+        fingers: usize,
+        mu: f64,
+        out: &mut Vec<Vector3<f64>>,
+    ) -> Result<()> {
+        let range = index * fingers..(index + 1) * fingers;
+        let contact_error = |contact: usize, what: String, err: Error| match err {
+            Error::InvalidContact(msg) => {
+                Error::InvalidContact(format!("grasp {index}: contact {contact} ({what}): {msg}"))
+            }
+            other => other,
+        };
+        match *self {
+            Placements::Points(points) => {
+                let grasp = &points[range];
+                if !push_wrenches_at_points(polygon, frame, grasp, mu, out) {
                     // Some point is not a contact: the contacts say which and why.
                     let mut contacts = Vec::with_capacity(fingers);
                     grasp_contacts(polygon, index, grasp, &mut contacts)?;
-                    wrenches.clear();
-                    push_primitive_wrenches(&frame, &contacts, mu, wrenches);
+                    out.clear();
+                    push_primitive_wrenches(frame, &contacts, mu, out);
                 }
-                Ok(measure(wrenches))
-            },
-        )
+            }
+            Placements::Perimeter(s) => {
+                for (contact, &s) in s[range].iter().enumerate() {
+                    let c = Contact::at_perimeter(polygon, s)
+                        .map_err(|err| contact_error(contact, format!("s = {s}"), err))?;
+                    push_contact_wrenches(frame, c.point, c.normal, c.tangent, mu, out);
+                }
+            }
+            Placements::Edges { edges, t } => {
+                for (contact, (&edge, &t)) in edges[range.clone()].iter().zip(&t[range]).enumerate()
+                {
+                    let c = Contact::on_edge(polygon, edge, t).map_err(|err| {
+                        contact_error(contact, format!("edges = {edge}, t = {t}"), err)
+                    })?;
+                    push_contact_wrenches(frame, c.point, c.normal, c.tangent, mu, out);
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// [`evaluate`] for contacts given in any of the [`Placements`]: perimeter
+/// coordinates and `(edge, t)` pairs skip the projection onto the boundary.
+///
+/// Batches of fewer than [`SEQUENTIAL_GRASPS`] grasps run on the calling thread,
+/// larger ones on rayon's pool; the results do not depend on the number of threads.
+///
+/// # Errors
+/// [`Error::InvalidContact`] for the first (lowest-index) grasp with a bad contact,
+/// naming the grasp, the contact and its input; [`Error::InvalidArgument`] for a
+/// negative or non-finite `mu`, when `fingers` is 0 or does not divide the number of
+/// contacts, or when `edges` and `t` differ in length.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{batch::{evaluate_placed, Placements}, closure::is_force_closure, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// // Two 2-finger grasps: mid-bottom with mid-top, then two points off opposite.
+/// let s = [0.125, 0.625, 0.025, 0.725];
+/// let fc = evaluate_placed(&square, Placements::Perimeter(&s), 2, 0.3, is_force_closure).unwrap();
+/// assert_eq!(fc, vec![true, false]);
+/// let edges = [0, 2, 0, 2];
+/// let t = [0.5, 0.5, 0.1, 0.1];
+/// let on_edges = Placements::Edges { edges: &edges, t: &t };
+/// assert_eq!(evaluate_placed(&square, on_edges, 2, 0.3, is_force_closure).unwrap(), fc);
+/// let bad = evaluate_placed(&square, Placements::Perimeter(&[0.125, 0.25]), 2, 0.3, is_force_closure);
+/// assert!(bad.unwrap_err().to_string().contains("grasp 0: contact 1 (s = 0.25)"));
+/// ```
+pub fn evaluate_placed<T, F>(
+    polygon: &Polygon,
+    placements: Placements<'_>,
+    fingers: usize,
+    mu: f64,
+    measure: F,
+) -> Result<Vec<T>>
+where
+    T: Send,
+    F: Fn(&[Vector3<f64>]) -> T + Sync,
+{
+    crate::error::check_mu(mu)?;
+    if let Placements::Edges { edges, t } = placements {
+        if edges.len() != t.len() {
+            return Err(Error::argument(
+                "t",
+                format!(
+                    "{} parameters for {} edges; edges and t must have the same shape",
+                    t.len(),
+                    edges.len()
+                ),
+            ));
+        }
+    }
+    check_split(placements.len(), fingers)?;
+    let frame = WrenchFrame::of(polygon);
+    let grasps = placements.len() / fingers;
+    let one = |wrenches: &mut Vec<Vector3<f64>>, index: usize| -> Result<T> {
+        wrenches.clear();
+        placements.push_wrenches(polygon, &frame, index, fingers, mu, wrenches)?;
+        Ok(measure(wrenches))
+    };
+    if grasps < SEQUENTIAL_GRASPS {
+        let mut wrenches = Vec::with_capacity(2 * fingers);
+        return (0..grasps).map(|index| one(&mut wrenches, index)).collect();
+    }
+    let results: Vec<Result<T>> = (0..grasps)
+        .into_par_iter()
+        .map_init(|| Vec::with_capacity(2 * fingers), one)
         .collect();
     results.into_iter().collect()
 }
