@@ -7,6 +7,9 @@ Times force closure and the Ferrari-Canny epsilon of random 3-finger grasps
 * fcgrasp: one call ``fcgrasp.is_force_closure(vertices, contacts, mu)`` /
   ``fcgrasp.epsilon(vertices, contacts, mu)`` on the whole (B, 3, 2) batch
   (Rust, rayon, GIL released);
+* fcgrasp without projection: the same grasps given as their perimeter
+  coordinates ``s`` (B, 3) or as edges and parameters ``edges=``, ``t=`` (B, 3), on a
+  prebuilt ``fcgrasp.Polygon`` (no validation in the call);
 * SciPy: a Python loop that, per grasp, finds each contact's edge, builds the 3 x 6
   primitive wrench matrix in numpy (docs/conventions.md §3) and calls
   ``scipy.spatial.ConvexHull``. It is timed on a subsample and its per-grasp time
@@ -221,6 +224,17 @@ def main() -> int:
     # other load then spoils fewer of them.
     t_fc, fc = median_time(lambda: fcgrasp.is_force_closure(vertices, contacts, mu), 3 * args.repeat)
     t_eps, eps = median_time(lambda: fcgrasp.epsilon(vertices, contacts, mu), 3 * args.repeat)
+    # The same grasps without projection, on a prebuilt polygon.
+    s_batch = s.reshape(args.grasps, FINGERS)
+    on_edges = polygon.project(contacts.reshape(-1, 2))
+    edges_batch = on_edges.edges.reshape(args.grasps, FINGERS)
+    t_batch = on_edges.t.reshape(args.grasps, FINGERS)
+    fcgrasp.is_force_closure(polygon, s=s_batch[:1000], mu=mu)
+    t_fc_s, fc_s = median_time(lambda: fcgrasp.is_force_closure(polygon, s=s_batch, mu=mu), 3 * args.repeat)
+    t_fc_e, fc_e = median_time(
+        lambda: fcgrasp.is_force_closure(polygon, edges=edges_batch, t=t_batch, mu=mu), 3 * args.repeat
+    )
+    t_eps_s, eps_s = median_time(lambda: fcgrasp.epsilon(polygon, s=s_batch, mu=mu), 3 * args.repeat)
     t_sfc, sfc = median_time(lambda: scipy_force_closure(frame, sub, mu), args.repeat)
     t_seps, seps = median_time(lambda: scipy_epsilon(frame, sub, mu), args.repeat)
 
@@ -237,7 +251,17 @@ def main() -> int:
     # fcgrasp's own consistency: epsilon > 0 exactly when force closure.
     self_diff = int(((eps > 0) != fc).sum())
 
+    # The s and (edges, t) batches against SciPy on the subsample, and against the
+    # points (the same grasps) on the whole batch.
+    fc_s_diff = int((np.asarray(fc_s)[:n_sub] != sfc).sum()) + int((np.asarray(fc_e)[:n_sub] != sfc).sum())
+    eps_s_bad = np.abs(np.asarray(eps_s)[:n_sub] - seps) > 1e-9 * np.where(scale > 0, scale, 1.0)
+    eps_s_diff = int(eps_s_bad.sum())
+    s_vs_points = int((np.asarray(fc_s) != fc).sum()) + int((np.asarray(fc_e) != fc).sum())
+
     per = {
+        "fc_s": t_fc_s / args.grasps,
+        "fc_edges": t_fc_e / args.grasps,
+        "eps_s": t_eps_s / args.grasps,
         "fc_rust": t_fc / args.grasps,
         "eps_rust": t_eps / args.grasps,
         "fc_scipy": t_sfc / n_sub,
@@ -266,6 +290,21 @@ def main() -> int:
             f"{'met' if ratio >= 500 else 'NOT met'} |"
         )
     print()
+    print("Without projection (prebuilt polygon; contacts as perimeter coordinates or edges and t):")
+    print()
+    print("| measure | fcgrasp batched, per grasp | SciPy loop, per grasp (extrapolated) | SciPy / fcgrasp | target >= 1,000x |")
+    print("|---|---|---|---|---|")
+    for name, rust, sp in (
+        ("force closure, s=", "fc_s", "fc_scipy"),
+        ("force closure, edges=, t=", "fc_edges", "fc_scipy"),
+        ("epsilon, s=", "eps_s", "eps_scipy"),
+    ):
+        ratio = per[sp] / per[rust]
+        print(
+            f"| {name} | {fmt_time(per[rust])} | {fmt_time(per[sp])} | {ratio:,.0f}x | "
+            f"{'met' if ratio >= 1000 else 'NOT met'} |"
+        )
+    print()
     print(
         f"Whole calls (median): fcgrasp is_force_closure {fmt_time(t_fc)}, epsilon {fmt_time(t_eps)} "
         f"for {args.grasps:,} grasps; SciPy loops {fmt_time(t_sfc)} / {fmt_time(t_seps)} for {n_sub:,}."
@@ -276,13 +315,16 @@ def main() -> int:
     print(f"* force closure: {fc_diff} disagreement(s)")
     print(f"* epsilon (relative 1e-9): {eps_diff} disagreement(s); max relative difference {max_rel:.2e}")
     print(f"* fcgrasp epsilon > 0 iff force closure, all {args.grasps:,} grasps: {self_diff} exception(s)")
+    print(f"* s= and edges=/t= force closure vs SciPy: {fc_s_diff} disagreement(s); s= epsilon: {eps_s_diff}")
+    print(f"* s= and edges=/t= vs the same grasps as points, all {args.grasps:,} grasps: {s_vs_points} difference(s)")
     print()
     print("Machine:")
     print(f"* nproc: {os.cpu_count()} (usable by this process: {affinity}); RAYON_NUM_THREADS: {threads}")
     print(f"* CPU: {cpu_model()}")
     print(f"* Python {platform.python_version()}, numpy {np.__version__}, scipy {scipy.__version__}, fcgrasp {fcgrasp.__version__}")
     print(f"* {platform.system()} {platform.release()} {platform.machine()}")
-    return 0 if fc_diff == 0 and eps_diff == 0 and self_diff == 0 else 1
+    ok = fc_diff == 0 and eps_diff == 0 and self_diff == 0 and fc_s_diff == 0 and eps_s_diff == 0
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":
