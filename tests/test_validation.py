@@ -76,3 +76,77 @@ def test_verdicts_agree_with_shapely_on_rounded_stars():
             assert "intersect" not in message, (message, v.tolist())
         seen["simple" if simple else "not simple"] += 1
     assert min(seen.values()) > 30, seen
+
+
+def named_edges(message):
+    """The two edge indices of an "edges i and j intersect" message."""
+    words = message.split("edges ", 1)[1].split()
+    return int(words[0]), int(words[2])
+
+
+def edge(vertices, i):
+    from shapely.geometry import LineString
+
+    return LineString([vertices[i], vertices[(i + 1) % len(vertices)]])
+
+
+@pytest.mark.parametrize("size", [10, 100, 1_000, 4_000])
+def test_combs_and_spirals_of_several_sizes_agree_with_shapely(size):
+    """Simple combs (both ways) and spirals (few and many turns), then each with one
+    vertex moved across or onto a far edge: fcgrasp accepts exactly the simple ones,
+    and the two edges it names do touch (by shapely)."""
+    rng = np.random.default_rng(size)
+    shapes = [comb(max(1, (size - 2) // 4)), comb(max(1, (size - 2) // 4), along_x=False)]
+    shapes += [spiral(size, turns) for turns in (1, 3, max(1, size // 100))]
+    checked = {"simple": 0, "not simple": 0}
+    for base in shapes:
+        variants = [base]
+        n = len(base)
+        for _ in range(3):
+            k = int(rng.integers(n))
+            a, b = np.asarray(base[(k + n // 2) % n]), np.asarray(base[(k + n // 2 + 1) % n])
+            mid = (a + b) / 2
+            variants.append(base[:k] + [tuple(mid)] + base[k + 1 :])  # onto the edge
+            variants.append(base[:k] + [tuple(mid + (mid - np.asarray(base[k])) * 0.01)] + base[k + 1 :])
+        for v in variants:
+            if len(set(v)) < len(v):
+                continue  # a repeated vertex has its own message
+            simple = LinearRing(v).is_simple
+            try:
+                fcgrasp.Polygon(v)
+                accepted = True
+            except fcgrasp.InvalidPolygonError as error:
+                accepted = False
+                message = str(error)
+            assert accepted == simple or (simple and "intersect" not in message), (size, message)
+            if not accepted and "intersect" in message:
+                i, j = named_edges(message)
+                assert edge(v, i).intersects(edge(v, j)), message
+            checked["simple" if simple else "not simple"] += 1
+    assert checked["simple"] >= 2 and checked["not simple"] >= len(shapes), checked
+
+
+def test_boundaries_that_turn_back_often_agree_with_shapely():
+    """Stars of a few thousand vertices with random radii turn back along both axes at
+    almost every vertex: many monotone chains cross the sweep line at once."""
+    rng = np.random.default_rng(8)
+    seen = set()
+    for case in range(6):
+        n = 3_000
+        angles = 2 * np.pi * np.arange(n) / n
+        radii = 1.0 + (0.9 if case % 2 else 0.02) * rng.uniform(0, 1, n)
+        v = np.c_[radii * np.cos(angles), radii * np.sin(angles)]
+        if case >= 2:  # two vertices swapped: four edges cross the boundary
+            k = int(rng.integers(n))
+            v[[k, (k + n // 3) % n]] = v[[(k + n // 3) % n, k]]
+        simple = LinearRing(v).is_simple
+        try:
+            fcgrasp.Polygon(v)
+            accepted = True
+        except fcgrasp.InvalidPolygonError as error:
+            accepted = False
+            i, j = named_edges(str(error))
+            assert edge(v.tolist(), i).intersects(edge(v.tolist(), j)), str(error)
+        assert accepted == simple, case
+        seen.add(simple)
+    assert seen == {True, False}

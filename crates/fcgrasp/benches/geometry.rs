@@ -1,4 +1,4 @@
-//! Benchmarks of polygon construction (validation, mass properties, projection index) on regular polygons, combs and spirals of 1,000 to 10,000 vertices.
+//! Benchmarks of polygon construction (validation, mass properties, edge frames) on regular polygons, combs and spirals of 1,000 to 10,000 vertices, and its growth with the number of edges (4 to 30,000).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use fcgrasp::Polygon;
@@ -58,6 +58,23 @@ fn benches(c: &mut Criterion) {
         }
     }
     group.finish();
+    // How the cost grows with the number of edges (per vertex: the throughput).
+    let mut growth = c.benchmark_group("polygon_new_growth");
+    for n in [4usize, 10, 100, 1_000, 10_000] {
+        let vertices = regular(n);
+        growth.throughput(Throughput::Elements(n as u64));
+        growth.bench_with_input(BenchmarkId::new("regular", n), &vertices, |b, v| {
+            b.iter(|| Polygon::new(black_box(v)))
+        });
+    }
+    for n in [100usize, 3_000, 30_000] {
+        let vertices = spiral(n);
+        growth.throughput(Throughput::Elements(n as u64));
+        growth.bench_with_input(BenchmarkId::new("spiral", n), &vertices, |b, v| {
+            b.iter(|| Polygon::new(black_box(v)))
+        });
+    }
+    growth.finish();
 }
 
 criterion_group!(geometry, benches);

@@ -71,13 +71,14 @@ impl Polygon {
         }
         let mut cumulative = Vec::with_capacity(n + 1);
         cumulative.push(0.0);
+        let wrap = |i: usize| if i >= n { i - n } else { i };
         for i in 0..n {
-            let delta = pts[(i + 1) % n] - pts[i];
+            let delta = pts[wrap(i + 1)] - pts[i];
             let len = delta.x.hypot(delta.y);
             cumulative.push(cumulative[i] + len);
         }
         let convex = (0..n).all(|i| {
-            let o = orient(&pts[i], &pts[(i + 1) % n], &pts[(i + 2) % n]);
+            let o = orient(&pts[i], &pts[wrap(i + 1)], &pts[wrap(i + 2)]);
             if ccw {
                 o >= 0.0
             } else {

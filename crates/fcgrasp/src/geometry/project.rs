@@ -205,7 +205,8 @@ impl Boundary {
             .map(|i| {
                 let delta = pts[(i + 1) % n] - pts[i];
                 // hypot does not underflow for tiny edges, unlike x^2 + y^2.
-                let direction = delta / delta.x.hypot(delta.y);
+                let length = delta.x.hypot(delta.y);
+                let direction = delta / length;
                 // `+ 0.0` turns a negative zero into a positive one.
                 let normal = if ccw {
                     Vector2::new(-direction.y + 0.0, direction.x + 0.0)
@@ -215,7 +216,7 @@ impl Boundary {
                 EdgeFrame {
                     start: pts[i],
                     delta,
-                    inverse_length: 1.0 / delta.x.hypot(delta.y),
+                    inverse_length: 1.0 / length,
                     length2: delta.norm_squared(),
                     direction,
                     normal,

@@ -89,6 +89,14 @@ pub(super) fn segments_touch(
     c: &Point2<f64>,
     d: &Point2<f64>,
 ) -> bool {
+    // Disjoint bounding boxes: no common point (exact; most neighbours of a sweep).
+    if a.x.max(b.x) < c.x.min(d.x)
+        || c.x.max(d.x) < a.x.min(b.x)
+        || a.y.max(b.y) < c.y.min(d.y)
+        || c.y.max(d.y) < a.y.min(b.y)
+    {
+        return false;
+    }
     let d1 = orient(a, b, c);
     let d2 = orient(a, b, d);
     let d3 = orient(c, d, a);
@@ -110,16 +118,15 @@ pub(super) fn segments_touch(
 /// (so that no two events share a point), and consecutive edges that overlap (fold
 /// back) must have been rejected before: they are not tested.
 ///
-/// Most polygons are decided by a sweep over the edges' x-extents, which tests every
-/// pair of edges whose x-extents overlap: a handful per edge for a convex or gently
-/// concave boundary. When the pairs exceed a few per edge (combs, spirals: up to n²/4
-/// of them) it hands over to the Shamos–Hoey sweep, which is O(n log n) whatever the
-/// shape. Both tests are exact; the first reports the same pair as any exhaustive
-/// search in the order of the extents' left ends.
+/// Most polygons are decided by the sweep over monotone chains ([`chain_sweep`]),
+/// `O(n log c)` for at most `c` chains crossing the sweep line at once (2 for a convex
+/// polygon, a few per turn of a spiral, 2 or 3 for a comb swept across its teeth);
+/// when so many cross at once that keeping them in order would cost more than
+/// [`chain_limit`], the edge-by-edge Shamos–Hoey sweep ([`shamos_hoey`]) takes
+/// over, `O(n log n)` whatever the shape. Both are exact and give the same verdict.
 ///
 /// Both sweeps run along x or along y, whichever the boundary turns back along fewer
-/// times (a comb whose teeth run along x is swept along y, where its edges' extents
-/// barely overlap); sweeping along y is sweeping the points turned by a right angle,
+/// times (a comb whose teeth run along x is swept along y, where it has 2 chains); sweeping along y is sweeping the points turned by a right angle,
 /// `(x, y) -> (y, -x)`, which is exact and keeps every orientation.
 pub(super) fn first_touching_pair(pts: &[Point2<f64>]) -> Option<(usize, usize)> {
     let turned: Vec<Point2<f64>>;
@@ -129,10 +136,202 @@ pub(super) fn first_touching_pair(pts: &[Point2<f64>]) -> Option<(usize, usize)>
     } else {
         pts
     };
-    let budget = 4 * pts.len() + 64;
-    match extent_sweep(pts, budget) {
+    match chain_sweep(pts, chain_limit(pts.len())) {
         Ok(pair) => pair,
         Err(()) => shamos_hoey(pts),
+    }
+}
+
+/// The most status entries [`chain_sweep`] may shift for `n` vertices before it hands
+/// over: `O(n)`, so that the whole check stays `O(n log n)`.
+fn chain_limit(n: usize) -> usize {
+    32 * n + 4096
+}
+
+/// Whether edge `e` of `pts` runs up in sweep order (its first vertex comes first).
+#[inline]
+fn runs_up(pts: &[Point2<f64>], e: usize) -> bool {
+    let n = pts.len();
+    lexicographic(&pts[e], &pts[if e + 1 == n { 0 } else { e + 1 }]) == Ordering::Less
+}
+
+/// An edge in the event queue of [`chain_sweep`], ordered by its right end `(x, y)`
+/// (the event where its chain moves on): the smallest first in a max-heap.
+struct Pending {
+    x: f64,
+    y: f64,
+    edge: usize,
+}
+
+impl Pending {
+    fn new(right: &Point2<f64>, edge: usize) -> Pending {
+        Pending {
+            x: right.x,
+            y: right.y,
+            edge,
+        }
+    }
+}
+
+/// Whether `(ax, ay)` comes before `(bx, by)` in sweep order (finite coordinates).
+#[inline]
+fn before(ax: f64, ay: f64, bx: f64, by: f64) -> bool {
+    ax < bx || (ax == bx && ay < by)
+}
+
+impl PartialEq for Pending {
+    fn eq(&self, other: &Self) -> bool {
+        self.edge == other.edge
+    }
+}
+
+impl Eq for Pending {}
+
+impl PartialOrd for Pending {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Pending {
+    fn cmp(&self, other: &Self) -> Ordering {
+        if before(self.x, self.y, other.x, other.y) {
+            Ordering::Greater
+        } else if before(other.x, other.y, self.x, self.y) {
+            Ordering::Less
+        } else {
+            other.edge.cmp(&self.edge)
+        }
+    }
+}
+
+/// The Shamos–Hoey sweep over x-monotone chains (`Err` once its insertions and
+/// removals have shifted more than `max_shifts` status entries).
+///
+/// The boundary splits into chains, maximal runs of edges that all run up (or all
+/// down) in sweep order; a chain crosses the sweep line once, so the status holds
+/// chains, each at its current edge, in a vector ordered from bottom to top. The
+/// events are the vertices in sweep order, merged from the chains (each already
+/// sorted) with a heap of the current edges' right ends: a chain starts at a local
+/// minimum (two chains: inserted, each tested against its new neighbours), moves on
+/// at an interior vertex (its new edge takes the old one's place and is tested against
+/// both neighbours: the pairs an edge-by-edge sweep tests there) and ends at a local
+/// maximum (removed, its two neighbours tested against each other). The comparisons
+/// and the touching test are those of the edge-by-edge sweep ([`shamos_hoey`]), so the
+/// verdict is the same; a vertex costs a heap step and one or two touching tests,
+/// `O(log c)` for at most `c` chains at once, and an insertion or removal shifts the
+/// entries above it.
+fn chain_sweep(pts: &[Point2<f64>], max_shifts: usize) -> Result<Option<(usize, usize)>, ()> {
+    let n = pts.len();
+    let up: Vec<bool> = (0..n).map(|e| runs_up(pts, e)).collect();
+    let previous = |e: usize| if e == 0 { n - 1 } else { e - 1 };
+    let next = |e: usize| if e + 1 == n { 0 } else { e + 1 };
+    // Two chains start at each local minimum: the edge into it runs down, the edge out up.
+    let mut minima: Vec<usize> = (0..n).filter(|&v| !up[previous(v)] && up[v]).collect();
+    let mut shifts = 0usize;
+    minima.sort_unstable_by(|&a, &b| lexicographic(&pts[a], &pts[b]));
+    let swept = |e: usize| {
+        let (a, b) = (pts[e], pts[next(e)]);
+        if up[e] {
+            Swept {
+                left: a,
+                right: b,
+                edge: e,
+            }
+        } else {
+            Swept {
+                left: b,
+                right: a,
+                edge: e,
+            }
+        }
+    };
+    let right_end = |e: usize| if up[e] { &pts[next(e)] } else { &pts[e] };
+    let touching = |i: usize, j: usize| -> Option<(usize, usize)> {
+        if i == j || next(i) == j || next(j) == i {
+            return None;
+        }
+        let (a, b) = (swept(i), swept(j));
+        segments_touch(&a.left, &a.right, &b.left, &b.right).then(|| (i.min(j), i.max(j)))
+    };
+    // The current edges of the chains crossing the sweep line, bottom to top, and each
+    // current edge's place in it.
+    let mut status: Vec<usize> = Vec::with_capacity(2 * minima.len());
+    let mut slot: Vec<usize> = vec![0; n];
+    let mut queue: std::collections::BinaryHeap<Pending> =
+        std::collections::BinaryHeap::with_capacity(2 * minima.len());
+    let mut minima = minima.into_iter().peekable();
+    loop {
+        let start = match (minima.peek(), queue.peek()) {
+            (Some(&v), Some(top)) => before(pts[v].x, pts[v].y, top.x, top.y),
+            (Some(_), None) => true,
+            (None, Some(_)) => false,
+            (None, None) => return Ok(None),
+        };
+        if start {
+            let Some(v) = minima.next() else {
+                return Ok(None);
+            };
+            for edge in [previous(v), v] {
+                let s = swept(edge);
+                let at = status.partition_point(|&other| swept(other) < s);
+                for neighbour in [at.checked_sub(1), Some(at)] {
+                    if let Some(&other) = neighbour.and_then(|k| status.get(k)) {
+                        if let Some(pair) = touching(edge, other) {
+                            return Ok(Some(pair));
+                        }
+                    }
+                }
+                shifts += status.len() - at;
+                if shifts > max_shifts {
+                    return Err(());
+                }
+                status.insert(at, edge);
+                for (k, &e) in status.iter().enumerate().skip(at) {
+                    slot[e] = k;
+                }
+                queue.push(Pending::new(right_end(edge), edge));
+            }
+            continue;
+        }
+        let Some(mut top) = queue.peek_mut() else {
+            return Ok(None);
+        };
+        let edge = top.edge;
+        let at = slot[edge];
+        // The chain goes on along the other edge at its right end, if that runs the same way.
+        let following = if up[edge] { next(edge) } else { previous(edge) };
+        if up[following] == up[edge] {
+            // The queue's top moves on to the new edge's right end (one sift down).
+            *top = Pending::new(right_end(following), following);
+            drop(top);
+            status[at] = following;
+            slot[following] = at;
+            for neighbour in [at.checked_sub(1), Some(at + 1)] {
+                if let Some(&other) = neighbour.and_then(|k| status.get(k)) {
+                    if let Some(pair) = touching(following, other) {
+                        return Ok(Some(pair));
+                    }
+                }
+            }
+        } else {
+            std::collections::binary_heap::PeekMut::pop(top);
+            shifts += status.len() - at;
+            if shifts > max_shifts {
+                return Err(());
+            }
+            status.remove(at);
+            for (k, &e) in status.iter().enumerate().skip(at) {
+                slot[e] = k;
+            }
+            if at > 0 {
+                if let Some(&above) = status.get(at) {
+                    if let Some(pair) = touching(status[at - 1], above) {
+                        return Ok(Some(pair));
+                    }
+                }
+            }
+        }
     }
 }
 
@@ -141,8 +340,9 @@ fn reversals(pts: &[Point2<f64>], axis: impl Fn(&Point2<f64>) -> f64) -> usize {
     let n = pts.len();
     let mut last = 0.0f64;
     let mut count = 0;
+    let wrap = |i: usize| if i >= n { i - n } else { i };
     for i in 0..=n {
-        let step = axis(&pts[(i + 1) % n]) - axis(&pts[i % n]);
+        let step = axis(&pts[wrap(i + 1)]) - axis(&pts[wrap(i)]);
         if step != 0.0 {
             if step * last < 0.0 && i < n {
                 count += 1;
@@ -151,35 +351,6 @@ fn reversals(pts: &[Point2<f64>], axis: impl Fn(&Point2<f64>) -> f64) -> usize {
         }
     }
     count
-}
-
-/// The sweep over x-extents, giving up (`Err`) after `budget` pair tests.
-fn extent_sweep(pts: &[Point2<f64>], budget: usize) -> Result<Option<(usize, usize)>, ()> {
-    let n = pts.len();
-    let min_x = |i: usize| pts[i].x.min(pts[(i + 1) % n].x);
-    let max_x = |i: usize| pts[i].x.max(pts[(i + 1) % n].x);
-    let mut order: Vec<(f64, usize)> = (0..n).map(|i| (min_x(i), i)).collect();
-    order.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap_or(Ordering::Equal));
-    let mut active: Vec<usize> = Vec::new();
-    let mut work = 0usize;
-    for &(x, i) in &order {
-        work += active.len();
-        if work > budget {
-            return Err(());
-        }
-        active.retain(|&j| max_x(j) >= x);
-        let (a, b) = (&pts[i], &pts[(i + 1) % n]);
-        for &j in &active {
-            if (i + 1) % n == j || (j + 1) % n == i {
-                continue;
-            }
-            if segments_touch(a, b, &pts[j], &pts[(j + 1) % n]) {
-                return Ok(Some((i.min(j), i.max(j))));
-            }
-        }
-        active.push(i);
-    }
-    Ok(None)
 }
 
 /// The Shamos–Hoey sweep: O(n log n).
@@ -289,6 +460,17 @@ mod tests {
         }
         let expected = brute_force(v);
         assert_eq!(shamos_hoey(v).is_some(), expected.is_some(), "{v:?}");
+        let chains = chain_sweep(v, usize::MAX).unwrap();
+        assert_eq!(chain_sweep(v, 0).unwrap_or(chains), chains);
+        assert_eq!(chains.is_some(), expected.is_some(), "{v:?}: {chains:?}");
+        if let Some((i, j)) = chains {
+            assert!(segments_touch(
+                &v[i],
+                &v[(i + 1) % n],
+                &v[j],
+                &v[(j + 1) % n]
+            ));
+        }
         let got = first_touching_pair(v);
         assert_eq!(
             got.is_some(),
@@ -348,6 +530,71 @@ mod tests {
             assert_eq!(first_touching_pair(&points(&v)), None, "{teeth} teeth");
             assert_eq!(shamos_hoey(&points(&v)), None, "{teeth} teeth");
         }
+    }
+
+    /// A comb of `teeth` teeth along x (its teeth all cross one vertical line).
+    fn comb(teeth: usize) -> Vec<Point2<f64>> {
+        let mut v = vec![[0.0, 0.0]];
+        for k in 0..teeth {
+            let y = 2.0 * k as f64;
+            v.extend([[10.0, y], [10.0, y + 1.0], [1.0, y + 1.0], [1.0, y + 2.0]]);
+        }
+        v.push([0.0, 2.0 * teeth as f64]);
+        points(&v)
+    }
+
+    /// A two-armed spiral strip of `2 half` vertices and `turns` turns: the outer arm
+    /// in, the inner arm back out (about `4 turns` chains along either axis).
+    fn spiral(half: usize, turns: f64) -> Vec<Point2<f64>> {
+        let arm = |i: usize, offset: f64| {
+            let a = std::f64::consts::TAU * turns * i as f64 / half as f64;
+            let r = 1.0 + a + offset;
+            Point2::new(r * a.cos(), r * a.sin())
+        };
+        let mut v: Vec<Point2<f64>> = (0..half).map(|i| arm(i, 0.0)).collect();
+        v.extend((0..half).rev().map(|i| arm(i, 2.0)));
+        v
+    }
+
+    /// Combs and spirals of several sizes, simple and with one vertex moved so that
+    /// edges cross (onto another arm, into another tooth) or touch (onto another
+    /// vertex's edge): every sweep agrees with every pair.
+    #[test]
+    fn combs_and_spirals_agree_with_every_pair() {
+        let mut cases: Vec<Vec<Point2<f64>>> = Vec::new();
+        for teeth in [1usize, 3, 40, 250] {
+            cases.push(comb(teeth));
+            cases.push(comb(teeth).iter().map(|p| Point2::new(p.y, p.x)).collect());
+        }
+        for (half, turns) in [(40usize, 1.5), (200, 3.0), (1000, 10.0)] {
+            cases.push(spiral(half, turns));
+        }
+        let mut rng = Lcg::new(23);
+        let simple = cases.clone();
+        for v in &simple {
+            let n = v.len();
+            // A vertex moved onto the middle of a far edge (touching) or across it.
+            for _ in 0..6 {
+                let k = ((rng.signed() + 1.0) * 0.5 * n as f64) as usize % n;
+                let e = (k + n / 2) % n;
+                let mid = Point2::from((v[e].coords + v[(e + 1) % n].coords) * 0.5);
+                let mut touched = v.clone();
+                touched[k] = mid;
+                cases.push(touched);
+                let mut crossed = v.clone();
+                crossed[k] = mid + (mid - v[k]) * 0.01;
+                cases.push(crossed);
+            }
+        }
+        let (mut yes, mut no) = (0, 0);
+        for v in &cases {
+            match check_against_every_pair(v) {
+                Some(true) => yes += 1,
+                Some(false) => no += 1,
+                None => {}
+            }
+        }
+        assert!(yes >= simple.len() && no > 40, "{yes} simple, {no} not");
     }
 
     /// Random vertex lists on a small integer grid (many collinear, touching and

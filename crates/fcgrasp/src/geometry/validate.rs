@@ -107,7 +107,7 @@ fn without_closing_vertex(vertices: &[[f64; 2]]) -> Vec<Point2<f64>> {
 fn check_zero_length_edges(pts: &[Point2<f64>]) -> Result<()> {
     let n = pts.len();
     for i in 0..n {
-        let j = (i + 1) % n;
+        let j = if i + 1 == n { 0 } else { i + 1 };
         if pts[i] == pts[j] {
             return bad(format!(
                 "edge {i} has zero length: vertex {i} and vertex {j} are both ({}, {})",
@@ -119,7 +119,14 @@ fn check_zero_length_edges(pts: &[Point2<f64>]) -> Result<()> {
 }
 
 /// No vertex appears twice.
+///
+/// A hash table of the points answers whether any point repeats (one probe or two a
+/// vertex); only then are the vertices sorted, to name the first repeated point in
+/// (x, y) order and its two lowest indices.
 fn check_repeated_vertices(pts: &[Point2<f64>]) -> Result<()> {
+    if !any_repeated(pts) {
+        return Ok(());
+    }
     let n = pts.len();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| {
@@ -137,6 +144,33 @@ fn check_repeated_vertices(pts: &[Point2<f64>]) -> Result<()> {
         }
     }
     Ok(())
+}
+
+/// Whether two of `pts` are equal (`-0` equals `0`), with an open-addressing hash
+/// table of the vertex indices.
+fn any_repeated(pts: &[Point2<f64>]) -> bool {
+    // `+ 0.0` turns -0 into 0, so that equal points have equal bits.
+    let bits = |p: &Point2<f64>| ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits());
+    let size = (2 * pts.len()).next_power_of_two();
+    let mask = size - 1;
+    let mut table = vec![u32::MAX; size];
+    for (i, p) in pts.iter().enumerate() {
+        let (x, y) = bits(p);
+        let hash = (x.rotate_left(29) ^ y).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let mut at = (hash >> 40) as usize & mask;
+        loop {
+            let other = table[at];
+            if other == u32::MAX {
+                table[at] = i as u32;
+                break;
+            }
+            if bits(&pts[other as usize]) == (x, y) {
+                return true;
+            }
+            at = (at + 1) & mask;
+        }
+    }
+    false
 }
 
 /// The lower corner and the diagonal of the bounding box, which must be at least
@@ -161,10 +195,19 @@ fn extent(pts: &[Point2<f64>]) -> Result<(Point2<f64>, f64)> {
 /// No edge is shorter than `1e-14` of the polygon's extent.
 fn check_short_edges(pts: &[Point2<f64>], diagonal: f64) -> Result<()> {
     let n = pts.len();
+    let shortest = 1e-14 * diagonal;
+    // An edge whose squared length clearly exceeds the square of the limit is long
+    // enough whatever the rounding (the square is normal: not for polygons below
+    // about 1e-140 across, which take the exact `hypot` for every edge).
+    let clearly_long = shortest * shortest * (1.0 + 1e-6);
+    let squares_are_exact_enough = clearly_long > f64::MIN_POSITIVE * 1e20;
     for i in 0..n {
-        let delta = pts[(i + 1) % n] - pts[i];
+        let delta = pts[if i + 1 == n { 0 } else { i + 1 }] - pts[i];
+        if squares_are_exact_enough && delta.norm_squared() > clearly_long {
+            continue;
+        }
         let length = delta.x.hypot(delta.y);
-        if length < 1e-14 * diagonal {
+        if length < shortest {
             return bad(format!(
                 "edge {i} has (nearly) zero length: {} against a polygon {} across",
                 short(length),
@@ -194,10 +237,11 @@ fn all_collinear(pts: &[Point2<f64>]) -> bool {
 /// Shamos–Hoey sweep (`sweep.rs`), O(n log n).
 fn check_simple(pts: &[Point2<f64>]) -> Result<()> {
     let n = pts.len();
+    let wrap = |i: usize| if i >= n { i - n } else { i };
     for i in 0..n {
-        let (a, b, c) = (&pts[i], &pts[(i + 1) % n], &pts[(i + 2) % n]);
-        if orient(a, b, c) == 0.0 && (b - a).dot(&(c - b)) < 0.0 {
-            let j = (i + 1) % n;
+        let j = wrap(i + 1);
+        let (a, b, c) = (&pts[i], &pts[j], &pts[wrap(i + 2)]);
+        if (b - a).dot(&(c - b)) < 0.0 && orient(a, b, c) == 0.0 {
             return Err(Error::InvalidPolygon(format!(
                 "edges {i} and {j} overlap: the boundary folds back on itself at vertex {j}"
             )));
