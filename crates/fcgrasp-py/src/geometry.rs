@@ -19,7 +19,11 @@ pub fn points_of(array: &PyReadonlyArray2<'_, f64>) -> PyResult<Vec<[f64; 2]>> {
             view.ncols()
         )));
     }
-    Ok(view.rows().into_iter().map(|r| [r[0], r[1]]).collect())
+    // The Python layer passes C-contiguous arrays: copy them in one pass.
+    Ok(match array.as_slice() {
+        Ok(flat) => flat.as_chunks::<2>().0.to_vec(),
+        Err(_) => view.rows().into_iter().map(|r| [r[0], r[1]]).collect(),
+    })
 }
 
 /// A `(k, 2)` numpy array from points.

@@ -2,7 +2,7 @@
 
 use crate::error::{Error, Result};
 use crate::geometry::Polygon;
-use crate::grasp::contact::{contacts_at_points_into, Contact};
+use crate::grasp::contact::{contacts_at_points_into, off_vertex, Contact};
 use crate::grasp::wrench::{
     push_contact_wrenches, push_primitive_wrenches, push_wrenches_at_points, WrenchFrame,
 };
@@ -134,25 +134,61 @@ impl Placements<'_> {
                     push_primitive_wrenches(frame, &contacts, mu, out);
                 }
             }
+            // The contacts of `Contact::at_perimeter` and `Contact::on_edge` (the same
+            // point, normal and tangent), without building them; those say what is wrong
+            // with a contact that is not valid.
             Placements::Perimeter(s) => {
                 for (contact, &s) in s[range].iter().enumerate() {
-                    let c = Contact::at_perimeter(polygon, s)
-                        .map_err(|err| contact_error(contact, format!("s = {s}"), err))?;
-                    push_contact_wrenches(frame, c.point, c.normal, c.tangent, mu, out);
+                    let (edge, t) = polygon.locate(s);
+                    if !(s.is_finite() && off_vertex(t)) {
+                        let err = Contact::at_perimeter(polygon, s).err().unwrap_or_else(|| {
+                            Error::InvalidContact(format!("perimeter coordinate {s}"))
+                        });
+                        return Err(contact_error(contact, format!("s = {s}"), err));
+                    }
+                    push_on_edge(polygon, frame, edge, t, mu, out);
                 }
             }
             Placements::Edges { edges, t } => {
+                let n = polygon.n_edges();
                 for (contact, (&edge, &t)) in edges[range.clone()].iter().zip(&t[range]).enumerate()
                 {
-                    let c = Contact::on_edge(polygon, edge, t).map_err(|err| {
-                        contact_error(contact, format!("edges = {edge}, t = {t}"), err)
-                    })?;
-                    push_contact_wrenches(frame, c.point, c.normal, c.tangent, mu, out);
+                    if !(edge < n && off_vertex(t)) {
+                        let err = Contact::on_edge(polygon, edge, t).err().unwrap_or_else(|| {
+                            Error::InvalidContact(format!("edge {edge}, t = {t}"))
+                        });
+                        return Err(contact_error(
+                            contact,
+                            format!("edges = {edge}, t = {t}"),
+                            err,
+                        ));
+                    }
+                    push_on_edge(polygon, frame, edge, t, mu, out);
                 }
             }
         }
         Ok(())
     }
+}
+
+/// Appends the primitive wrenches of the contact at parameter `t` of `edge` (both valid).
+#[inline]
+fn push_on_edge(
+    polygon: &Polygon,
+    frame: &WrenchFrame,
+    edge: usize,
+    t: f64,
+    mu: f64,
+    out: &mut Vec<Vector3<f64>>,
+) {
+    push_contact_wrenches(
+        frame,
+        polygon.point_on_edge(edge, t),
+        polygon.inward_normal(edge),
+        polygon.edge_direction(edge),
+        mu,
+        out,
+    );
 }
 
 /// [`evaluate`] for contacts given in any of the [`Placements`]: perimeter
@@ -171,8 +207,8 @@ impl Placements<'_> {
 /// ```
 /// use fcgrasp::{batch::{evaluate_placed, Placements}, closure::is_force_closure, Polygon};
 /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
-/// // Two 2-finger grasps: mid-bottom with mid-top, then two points off opposite.
-/// let s = [0.125, 0.625, 0.025, 0.725];
+/// // Two 2-finger grasps: mid-bottom with mid-top, then (0.1, 0) with (0.9, 1).
+/// let s = [0.125, 0.625, 0.025, 0.525];
 /// let fc = evaluate_placed(&square, Placements::Perimeter(&s), 2, 0.3, is_force_closure).unwrap();
 /// assert_eq!(fc, vec![true, false]);
 /// let edges = [0, 2, 0, 2];

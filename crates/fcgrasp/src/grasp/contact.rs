@@ -7,6 +7,14 @@ use nalgebra::{Point2, Vector2};
 
 /// Contacts closer than this fraction of the edge length to a vertex have no normal.
 pub const VERTEX_TOLERANCE: f64 = 1e-9;
+/// Whether parameter `t` along an edge is a contact's: within `[0, 1]` and not within
+/// [`VERTEX_TOLERANCE`] of a vertex (false for NaN). The one rule of [`Contact::on_edge`]
+/// and of the snapping of points.
+#[inline]
+pub(crate) fn off_vertex(t: f64) -> bool {
+    (VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&t)
+}
+
 /// A user-given contact may lie at most this fraction of `rho` off the boundary.
 pub const BOUNDARY_TOLERANCE: f64 = 1e-6;
 
@@ -55,7 +63,7 @@ impl Contact {
                 "parameter t = {t} on edge {edge} is outside [0, 1]"
             )));
         }
-        if !(VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&t) {
+        if !off_vertex(t) {
             let vertex = if t < 0.5 { edge } else { (edge + 1) % n };
             return Err(Error::InvalidContact(format!(
                 "the contact on edge {edge} at t = {t} is at vertex {vertex}, where the normal is undefined"
@@ -164,7 +172,7 @@ pub(crate) fn snap(polygon: &Polygon, point: [f64; 2]) -> std::result::Result<Sn
     let (edge, t, point) = polygon
         .project_within(Point2::new(x, y), BOUNDARY_TOLERANCE * polygon.rho())
         .map_err(Fault::OffBoundary)?;
-    if !(VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&t) {
+    if !off_vertex(t) {
         return Err(Fault::AtVertex { edge, t });
     }
     Ok(Snapped { edge, t, point })
