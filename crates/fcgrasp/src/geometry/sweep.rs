@@ -129,6 +129,9 @@ pub(super) fn segments_touch(
 /// times (a comb whose teeth run along x is swept along y, where it has 2 chains); sweeping along y is sweeping the points turned by a right angle,
 /// `(x, y) -> (y, -x)`, which is exact and keeps every orientation.
 pub(super) fn first_touching_pair(pts: &[Point2<f64>]) -> Option<(usize, usize)> {
+    if pts.len() <= FEW_EDGES {
+        return every_pair(pts);
+    }
     let turned: Vec<Point2<f64>>;
     let pts = if reversals(pts, |p| p.y) < reversals(pts, |p| p.x) {
         turned = pts.iter().map(|p| Point2::new(p.y, -p.x)).collect();
@@ -140,6 +143,27 @@ pub(super) fn first_touching_pair(pts: &[Point2<f64>]) -> Option<(usize, usize)>
         Ok(pair) => pair,
         Err(()) => shamos_hoey(pts),
     }
+}
+
+/// Polygons of at most this many edges test every pair of edges: fewer than 120
+/// tests, most rejected by their bounding boxes, and nothing to allocate.
+const FEW_EDGES: usize = 16;
+
+/// The first touching pair in the order `(0, 2), (0, 3), ..., (1, 3), ...`.
+fn every_pair(pts: &[Point2<f64>]) -> Option<(usize, usize)> {
+    let n = pts.len();
+    let next = |e: usize| if e + 1 == n { 0 } else { e + 1 };
+    for i in 0..n {
+        for j in i + 2..n {
+            if next(j) == i {
+                continue;
+            }
+            if segments_touch(&pts[i], &pts[next(i)], &pts[j], &pts[next(j)]) {
+                return Some((i, j));
+            }
+        }
+    }
+    None
 }
 
 /// The most status entries [`chain_sweep`] may shift for `n` vertices before it hands
@@ -460,6 +484,7 @@ mod tests {
         }
         let expected = brute_force(v);
         assert_eq!(shamos_hoey(v).is_some(), expected.is_some(), "{v:?}");
+        assert_eq!(every_pair(v), expected, "{v:?}");
         let chains = chain_sweep(v, usize::MAX).unwrap();
         assert_eq!(chain_sweep(v, 0).unwrap_or(chains), chains);
         assert_eq!(chains.is_some(), expected.is_some(), "{v:?}: {chains:?}");

@@ -146,9 +146,12 @@ fn check_repeated_vertices(pts: &[Point2<f64>]) -> Result<()> {
     Ok(())
 }
 
-/// Whether two of `pts` are equal (`-0` equals `0`), with an open-addressing hash
-/// table of the vertex indices.
+/// Whether two of `pts` are equal (`-0` equals `0`): every pair for a few points, else
+/// an open-addressing hash table of the vertex indices.
 fn any_repeated(pts: &[Point2<f64>]) -> bool {
+    if pts.len() <= 16 {
+        return pts.iter().enumerate().any(|(i, p)| pts[..i].contains(p));
+    }
     // `+ 0.0` turns -0 into 0, so that equal points have equal bits.
     let bits = |p: &Point2<f64>| ((p.x + 0.0).to_bits(), (p.y + 0.0).to_bits());
     let size = (2 * pts.len()).next_power_of_two();
