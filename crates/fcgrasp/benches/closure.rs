@@ -17,7 +17,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use fcgrasp::batch::evaluate;
+use fcgrasp::batch::{evaluate, evaluate_placed, Placements};
 use fcgrasp::closure::{epsilon, is_equilibrium, is_force_closure, signed_epsilon};
 use fcgrasp::grasp::contacts_at_points;
 use fcgrasp::grasp::{push_primitive_wrenches, WrenchFrame};
@@ -194,6 +194,39 @@ fn benches(c: &mut Criterion) {
             })
         })
     });
+    // The same grasps without projection: as perimeter coordinates and as (edge, t).
+    let s: Vec<f64> = many
+        .iter()
+        .flat_map(|g| g.contacts.iter().map(|c| c.s))
+        .collect();
+    let edges: Vec<usize> = many
+        .iter()
+        .flat_map(|g| g.contacts.iter().map(|c| c.edge))
+        .collect();
+    let t: Vec<f64> = many
+        .iter()
+        .flat_map(|g| g.contacts.iter().map(|c| c.t))
+        .collect();
+    for (name, placements) in [
+        ("is_force_closure_at_s", Placements::Perimeter(&s)),
+        (
+            "is_force_closure_on_edges",
+            Placements::Edges {
+                edges: &edges,
+                t: &t,
+            },
+        ),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| {
+                one_thread.install(|| {
+                    evaluate_placed(&large.polygon, black_box(placements), FINGERS, MU, |w| {
+                        is_force_closure(w)
+                    })
+                })
+            })
+        });
+    }
     group.finish();
 
     cycle(c, "required_friction/mixed", &all, |g| {
