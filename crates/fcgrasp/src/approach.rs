@@ -137,6 +137,10 @@ fn segment_meets_box(p0: (f64, f64), p1: (f64, f64), a_min: f64, a_max: f64, hal
 /// assert!(is_approachable(&u, &wall, &Finger { length: Some(0.9), width: 0.0 }));
 /// ```
 pub fn is_approachable(polygon: &Polygon, contact: &Contact, finger: &Finger) -> bool {
+    // A hole's boundary faces only the hole: an in-plane finger cannot get there.
+    if polygon.n_holes() > 0 && polygon.ring_of(contact.edge) > 0 {
+        return false;
+    }
     if finger.width > 0.0 && overhangs_a_corner(polygon, contact, 0.5 * finger.width) {
         return false;
     }
@@ -171,11 +175,14 @@ pub fn is_approachable(polygon: &Polygon, contact: &Contact, finger: &Finger) ->
 /// Whether the vertex `v` (between edges `v - 1` and `v`) is a convex corner: the
 /// boundary turns towards the inside there by more than `1e-12` radians.
 fn is_convex_corner(polygon: &Polygon, v: usize) -> bool {
-    let n = polygon.n_edges();
-    let before = polygon.edge_direction((v + n - 1) % n);
-    let after = polygon.edge_direction(v % n);
+    let previous = polygon.previous_edge(v);
+    let before = polygon.edge_direction(previous);
+    let after = polygon.edge_direction(v);
     let turn = before.x * after.y - before.y * after.x;
-    let inward = if polygon.is_ccw() { turn } else { -turn };
+    // The normals point into the material: left of a counter-clockwise ring.
+    let left = polygon.inward_normal(previous);
+    let ccw = left.x * before.y - left.y * before.x < 0.0;
+    let inward = if ccw { turn } else { -turn };
     inward > 1e-12
 }
 
@@ -184,7 +191,8 @@ fn is_convex_corner(polygon: &Polygon, v: usize) -> bool {
 fn overhangs_a_corner(polygon: &Polygon, contact: &Contact, half: f64) -> bool {
     let length = polygon.edge_length(contact.edge);
     (contact.t * length < half && is_convex_corner(polygon, contact.edge))
-        || ((1.0 - contact.t) * length < half && is_convex_corner(polygon, contact.edge + 1))
+        || ((1.0 - contact.t) * length < half
+            && is_convex_corner(polygon, polygon.next_vertex(contact.edge)))
 }
 
 /// [`is_approachable`] for each contact.
@@ -200,6 +208,50 @@ pub fn blocked_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -
     contacts
         .iter()
         .filter(|c| !is_approachable(polygon, c, finger))
+        .count()
+}
+
+/// Whether a finger lowered from above (`approach="top"`, docs/conventions.md §7) can
+/// touch `contact`: its tip, seen from above, is a disc of diameter `finger.width`
+/// tangent to the boundary at the contact on the outside of the material (centred
+/// `width / 2` along the outward normal), and the contact is reachable when that
+/// disc overlaps no material: no boundary point is nearer its centre than
+/// `width / 2` (less `1e-9 rho`). Contacts on a hole's boundary are reachable when
+/// the finger fits in the hole there; a finger of width 0 reaches every contact.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{approach::{is_reachable_from_above, Finger}, Contact, Polygon};
+/// let outer = [[0.0, 0.0], [6.0, 0.0], [6.0, 6.0], [0.0, 6.0]];
+/// let bore = vec![[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]]; // 2 across
+/// let part = Polygon::with_holes(&outer, &[bore]).unwrap();
+/// let inside = Contact::on_edge(&part, 4, 0.5).unwrap(); // (3, 2), on the bore
+/// let finger = |width| Finger { length: None, width };
+/// assert!(is_reachable_from_above(&part, &inside, &finger(1.5)));
+/// assert!(!is_reachable_from_above(&part, &inside, &finger(2.5)));
+/// ```
+pub fn is_reachable_from_above(polygon: &Polygon, contact: &Contact, finger: &Finger) -> bool {
+    let radius = 0.5 * finger.width;
+    if radius == 0.0 {
+        return true;
+    }
+    let centre = contact.point - contact.normal * radius;
+    polygon.project(centre).distance + START_OFFSET * polygon.rho() >= radius
+}
+
+/// [`is_reachable_from_above`] for each contact.
+pub fn reachable_from_above(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> Vec<bool> {
+    contacts
+        .iter()
+        .map(|c| is_reachable_from_above(polygon, c, finger))
+        .collect()
+}
+
+/// How many of `contacts` a finger lowered from above cannot reach.
+pub fn blocked_from_above_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> usize {
+    contacts
+        .iter()
+        .filter(|c| !is_reachable_from_above(polygon, c, finger))
         .count()
 }
 

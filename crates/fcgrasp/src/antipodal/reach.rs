@@ -109,10 +109,10 @@ fn obstacles(polygon: &Polygon, own: &[usize]) -> Vec<(Pt, Pt)> {
             let (a, b) = polygon.edge(k);
             let (mut a, mut b) = ([a.x, a.y], [b.x, b.y]);
             let e = sub(b, a);
-            if own.contains(&((k + n - 1) % n)) {
+            if own.contains(&polygon.previous_edge(k)) {
                 a = [a[0] + 1e-7 * e[0], a[1] + 1e-7 * e[1]];
             }
-            if own.contains(&((k + 1) % n)) {
+            if own.contains(&polygon.next_vertex(k)) {
                 b = [b[0] - 1e-7 * e[0], b[1] - 1e-7 * e[1]];
             }
             (a, b)

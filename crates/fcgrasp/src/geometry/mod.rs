@@ -1,8 +1,9 @@
-//! Planar geometry: validated simple polygons, projection onto their boundary and helpers on point lists.
+//! Planar geometry: validated simple polygons (with holes), projection onto their boundary and helpers on point lists.
 
 pub mod points;
 mod polygon;
 mod project;
+mod rings;
 mod sweep;
 mod validate;
 

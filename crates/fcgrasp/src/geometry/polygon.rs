@@ -22,6 +22,9 @@ pub struct Polygon {
     /// The edges' frames and the projection index.
     pub(super) boundary: Boundary,
     inverse_perimeter: f64,
+    /// For a polygon with holes, where each ring's vertices (and edges) end in
+    /// `vertices`: the exterior first, then the holes in order. Empty without holes.
+    ring_ends: Vec<usize>,
 }
 
 impl Polygon {
@@ -95,10 +98,135 @@ impl Polygon {
             convex,
             boundary,
             inverse_perimeter,
+            ring_ends: Vec::new(),
         })
     }
 
-    /// The vertices, without a closing duplicate.
+    /// A polygon of several validated rings laid end to end in `pts` (see
+    /// `rings.rs`): ring `r` ends at `ring_ends[r]` and runs counter-clockwise around
+    /// the material when `ccw[r]` (for a hole: when it runs clockwise).
+    pub(super) fn from_rings(
+        pts: Vec<Point2<f64>>,
+        ring_ends: Vec<usize>,
+        ccw: &[bool],
+        area: f64,
+        centroid: Point2<f64>,
+        rho: f64,
+    ) -> Polygon {
+        let n = pts.len();
+        let mut cumulative = Vec::with_capacity(n + 1);
+        cumulative.push(0.0);
+        let mut start = 0;
+        for &end in &ring_ends {
+            for i in start..end {
+                let next = if i + 1 == end { start } else { i + 1 };
+                let delta = pts[next] - pts[i];
+                cumulative.push(cumulative[i] + delta.x.hypot(delta.y));
+            }
+            start = end;
+        }
+        let boundary = Boundary::of_rings(&pts, &ring_ends, ccw, centroid, rho);
+        let inverse_perimeter = 1.0 / cumulative[n];
+        Polygon {
+            vertices: pts,
+            cumulative,
+            signed_area: if ccw[0] { area } else { -area },
+            centroid,
+            rho,
+            convex: false,
+            boundary,
+            inverse_perimeter,
+            ring_ends,
+        }
+    }
+
+    /// The number of holes.
+    pub fn n_holes(&self) -> usize {
+        self.ring_ends.len().saturating_sub(1)
+    }
+    /// The exterior ring's vertices (every vertex, without holes).
+    pub fn exterior(&self) -> &[Point2<f64>] {
+        match self.ring_ends.first() {
+            Some(&end) => &self.vertices[..end],
+            None => &self.vertices,
+        }
+    }
+    /// The vertices of hole `k` (`k < n_holes()`), in the caller's order.
+    ///
+    /// # Panics
+    /// When `k >= n_holes()`.
+    pub fn hole(&self, k: usize) -> &[Point2<f64>] {
+        &self.vertices[self.ring_ends[k]..self.ring_ends[k + 1]]
+    }
+    /// The ring holding edge (and vertex) `i`: 0 for the exterior, `k + 1` for hole `k`.
+    pub fn ring_of(&self, i: usize) -> usize {
+        if self.ring_ends.is_empty() {
+            0
+        } else {
+            self.ring_ends.partition_point(|&end| end <= i)
+        }
+    }
+    /// The edges (and vertices) of ring `r`: 0 the exterior, `k + 1` hole `k`.
+    pub fn ring_edges(&self, r: usize) -> std::ops::Range<usize> {
+        if self.ring_ends.is_empty() {
+            0..self.vertices.len()
+        } else {
+            let start = if r == 0 { 0 } else { self.ring_ends[r - 1] };
+            start..self.ring_ends[r]
+        }
+    }
+    /// The arc length along the boundary at which ring `r` starts (the perimeter
+    /// coordinate times the perimeter) and the ring's length.
+    pub fn ring_arc(&self, r: usize) -> (f64, f64) {
+        let edges = self.ring_edges(r);
+        let start = self.cumulative[edges.start];
+        (start, self.cumulative[edges.end] - start)
+    }
+    /// The shorter arc length along the boundary between the points at perimeter
+    /// coordinates `s_a` on edge `edge_a` and `s_b` on edge `edge_b`: the way round
+    /// their ring, or infinite when they lie on different rings.
+    pub fn arc_between_points(&self, edge_a: usize, s_a: f64, edge_b: usize, s_b: f64) -> f64 {
+        let ring = self.ring_of(edge_a);
+        if ring != self.ring_of(edge_b) {
+            return f64::INFINITY;
+        }
+        let length = self.ring_arc(ring).1;
+        let d = ((s_a - s_b) * self.perimeter()).abs().rem_euclid(length);
+        d.min(length - d)
+    }
+    /// The vertex at the end of edge `i` (`i + 1`, or the first vertex of its ring).
+    #[inline]
+    pub fn next_vertex(&self, i: usize) -> usize {
+        let n = self.vertices.len();
+        if self.ring_ends.is_empty() {
+            (i + 1) % n
+        } else {
+            let ring = self.ring_edges(self.ring_of(i % n));
+            if i % n + 1 == ring.end {
+                ring.start
+            } else {
+                i % n + 1
+            }
+        }
+    }
+    /// The edge that ends at vertex `v` (`v - 1`, or the last edge of its ring).
+    #[inline]
+    pub fn previous_edge(&self, v: usize) -> usize {
+        let n = self.vertices.len();
+        if self.ring_ends.is_empty() {
+            (v % n + n - 1) % n
+        } else {
+            let ring = self.ring_edges(self.ring_of(v % n));
+            if v % n == ring.start {
+                ring.end - 1
+            } else {
+                v % n - 1
+            }
+        }
+    }
+
+    /// The vertices, without a closing duplicate: with holes, the exterior's and then
+    /// each hole's (so that edge `i` starts at vertex `i`).
     pub fn vertices(&self) -> &[Point2<f64>] {
         &self.vertices
     }
@@ -110,11 +238,11 @@ impl Polygon {
     pub fn area(&self) -> f64 {
         self.signed_area.abs()
     }
-    /// Whether the vertices run counter-clockwise.
+    /// Whether the (exterior's) vertices run counter-clockwise.
     pub fn is_ccw(&self) -> bool {
         self.signed_area > 0.0
     }
-    /// Whether every interior angle is at most 180 degrees.
+    /// Whether every interior angle is at most 180 degrees (never with holes).
     pub fn is_convex(&self) -> bool {
         self.convex
     }
@@ -269,7 +397,7 @@ crate::record! {
     /// own: the vertices, the centroid and `rho`.
     #[derive(Debug, Clone, PartialEq)]
     pub struct PolygonFrame {
-        /// The polygon's vertices (n, 2), in the caller's order.
+        /// The polygon's vertices (n, 2), in the caller's order (the exterior's, for a polygon with holes).
         pub vertices: Vec<[f64; 2]>,
         /// The polygon's area centroid c (the torque origin of the wrenches).
         pub centroid: [f64; 2],
@@ -291,7 +419,7 @@ impl PolygonFrame {
     pub fn of(polygon: &Polygon) -> PolygonFrame {
         let c = polygon.centroid();
         PolygonFrame {
-            vertices: polygon.vertices().iter().map(|p| [p.x, p.y]).collect(),
+            vertices: polygon.exterior().iter().map(|p| [p.x, p.y]).collect(),
             centroid: [c.x, c.y],
             rho: polygon.rho(),
         }

@@ -153,6 +153,29 @@ fn length(v: Vector2<f64>) -> f64 {
 }
 
 impl EdgeFrame {
+    /// The frame of the edge from `start` to `end` of a ring that runs
+    /// counter-clockwise around the material when `ccw` (the normal is then the
+    /// direction turned left, else turned right).
+    fn of(start: Point2<f64>, end: Point2<f64>, ccw: bool) -> EdgeFrame {
+        let delta = end - start;
+        // hypot does not underflow for tiny edges, unlike x^2 + y^2.
+        let direction = delta / delta.x.hypot(delta.y);
+        // `+ 0.0` turns a negative zero into a positive one.
+        let normal = if ccw {
+            Vector2::new(-direction.y + 0.0, direction.x + 0.0)
+        } else {
+            Vector2::new(direction.y + 0.0, -direction.x + 0.0)
+        };
+        EdgeFrame {
+            start,
+            delta,
+            inverse_length: 1.0 / delta.x.hypot(delta.y),
+            length2: delta.norm_squared(),
+            direction,
+            normal,
+        }
+    }
+
     /// The clamped parameter of the point `start + rel` projected on the edge: the
     /// exact quotient `rel . delta / |delta|^2` (so a midpoint gives exactly 0.5)
     /// unless `|delta|^2` underflows.
@@ -184,6 +207,8 @@ pub struct BoundaryProjection {
 pub(super) struct Boundary {
     /// Per edge: start vertex, edge vector, unit direction, unit inward normal, length.
     edges: Vec<EdgeFrame>,
+    /// Where each ring's edges end, for a boundary of several rings (empty for one).
+    ring_ends: Vec<usize>,
     /// parry's polyline of the boundary, in centred coordinates in units of rho, built
     /// on first use (most polygons never need it: few edges are scanned directly, and
     /// contacts given as edges and parameters need no projection); `None` inside when
@@ -202,26 +227,39 @@ impl Boundary {
     pub(super) fn new(pts: &[Point2<f64>], ccw: bool, centroid: Point2<f64>, rho: f64) -> Boundary {
         let n = pts.len();
         let edges: Vec<EdgeFrame> = (0..n)
-            .map(|i| {
-                let delta = pts[(i + 1) % n] - pts[i];
-                // hypot does not underflow for tiny edges, unlike x^2 + y^2.
-                let direction = delta / delta.x.hypot(delta.y);
-                // `+ 0.0` turns a negative zero into a positive one.
-                let normal = if ccw {
-                    Vector2::new(-direction.y + 0.0, direction.x + 0.0)
-                } else {
-                    Vector2::new(direction.y + 0.0, -direction.x + 0.0)
-                };
-                EdgeFrame {
-                    start: pts[i],
-                    delta,
-                    inverse_length: 1.0 / delta.x.hypot(delta.y),
-                    length2: delta.norm_squared(),
-                    direction,
-                    normal,
-                }
-            })
+            .map(|i| EdgeFrame::of(pts[i], pts[(i + 1) % n], ccw))
             .collect();
+        Boundary::of_edges(edges, Vec::new(), centroid, rho)
+    }
+
+    /// The boundary of several closed rings laid end to end in `pts`: ring `r` holds
+    /// the vertices `ends[r - 1]..ends[r]` (from 0 for the first), and its normals are
+    /// those of a counter-clockwise ring when `ccw[r]`.
+    pub(super) fn of_rings(
+        pts: &[Point2<f64>],
+        ends: &[usize],
+        ccw: &[bool],
+        centroid: Point2<f64>,
+        rho: f64,
+    ) -> Boundary {
+        let mut edges = Vec::with_capacity(pts.len());
+        let mut start = 0;
+        for (&end, &turn) in ends.iter().zip(ccw) {
+            for i in start..end {
+                let next = if i + 1 == end { start } else { i + 1 };
+                edges.push(EdgeFrame::of(pts[i], pts[next], turn));
+            }
+            start = end;
+        }
+        Boundary::of_edges(edges, ends.to_vec(), centroid, rho)
+    }
+
+    fn of_edges(
+        edges: Vec<EdgeFrame>,
+        ring_ends: Vec<usize>,
+        centroid: Point2<f64>,
+        rho: f64,
+    ) -> Boundary {
         // The scan needs edges whose squares do not underflow (`EdgeScan::of` checks
         // their number).
         let scannable = edges.iter().all(|f: &EdgeFrame| f.length2 > 1e-290);
@@ -232,6 +270,7 @@ impl Boundary {
                 None
             },
             edges,
+            ring_ends,
             index: OnceLock::new(),
             centroid,
             rho,
@@ -295,7 +334,20 @@ impl Boundary {
         self.index
             .get_or_init(|| {
                 let n = self.edges.len();
-                let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
+                let indices = if self.ring_ends.is_empty() {
+                    (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect()
+                } else {
+                    let mut indices = Vec::with_capacity(n);
+                    let mut start = 0;
+                    for &end in &self.ring_ends {
+                        for i in start..end {
+                            let next = if i + 1 == end { start } else { i + 1 };
+                            indices.push([i as u32, next as u32]);
+                        }
+                        start = end;
+                    }
+                    indices
+                };
                 let unit: Vec<Point2<f64>> = self
                     .edges
                     .iter()

@@ -56,7 +56,11 @@ impl Contact {
             )));
         }
         if !(VERTEX_TOLERANCE..=1.0 - VERTEX_TOLERANCE).contains(&t) {
-            let vertex = if t < 0.5 { edge } else { (edge + 1) % n };
+            let vertex = if t < 0.5 {
+                edge
+            } else {
+                polygon.next_vertex(edge)
+            };
             return Err(Error::InvalidContact(format!(
                 "the contact on edge {edge} at t = {t} is at vertex {vertex}, where the normal is undefined"
             )));

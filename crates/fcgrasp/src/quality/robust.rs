@@ -143,6 +143,15 @@ pub fn robust_quality(
     let frame = WrenchFrame::of(polygon);
     let perimeter = polygon.perimeter();
     let arcs: Vec<f64> = contacts.iter().map(|c| c.s * perimeter).collect();
+    // With holes a slide wraps round its contact's own ring (start and length).
+    let rings: Vec<Option<(f64, f64)>> = contacts
+        .iter()
+        .map(|c| (polygon.n_holes() > 0).then(|| polygon.ring_arc(polygon.ring_of(c.edge))))
+        .collect();
+    let within_ring = |arc: f64, ring: Option<(f64, f64)>| match ring {
+        Some((start, length)) => start + (arc - start).rem_euclid(length),
+        None => arc,
+    };
     let chunks = samples.div_ceil(CHUNK);
     let per_chunk: Vec<Result<Vec<f64>>> = (0..chunks)
         .into_par_iter()
@@ -168,13 +177,13 @@ pub fn robust_quality(
                         }
                     }
                     wrenches.clear();
-                    for &arc in &arcs {
+                    for (&arc, &ring) in arcs.iter().zip(&rings) {
                         let slid = if position_sigma > 0.0 {
                             arc + position_sigma * gaussian(&mut rng)
                         } else {
                             arc
                         };
-                        let (edge, t) = polygon.locate(slid / perimeter);
+                        let (edge, t) = polygon.locate(within_ring(slid, ring) / perimeter);
                         // A slide that lands within the vertex tolerance of a vertex
                         // (probability ~1e-9) is kept just inside its edge.
                         let margin = 2.0 * VERTEX_TOLERANCE;

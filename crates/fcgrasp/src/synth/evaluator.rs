@@ -2,9 +2,9 @@
 
 use super::limits::{Limits, LIMIT_SLACK};
 use super::objective::{approach_penalty, objective_value};
-use super::options::{Objective, SolveSettings};
+use super::options::{Approach, Objective, SolveSettings};
 use super::robust::robust_value;
-use crate::approach::blocked_count;
+use crate::approach::{blocked_count, blocked_from_above_count};
 use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
 use crate::grasp::wrench::{push_contact_wrenches, WrenchFrame};
@@ -162,7 +162,12 @@ impl<'a> Evaluator<'a> {
                     .iter()
                     .map(|&s| contact_for_gene_within(polygon, s, self.limits.edge_margin)),
             );
-            let blocked = blocked_count(polygon, &scratch.contacts, &self.options.quality.finger);
+            let finger = &self.options.quality.finger;
+            let blocked = if self.options.approach == Approach::Top {
+                blocked_from_above_count(polygon, &scratch.contacts, finger)
+            } else {
+                blocked_count(polygon, &scratch.contacts, finger)
+            };
             value + self.blocked_penalty * blocked as f64
         } else {
             value

@@ -223,7 +223,12 @@ impl Limits {
             let perimeter = polygon.perimeter();
             for (i, a) in contacts.iter().enumerate() {
                 for b in &contacts[i + 1..] {
-                    let spacing = arc_between(a.2, b.2) * perimeter;
+                    let spacing = if polygon.n_holes() == 0 {
+                        arc_between(a.2, b.2) * perimeter
+                    } else {
+                        // Along the ring both lie on (apart on different rings).
+                        polygon.arc_between_points(a.0, a.2, b.0, b.2)
+                    };
                     if spacing < needed {
                         total += 1.0 + (self.min_spacing - spacing).max(0.0) / self.min_spacing;
                     }

@@ -223,7 +223,7 @@ fn synthesize(
         .iter()
         .map(|&s| contact_for_gene_within(polygon, s, limits.edge_margin))
         .collect();
-    let analysis = analyze(polygon, &contacts, options.mu, &options.quality)?;
+    let analysis = analyze_as_approached(polygon, &contacts, options)?;
     let mut best = Archive::new(1, limits.min_spacing / polygon.perimeter(), &locate);
     best.offer(&outcome.best, &[outcome.best_fitness]);
     let alternatives = archive
@@ -239,7 +239,7 @@ fn synthesize(
                 .collect();
             Ok(Alternative {
                 fitness: candidate.fitness,
-                analysis: analyze(polygon, &contacts, options.mu, &options.quality)?,
+                analysis: analyze_as_approached(polygon, &contacts, options)?,
             })
         })
         .collect::<Result<Vec<_>>>()?;
@@ -333,6 +333,21 @@ pub fn solve_many(
             .collect(),
         Evaluation::Sequential => polygons.iter().zip(seeds).map(solve_one).collect(),
     }
+}
+
+/// [`analyze`], with `approachable` judged as the run's approach reaches the
+/// contacts (from above for [`Approach::Top`]).
+fn analyze_as_approached(
+    polygon: &Polygon,
+    contacts: &[Contact],
+    options: &SolveSettings,
+) -> Result<Analysis> {
+    let mut analysis = analyze(polygon, contacts, options.mu, &options.quality)?;
+    if options.approach == Approach::Top {
+        analysis.approachable =
+            crate::approach::reachable_from_above(polygon, contacts, &options.quality.finger);
+    }
+    Ok(analysis)
 }
 
 #[cfg(test)]

@@ -47,7 +47,7 @@ impl SolveSettings {
 /// when the approach check is on there, 0 without it.
 pub(super) fn approach_penalty(polygon: &Polygon, options: &SolveSettings) -> f64 {
     match options.approach.resolve(polygon) {
-        Approach::Normal => options.blocked_finger_penalty(),
+        Approach::Normal | Approach::Top => options.blocked_finger_penalty(),
         _ => 0.0,
     }
 }

@@ -82,10 +82,14 @@ pub enum Approach {
     Normal,
     /// No approach check.
     Off,
+    /// Penalise each contact that a finger lowered from above cannot reach (see
+    /// [`crate::approach::is_reachable_from_above`]): a hole's boundary is reachable
+    /// where the finger fits in the hole.
+    Top,
 }
 
 impl Approach {
-    /// Parses `"auto"`, `"normal"` or `"none"`.
+    /// Parses `"auto"`, `"normal"`, `"top"` or `"none"`.
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] naming `approach` for any other name.
@@ -101,9 +105,10 @@ impl Approach {
             "auto" => Ok(Approach::Auto),
             "normal" => Ok(Approach::Normal),
             "none" => Ok(Approach::Off),
+            "top" => Ok(Approach::Top),
             other => Err(Error::argument(
                 "approach",
-                format!("unknown approach {other:?}; expected \"normal\", \"none\", or \"auto\" or None (normal on non-convex polygons)"),
+                format!("unknown approach {other:?}; expected \"normal\", \"top\", \"none\", or \"auto\" or None (normal on non-convex polygons)"),
             )),
         }
     }
@@ -117,12 +122,13 @@ impl Approach {
         }
     }
 
-    /// The approach's name (`"auto"`, `"normal"`, `"none"`).
+    /// The approach's name (`"auto"`, `"normal"`, `"top"`, `"none"`).
     pub fn name(self) -> &'static str {
         match self {
             Approach::Auto => "auto",
             Approach::Normal => "normal",
             Approach::Off => "none",
+            Approach::Top => "top",
         }
     }
 }
