@@ -26,40 +26,75 @@ def _float_array(obj: Any, name: str, error: type[Exception]) -> np.ndarray:
     return np.ascontiguousarray(arr, dtype=np.float64)
 
 
-def core_polygon(vertices: Any) -> _core.Polygon:
+def _ring_array(ring: Any, name: str) -> np.ndarray:
+    """One ring as a contiguous float64 ``(n, 2)`` array."""
+    arr = _float_array(ring, name, InvalidPolygonError)
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise InvalidPolygonError(f"{name} must be an (n, 2) array of x, y pairs, got shape {arr.shape}")
+    return arr
+
+
+def _split_holes(vertices: Any) -> tuple[Any, list[Any]]:
+    """The exterior and the hole rings of ``vertices`` when it carries holes: a
+    shapely-like polygon (``exterior.coords``, ``interiors``), a GeoJSON Polygon or
+    Feature (inner rings), a dict ``{"vertices": ..., "holes": [...]}``, or an object
+    with ``vertices`` and ``holes`` attributes (an image outline, a CAD shape)."""
+    if isinstance(vertices, dict):
+        if vertices.get("type") == "Feature":
+            vertices = vertices.get("geometry") or {}
+        if vertices.get("type") == "Polygon":
+            rings = vertices.get("coordinates")
+            if not isinstance(rings, (list, tuple)) or not rings:
+                raise InvalidPolygonError("a GeoJSON Polygon needs coordinates [[[x, y], ...], ...]")
+            return rings[0], list(rings[1:])
+        if "vertices" in vertices:  # the {"vertices": [[x, y], ...]} of shape files
+            return vertices["vertices"], list(vertices.get("holes") or ())
+        return vertices, []
+    exterior = getattr(vertices, "exterior", None)
+    if exterior is not None and hasattr(exterior, "coords"):
+        interiors = getattr(vertices, "interiors", None) or ()
+        return list(exterior.coords), [list(ring.coords) for ring in interiors]
+    if hasattr(vertices, "holes") and hasattr(vertices, "vertices") and not isinstance(vertices, np.ndarray):
+        return vertices.vertices, list(vertices.holes)
+    return vertices, []
+
+
+def core_polygon(vertices: Any, holes: Any = None) -> _core.Polygon:
     """The compiled polygon for ``vertices`` (a :class:`fcgrasp.Polygon`, which
     carries its compiled polygon as ``_core``, an (n, 2) array-like, an object with
-    ``exterior.coords`` such as a shapely Polygon, a gallery name, or a dict
-    ``{"vertices": ...}`` as in shape files)."""
-    if isinstance(vertices, _core.Polygon):
-        return vertices
-    compiled = getattr(vertices, "_core", None)
-    if isinstance(compiled, _core.Polygon):
-        return compiled
+    ``exterior.coords`` such as a shapely Polygon (its interiors are holes), a GeoJSON
+    Polygon, a gallery name, or a dict ``{"vertices": ..., "holes": ...}`` as in shape
+    files), with the hole rings ``holes`` (a list of (m, 2) array-likes) added."""
+    if holes is None:
+        if isinstance(vertices, _core.Polygon):
+            return vertices
+        compiled = getattr(vertices, "_core", None)
+        if isinstance(compiled, _core.Polygon):
+            return compiled
     if isinstance(vertices, str):
         from . import shapes
 
         if vertices in shapes.names():
-            return _core.Polygon(np.ascontiguousarray(shapes.get(vertices), dtype=np.float64))
-        raise TypeError(
-            f"vertices must be an array of numbers or a gallery name ({', '.join(shapes.names())}), got {vertices!r};"
-            " for a file use fcgrasp.io.load_shape(path)"
-        )
-    if isinstance(vertices, dict) and "vertices" in vertices:
-        vertices = vertices["vertices"]  # the {"vertices": [[x, y], ...]} of shape files
-    exterior = getattr(vertices, "exterior", None)
-    if exterior is not None and hasattr(exterior, "coords"):
-        interiors = list(getattr(vertices, "interiors", None) or ())
-        if interiors:
-            raise InvalidPolygonError(
-                f"the polygon has {len(interiors)} interior ring(s) (holes), which fcgrasp.Polygon cannot "
-                "represent; dropping them would misstate its area and centroid"
+            vertices = shapes.get(vertices)
+        else:
+            raise TypeError(
+                f"vertices must be an array of numbers or a gallery name ({', '.join(shapes.names())}), got {vertices!r};"
+                " for a file use fcgrasp.io.load_shape(path)"
             )
-        vertices = list(exterior.coords)
-    arr = _float_array(vertices, "vertices", InvalidPolygonError)
-    if arr.ndim != 2 or arr.shape[1] != 2:
-        raise InvalidPolygonError(f"vertices must be an (n, 2) array of x, y pairs, got shape {arr.shape}")
-    return _core.Polygon(arr)
+    if isinstance(vertices, _core.Polygon) or isinstance(getattr(vertices, "_core", None), _core.Polygon):
+        compiled = vertices if isinstance(vertices, _core.Polygon) else vertices._core
+        vertices, own = compiled.vertices, _core.polygon_holes(compiled)
+    else:
+        vertices, own = _split_holes(vertices)
+    if holes is not None:
+        if isinstance(holes, (str, bytes)) or not hasattr(holes, "__iter__"):
+            raise TypeError(f"holes must be a list of (m, 2) rings, got {type(holes).__name__}")
+        own = list(own) + list(holes)
+    arr = _ring_array(vertices, "vertices")
+    if not own:
+        return _core.Polygon(arr)
+    rings = [_ring_array(ring, f"hole {k}") for k, ring in enumerate(own)]
+    return _core.polygon_with_holes(arr, rings)
 
 
 def snap_distance(polygon: _core.Polygon, snap: Any) -> float | None:

@@ -37,14 +37,20 @@ def _points(points: Any) -> np.ndarray:
 
 
 class Polygon:
-    """A validated simple polygon (immutable).
+    """A validated simple polygon, possibly with holes (immutable).
 
     Parameters
     ----------
     vertices : array-like of shape (n, 2), Polygon, or shapely-like object
         Vertices in either orientation; a closing vertex equal to the first is
         dropped. Invalid input raises :class:`~fcgrasp.InvalidPolygonError` naming the
-        vertex or edges at fault.
+        vertex or edges at fault. A shapely polygon's interiors, a GeoJSON Polygon's
+        inner rings and an image outline's or CAD shape's holes become holes.
+    holes : list of array-like (m, 2), optional
+        Hole rings, each simple, in either orientation, strictly inside the exterior
+        and apart from the others (docs/conventions.md §10); errors name the ring
+        (``hole 1: ...``) and the edges. Edges and perimeter coordinates run over the
+        exterior first, then each hole in order; normals point into the material.
 
     Examples
     --------
@@ -54,24 +60,50 @@ class Polygon:
     (2.0, 6.0, 4, True, True)
     >>> p.centroid.tolist()
     [1.0, 0.5]
+
+    A 4 x 4 square with a 2 x 2 hole off its centre (area 16 - 4; centroid
+    ``(16 (2, 2) - 4 (1.5, 2)) / 12``):
+
+    >>> washer = fcgrasp.Polygon([[0, 0], [4, 0], [4, 4], [0, 4]], holes=[[[0.5, 1], [2.5, 1], [2.5, 3], [0.5, 3]]])
+    >>> washer
+    Polygon(n_edges=8, holes=1, area=12, convex=False)
+    >>> washer.centroid.round(12).tolist(), washer.n_holes, washer.edge_rings.tolist()
+    ([2.166666666667, 2.0], 1, [0, 0, 0, 0, 1, 1, 1, 1])
     """
 
     __slots__ = ("_core",)
     _core: _core.Polygon
 
-    def __init__(self, vertices: Any) -> None:
-        object.__setattr__(self, "_core", core_polygon(vertices))
+    def __init__(self, vertices: Any, holes: Any = None) -> None:
+        object.__setattr__(self, "_core", core_polygon(vertices, holes))
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError("Polygon is immutable")
 
     def __reduce__(self) -> tuple[Any, ...]:
-        return (Polygon, (self.vertices,))
+        holes = self.holes
+        return (Polygon, (self.vertices, holes) if holes else (self.vertices,))
 
     @property
     def vertices(self) -> np.ndarray:
-        """The vertices, shape (n, 2), without a closing duplicate."""
+        """The vertices, shape (n, 2), without a closing duplicate (the exterior's,
+        for a polygon with holes)."""
         return self._core.vertices
+
+    @property
+    def holes(self) -> list[np.ndarray]:
+        """The hole rings, each (m, 2) in the caller's order (empty without holes)."""
+        return _core.polygon_holes(self._core)
+
+    @property
+    def n_holes(self) -> int:
+        """Number of holes."""
+        return len(self.holes)
+
+    @property
+    def edge_rings(self) -> np.ndarray:
+        """The ring of each edge (n_edges,): 0 for the exterior, ``k + 1`` for hole ``k``."""
+        return _core.edge_rings(self._core)
 
     @property
     def centroid(self) -> np.ndarray:
@@ -95,7 +127,7 @@ class Polygon:
 
     @property
     def n_edges(self) -> int:
-        """Number of edges (= number of vertices)."""
+        """Number of edges (= number of vertices, holes included)."""
         return self._core.n_edges
 
     @property
@@ -105,7 +137,7 @@ class Polygon:
 
     @property
     def is_ccw(self) -> bool:
-        """Whether the vertices run counter-clockwise."""
+        """Whether the (exterior's) vertices run counter-clockwise."""
         return self._core.is_ccw
 
     def project(self, points: Any) -> BoundaryProjection:

@@ -213,7 +213,8 @@ def polygon_from_image(
     tolerance: Optional[float] = None,
     max_vertices: Optional[int] = None,
     invert: bool = False,
-) -> np.ndarray:
+    holes: bool = False,
+) -> Any:
     """The vertices of the largest object in an image, with few straight edges.
 
     The image is median-filtered (3 x 3) and thresholded; the object is the
@@ -243,10 +244,14 @@ def polygon_from_image(
     invert : bool
         False: the object is brighter than the threshold (a mask, a part on a dark
         table); True: the object is at most as bright (a dark part on white paper).
+    holes : bool
+        False (default): the outer ring alone. True: the largest object of
+        :func:`image_outlines` (``min_area`` :data:`DEFAULT_MIN_AREA`, holes of fewer
+        pixels ignored) as a :class:`fcgrasp.Polygon` with its holes.
 
     Returns
     -------
-    numpy.ndarray (n, 2)
+    numpy.ndarray (n, 2), or fcgrasp.Polygon with ``holes=True``
         Vertices in pixel units with y pointing up: x from the image's left edge, y
         from its bottom edge (a pixel in column c and row r, counted from the top,
         covers [c, c + 1] x [h - r - 1, h - r]).
@@ -269,7 +274,17 @@ def polygon_from_image(
     [[20.0, 50.0], [20.0, 20.0], [70.0, 20.0], [70.0, 50.0]]
     >>> fcgrasp.Polygon(_).area
     1500.0
+    >>> image[20:32, 30:45] = 255                         # a 15 x 12 bore
+    >>> fcgrasp.polygon_from_image(image, invert=True, holes=True, tolerance=3)
+    Polygon(n_edges=8, holes=1, area=1320, convex=False)
     """
+    if holes:
+        from .geometry import Polygon
+
+        found = image_outlines(
+            image, holes=True, threshold=threshold, tolerance=tolerance, max_vertices=max_vertices, invert=invert
+        )[0]
+        return Polygon(found.vertices, holes=list(found.holes))
     return image_outline(image, threshold, tolerance, max_vertices, invert).vertices
 
 
@@ -348,7 +363,7 @@ def polygons_from_image(
     tolerance: Optional[float] = None,
     max_vertices: Optional[int] = None,
     invert: bool = False,
-) -> list[np.ndarray]:
+) -> list[Any]:
     """The vertices of every object of at least ``min_area`` pixels in an image,
     the largest (most pixels) first.
 
@@ -362,21 +377,18 @@ def polygons_from_image(
     min_area : int
         Smallest object, in pixels (default :data:`DEFAULT_MIN_AREA`).
     holes : bool
-        Must be False: a :class:`fcgrasp.Polygon` has no holes, so an outer ring
-        alone would misstate a holed part's area and centroid. Use
-        :func:`image_outlines` (``holes=True``) for the hole rings.
+        False (default): each object's outer ring. True: each object as a
+        :class:`fcgrasp.Polygon` with its holes (of at least ``min_area`` pixels).
 
     Returns
     -------
-    list of numpy.ndarray (n, 2)
+    list of numpy.ndarray (n, 2), or of fcgrasp.Polygon with ``holes=True``
         In pixel units, y up (as :func:`polygon_from_image`).
 
     Raises
     ------
     InvalidImageError
         As :func:`image_outlines`.
-    InvalidArgumentError
-        For ``holes=True``.
 
     Examples
     --------
@@ -387,20 +399,21 @@ def polygons_from_image(
     >>> picture[36:38, 2:4] = 255      # a speck below min_area
     >>> [fcgrasp.Polygon(v).area for v in fcgrasp.polygons_from_image(picture)]
     [450.0, 121.0]
+    >>> picture[22:33, 45:65] = 0      # a 20 x 11 window in the larger part
+    >>> [p.area for p in fcgrasp.polygons_from_image(picture, holes=True, tolerance=3)]
+    [230.0, 121.0]
     """
-    if holes:
-        raise InvalidArgumentError(
-            "invalid argument `holes`: fcgrasp.Polygon does not take holes, so the parts are returned "
-            "as outer rings only; pass holes=False, or use fcgrasp.image_outlines(..., holes=True) for "
-            "the hole rings"
-        )
     found = image_outlines(
         image,
         min_area=min_area,
-        holes=False,
+        holes=bool(holes),
         threshold=threshold,
         tolerance=tolerance,
         max_vertices=max_vertices,
         invert=invert,
     )
+    if holes:
+        from .geometry import Polygon
+
+        return [Polygon(o.vertices, holes=list(o.holes)) for o in found]
     return [o.vertices for o in found]

@@ -30,7 +30,17 @@ PathLike = Union[str, "os.PathLike[str]"]
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
 
 
-def _vertices_from_json(data: Any, where: str) -> np.ndarray:
+def _holed(exterior: Any, holes: Any, where: str) -> Any:
+    """The :class:`fcgrasp.Polygon` of ``exterior`` with ``holes``; its errors name ``where``."""
+    from .geometry import Polygon
+
+    try:
+        return Polygon(exterior, holes=list(holes))
+    except InvalidPolygonError as err:
+        raise InvalidPolygonError(f"{where}: {err}") from None
+
+
+def _vertices_from_json(data: Any, where: str) -> Any:
     if isinstance(data, dict) and data.get("type") == "Feature":
         data = data.get("geometry") or {}
     if isinstance(data, dict) and data.get("type") == "Polygon":
@@ -38,19 +48,18 @@ def _vertices_from_json(data: Any, where: str) -> np.ndarray:
         if not isinstance(rings, list) or not rings:
             raise FcgraspError(f"{where}: a GeoJSON Polygon needs coordinates [[[x, y], ...]]")
         if len(rings) > 1:
-            raise InvalidPolygonError(
-                f"{where}: the GeoJSON Polygon has {len(rings) - 1} inner ring(s) (holes), which a polygon "
-                "cannot represent; dropping them would misstate its area and centroid"
-            )
+            return _holed(rings[0], rings[1:], where)
         return np.asarray(rings[0], dtype=float)
     if isinstance(data, dict) and "vertices" in data:
+        if data.get("holes"):
+            return _holed(data["vertices"], data["holes"], where)
         return np.asarray(data["vertices"], dtype=float)
     if isinstance(data, list) and data and all(isinstance(p, list) and len(p) == 2 for p in data):
         return np.asarray(data, dtype=float)  # a bare list of [x, y] vertices
     raise FcgraspError(f'{where}: expected {{"vertices": [[x, y], ...]}}, a list of [x, y] or a GeoJSON Polygon')
 
 
-def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
+def load_shape(spec: PathLike, **image_options: Any) -> Any:
     """Vertices from a gallery name, a JSON file (``{"vertices": ...}``, a bare list
     of ``[x, y]``, or a GeoJSON Polygon or Feature), an image (``.png .jpg .jpeg .bmp``,
     outlined by :func:`fcgrasp.polygon_from_image` with ``image_options``), a CAD drawing
@@ -58,9 +67,10 @@ def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
     in the drawing's units; needs ``fcgrasp[cad]``) or a text file of ``x y`` (or
     ``x,y``) lines (``#`` starts a comment).
 
-    A GeoJSON polygon with inner rings, or a drawing whose part has inner outlines,
-    is an error (:class:`~fcgrasp.InvalidPolygonError`): a polygon has no holes, and
-    dropping them would misstate the part's area and centroid.
+    A part with holes (a GeoJSON polygon with inner rings, a JSON object with
+    ``"holes"``, a drawing whose part has inner outlines, an image read with
+    ``holes=True``) is returned as a :class:`fcgrasp.Polygon` with those holes, which
+    every function that takes vertices accepts.
 
     Parameters
     ----------
@@ -71,7 +81,7 @@ def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
 
     Returns
     -------
-    numpy.ndarray (n, 2)
+    numpy.ndarray (n, 2), or fcgrasp.Polygon for a part with holes
 
     Raises
     ------
@@ -109,10 +119,7 @@ def load_shape(spec: PathLike, **image_options: Any) -> np.ndarray:
     if suffix in CAD_SUFFIXES:
         shape = load_cad(path)
         if shape.holes:
-            raise InvalidPolygonError(
-                f"{os.fspath(spec)}: the part has {len(shape.holes)} inner outline(s) (holes), which a "
-                "polygon cannot represent; fcgrasp.cad.load_cad returns them"
-            )
+            return _holed(shape.vertices, shape.holes, os.fspath(spec))
         return shape.vertices
     text = path.read_text()
     if suffix in (".json", ".geojson"):

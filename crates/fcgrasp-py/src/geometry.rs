@@ -4,7 +4,6 @@ use crate::error::IntoPyResult;
 use fcgrasp::Polygon;
 use numpy::{PyArray1, PyArray2, PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
-use pyo3::types::PyType;
 
 /// Copies an `(n, 2)` float array into points.
 ///
@@ -57,7 +56,7 @@ impl PyPolygon {
     }
     #[getter]
     fn vertices<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array_of(py, self.inner.vertices().iter().map(|p| [p.x, p.y]))
+        array_of(py, self.inner.exterior().iter().map(|p| [p.x, p.y]))
     }
     #[getter]
     fn centroid<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
@@ -88,17 +87,25 @@ impl PyPolygon {
     fn is_ccw(&self) -> bool {
         self.inner.is_ccw()
     }
-    /// Pickle support: `Polygon(vertices)` (validated again; the same polygon).
-    #[allow(clippy::type_complexity)]
-    fn __reduce__<'py>(
-        slf: &Bound<'py, Self>,
-    ) -> PyResult<(Bound<'py, PyType>, (Bound<'py, PyArray2<f64>>,))> {
-        let vertices = slf.get().vertices(slf.py())?;
-        Ok((slf.get_type(), (vertices,)))
+    /// Pickle support: `Polygon(vertices)`, or `polygon_with_holes(vertices, holes)`
+    /// (validated again; the same polygon).
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let vertices = slf.get().vertices(py)?;
+        if slf.get().inner.n_holes() == 0 {
+            return Ok((slf.get_type().into_any(), (vertices,).into_pyobject(py)?.into_any()));
+        }
+        let holes = crate::rings::polygon_holes(py, slf.get())?;
+        let rebuild = py.import("fcgrasp._core")?.getattr("polygon_with_holes")?;
+        Ok((rebuild, (vertices, holes).into_pyobject(py)?.into_any()))
     }
     fn __repr__(&self) -> String {
+        let holes = match self.inner.n_holes() {
+            0 => String::new(),
+            k => format!(", holes={k}"),
+        };
         format!(
-            "Polygon(n_edges={}, area={}, convex={})",
+            "Polygon(n_edges={}{holes}, area={}, convex={})",
             self.inner.n_edges(),
             fcgrasp::error::short(self.inner.area()),
             if self.inner.is_convex() {

@@ -15,6 +15,7 @@ mod nguyen;
 mod quality;
 mod record;
 mod regions;
+mod rings;
 mod snap;
 mod synth;
 
@@ -100,6 +101,9 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(antipodal::antipodal_grasps, m)?)?;
     m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal, m)?)?;
     m.add_function(wrap_pyfunction!(antipodal::_restore_antipodal_region, m)?)?;
+    m.add_function(wrap_pyfunction!(rings::polygon_with_holes, m)?)?;
+    m.add_function(wrap_pyfunction!(rings::polygon_holes, m)?)?;
+    m.add_function(wrap_pyfunction!(rings::edge_rings, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;
