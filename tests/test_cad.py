@@ -1,4 +1,4 @@
-"""Parts from SVG and DXF drawings made here with svgelements and ezdxf; holes are refused, never dropped; corrupt files give named errors."""
+"""Parts from SVG and DXF drawings made here with svgelements and ezdxf; holes are kept as holes, never dropped; corrupt files give named errors."""
 
 from __future__ import annotations
 
@@ -76,7 +76,7 @@ def test_svg_nested_transforms_polygon_polyline_and_ellipse(tmp_path):
     assert area(load_cad(e).vertices) == pytest.approx(math.pi * 200, rel=2e-3)
 
 
-def test_svg_holes_are_returned_and_refused_as_a_polygon(tmp_path):
+def test_svg_holes_are_returned_and_kept_as_holes(tmp_path):
     p = write(tmp_path, "ring.svg", f'{SVG_HEAD}><rect width="40" height="40"/>'
               '<rect x="10" y="10" width="20" height="10"/><circle cx="30" cy="30" r="4"/></svg>')
     shape = load_cad(p)
@@ -85,8 +85,10 @@ def test_svg_holes_are_returned_and_refused_as_a_polygon(tmp_path):
     assert area(shape.holes[0]) == pytest.approx(200.0)
     holed = ShapelyPolygon(shape.vertices, list(shape.holes))
     assert holed.is_valid
-    with pytest.raises(fcgrasp.InvalidPolygonError, match=r"ring\.svg: the part has 2 inner outline"):
-        load_shape(p)
+    part = load_shape(p)
+    assert part.n_holes == 2
+    assert part.area == pytest.approx(holed.area, rel=1e-12)
+    np.testing.assert_allclose(part.centroid, [holed.centroid.x, holed.centroid.y], rtol=1e-12)
 
 
 def bulged_plate(path, units=4):
@@ -146,8 +148,10 @@ def test_cli_solves_a_dxf_part(tmp_path, capsys):
     assert main(["solve", str(tmp_path / "bar.dxf"), "--seed", "1", "--generations", "20", "--json"]) == 0
     result = json.loads(capsys.readouterr().out)
     assert result["force_closure"] is True
-    assert main(["solve", str(bulged_plate(tmp_path / "holed.dxf"))]) == 2
-    assert "inner outline" in capsys.readouterr().err
+    assert main(["solve", str(bulged_plate(tmp_path / "holed.dxf")), "--seed", "1", "--generations", "20",
+                 "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert result["force_closure"] is True
 
 
 @pytest.mark.parametrize(
@@ -188,19 +192,17 @@ def test_bad_arguments():
         load_cad("no/such/file.dxf")
 
 
-def test_holes_are_refused_not_dropped(tmp_path):
-    # A 4 x 4 square with a 2 x 2 hole: 12, not 16. A polygon cannot represent it.
+def test_holes_are_kept_not_dropped(tmp_path):
+    # A 4 x 4 square with a 2 x 2 hole: 12, not 16.
     holed = ShapelyPolygon([(0, 0), (4, 0), (4, 4), (0, 4)], [[(1, 1), (3, 1), (3, 3), (1, 3)]])
     assert holed.area == 12.0
-    with pytest.raises(fcgrasp.InvalidPolygonError, match="1 interior ring"):
-        fcgrasp.Polygon(holed)
-    with pytest.raises(fcgrasp.InvalidPolygonError, match="interior ring"):
-        fcgrasp.solve(holed, seed=1)
+    assert fcgrasp.Polygon(holed).area == 12.0
+    assert fcgrasp.Polygon(holed).n_holes == 1
     geojson = {"type": "Polygon", "coordinates": [list(map(list, holed.exterior.coords)),
                                                   list(map(list, holed.interiors[0].coords))]}
     (tmp_path / "holed.geojson").write_text(json.dumps(geojson))
-    with pytest.raises(fcgrasp.InvalidPolygonError, match="1 inner ring"):
-        load_shape(tmp_path / "holed.geojson")
+    assert load_shape(tmp_path / "holed.geojson").area == 12.0
+    assert fcgrasp.Polygon(geojson).area == 12.0
     # A shapely polygon without holes is still fine.
     assert fcgrasp.Polygon(ShapelyPolygon(holed.exterior)).area == 16.0
 

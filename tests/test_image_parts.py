@@ -179,8 +179,6 @@ def test_parts_bad_input_is_named():
         fcgrasp.image_outlines(mask, min_area=0)
     with pytest.raises(TypeError, match="min_area"):
         fcgrasp.image_outlines(mask, min_area=2.5)
-    with pytest.raises(fcgrasp.InvalidArgumentError, match="holes"):
-        fcgrasp.polygons_from_image(mask, min_area=1, holes=True)
 
 
 def three_part_photo(path):

@@ -56,6 +56,10 @@ __all__ = [
     "DEFAULT_SNAP_FRACTION",
     "project_points",
     "snap_contacts",
+    "polygon_with_holes",
+    "polygon_holes",
+    "edge_rings",
+    "reachable_from_above",
 ]
 
 @final
@@ -77,7 +81,7 @@ class Polygon:
     def is_convex(self) -> bool: ...
     @property
     def is_ccw(self) -> bool: ...
-    def __reduce__(self) -> tuple[type[Polygon], tuple[npt.NDArray[np.float64]]]: ...
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]: ...
 
 @final
 class GraspAnalysis:
@@ -437,6 +441,15 @@ def approachable(
 
 DEFAULT_SNAP_FRACTION: float
 CORNER_OFFSET: float
+
+def polygon_with_holes(
+    exterior: npt.NDArray[np.float64], holes: list[npt.NDArray[np.float64]]
+) -> Polygon: ...
+def polygon_holes(polygon: Polygon) -> list[npt.NDArray[np.float64]]: ...
+def edge_rings(polygon: Polygon) -> npt.NDArray[np.int64]: ...
+def reachable_from_above(
+    polygon: Polygon, contacts: npt.NDArray[np.float64], finger_width: float
+) -> npt.NDArray[np.bool_]: ...
 
 def project_points(
     polygon: Polygon, points: npt.NDArray[np.float64]

@@ -100,6 +100,26 @@ class Polygon:
         """Number of holes."""
         return len(self.holes)
 
+    def to_dict(self) -> dict[str, Any]:
+        """``{"vertices": [[x, y], ...], "holes": [[[x, y], ...], ...]}``, plain JSON
+        values (``holes`` only when there are some): what shape files hold, and what
+        ``Polygon`` accepts back.
+
+        Examples
+        --------
+        >>> import fcgrasp
+        >>> ring = fcgrasp.Polygon([[0, 0], [3, 0], [0, 3]], holes=[[[0.5, 0.5], [1, 0.5], [0.5, 1]]])
+        >>> ring.to_dict()
+        {'vertices': [[0.0, 0.0], [3.0, 0.0], [0.0, 3.0]], 'holes': [[[0.5, 0.5], [1.0, 0.5], [0.5, 1.0]]]}
+        >>> fcgrasp.Polygon(ring.to_dict()).area == ring.area
+        True
+        """
+        out: dict[str, Any] = {"vertices": self.vertices.tolist()}
+        holes = self.holes
+        if holes:
+            out["holes"] = [h.tolist() for h in holes]
+        return out
+
     @property
     def edge_rings(self) -> np.ndarray:
         """The ring of each edge (n_edges,): 0 for the exterior, ``k + 1`` for hole ``k``."""

@@ -86,6 +86,7 @@ def grasp(
     legend: bool = True,
     background: Any = None,
     regions: Any = False,
+    holes: Any = None,
 ) -> Any:
     """Draw a grasp: polygon, contacts, friction cones, equilibrium forces (arrows),
     centroid and focus, with a legend and the key numbers in the title.
@@ -108,6 +109,9 @@ def grasp(
         True: draw the grasp's independent contact regions
         (:func:`fcgrasp.contact_regions`, uniform) as thick segments along the edges;
         or the :class:`fcgrasp.ContactRegions` to draw.
+    holes : list of array-like (m, 2) or Polygon, optional
+        The part's hole rings, drawn cut out of it (a result carries the exterior
+        only); a :class:`fcgrasp.Polygon` gives its ``holes``.
 
     Returns
     -------
@@ -116,6 +120,8 @@ def grasp(
     Examples
     --------
     >>> import fcgrasp, fcgrasp.plot
+    >>> ring = fcgrasp.Polygon([[0, 0], [6, 0], [6, 6], [0, 6]], holes=[[[2, 2], [4, 2], [4, 4], [2, 4]]])
+    >>> ax = fcgrasp.plot.grasp(fcgrasp.analyze(ring, [[3, 2], [4, 3], [2, 3.5]]), holes=ring)
     >>> r = fcgrasp.solve(fcgrasp.shapes.get("l_shape"), seed=1)
     >>> ax = fcgrasp.plot.grasp(r)
     >>> ax.figure.savefig("/tmp/l_shape_grasp.png")
@@ -133,6 +139,13 @@ def grasp(
     else:
         ax.fill(closed[:, 0], closed[:, 1], color="#dfe7f2", zorder=0)
         ax.plot(closed[:, 0], closed[:, 1], color="#34495e", lw=1.5, zorder=1, label="object")
+    rings = getattr(holes, "holes", holes) if holes is not None else ()
+    for ring in rings:
+        ring = np.asarray(ring, dtype=float)
+        loop = np.vstack([ring, ring[:1]])
+        if not on_image:
+            ax.fill(loop[:, 0], loop[:, 1], color=ax.get_facecolor(), zorder=0.5)
+        ax.plot(loop[:, 0], loop[:, 1], color="#03a9f4" if on_image else "#34495e", lw=1.5, zorder=1)
     contacts, normals = np.asarray(result.contacts), np.asarray(result.normals)
     half_angle = math.atan(result.mu)
     cone = "#ffb74d" if on_image else "#e67e22"

@@ -257,9 +257,12 @@ def _rgb(color: str) -> tuple[float, float, float]:
 # What each kind of result draws.
 
 
-def draw_polygon(panel: Panel, vertices: Any) -> None:
-    """The object: filled polygon with its outline."""
+def draw_polygon(panel: Panel, vertices: Any, holes: Any = ()) -> None:
+    """The object: filled polygon with its outline, and its holes (filled with the
+    background) with theirs."""
     panel.polygon(vertices, fill=OBJECT_FILL, stroke=OBJECT_STROKE, label="object")
+    for k, hole in enumerate(holes):
+        panel.polygon(hole, fill="#ffffff", stroke=OBJECT_STROKE, label=f"hole {k}")
 
 
 def _cone_edges(normal: np.ndarray, mu: float) -> list[np.ndarray]:
@@ -388,8 +391,10 @@ def draw_generic(panel: Panel, obj: Any) -> None:
 
 
 def _polygon_figure(p: Any) -> Figure:
-    panel = Panel(title=f"{p.n_edges} edges, area {p.area:.4g}")
-    draw_polygon(panel, p.vertices)
+    holes = list(getattr(p, "holes", ()))
+    with_holes = f", {len(holes)} hole{'s' if len(holes) > 1 else ''}" if holes else ""
+    panel = Panel(title=f"{p.n_edges} edges{with_holes}, area {p.area:.4g}")
+    draw_polygon(panel, p.vertices, holes)
     panel.marker(p.centroid, "plus", color=CENTROID, size=6, label="centroid")
     return Figure([panel])
 

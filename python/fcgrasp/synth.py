@@ -97,7 +97,7 @@ class GraspResult:
 
     @property
     def approach(self) -> str:
-        """The approach check used on this polygon: ``"normal"`` or ``"none"``."""
+        """The approach check used on this polygon: ``"normal"``, ``"top"`` or ``"none"``."""
         return self._solution.settings["approach"]
 
     @property
@@ -227,7 +227,11 @@ def solve(
         polygons and ``"none"`` on convex ones; ``"normal"`` penalises every contact
         that a finger cannot reach along its outward normal (see
         :func:`fcgrasp.approachable`) by more than the objective's whole range, so
-        returned grasps are approachable whenever the GA finds such a grasp. With
+        returned grasps are approachable whenever the GA finds such a grasp;
+        ``"top"`` penalises instead every contact that a finger lowered from above
+        cannot reach (a disc of ``finger_width`` tangent at the contact must fit
+        outside the material, so a part with holes can be gripped from inside a
+        bore; see docs/conventions.md §7). With
         ``mu = 0`` (frictionless) at least 4 fingers are needed. ``min_spacing``
         and ``edge_margin`` keep the fingers apart and off the corners: a grasp that
         falls short of either is penalised by more than the objective's whole range

@@ -104,6 +104,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(rings::polygon_with_holes, m)?)?;
     m.add_function(wrap_pyfunction!(rings::polygon_holes, m)?)?;
     m.add_function(wrap_pyfunction!(rings::edge_rings, m)?)?;
+    m.add_function(wrap_pyfunction!(rings::reachable_from_above, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;

@@ -41,3 +41,28 @@ pub fn edge_rings<'py>(py: Python<'py>, polygon: &PyPolygon) -> Bound<'py, PyArr
     let p = &polygon.inner;
     PyArray1::from_vec(py, (0..p.n_edges()).map(|e| p.ring_of(e) as i64).collect())
 }
+
+/// Whether a finger lowered from above, a disc of diameter `finger_width`, can touch
+/// each contact (the core's `approach::is_reachable_from_above`).
+#[pyfunction]
+pub fn reachable_from_above<'py>(
+    py: Python<'py>,
+    polygon: &PyPolygon,
+    contacts: PyReadonlyArray2<'_, f64>,
+    finger_width: f64,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    let points = points_of(&contacts)?;
+    let inner = &polygon.inner;
+    let finger = fcgrasp::approach::Finger {
+        length: None,
+        width: finger_width,
+    };
+    let flags = py
+        .detach(|| {
+            finger.validate()?;
+            let cs = fcgrasp::grasp::contacts_at_points(inner, &points)?;
+            Ok(fcgrasp::approach::reachable_from_above(inner, &cs, &finger))
+        })
+        .py(py)?;
+    Ok(PyArray1::from_vec(py, flags))
+}
