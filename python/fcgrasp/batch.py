@@ -92,16 +92,19 @@ def _entries(shapes: Any) -> Iterator[_Entry]:
 
 def _payload(shape: Any) -> Any:
     """What is sent to a worker for ``shape``: validated polygons as their vertices
-    (validated again there), shapely-like polygons as their coordinates, anything
+    (and holes, validated again there), shapely-like polygons as their coordinates
+    (and their interiors' as holes), anything
     else as it is (validated on the worker, so that the local and the cluster run
     report the same errors)."""
     from .geometry import Polygon
 
     if isinstance(shape, (Polygon, _core.Polygon)):
-        return shape.vertices
+        holes = _core.polygon_holes(shape if isinstance(shape, _core.Polygon) else shape._core)
+        return {"vertices": shape.vertices, "holes": holes} if holes else shape.vertices
     exterior = getattr(shape, "exterior", None)
     if exterior is not None and hasattr(exterior, "coords"):
-        return list(exterior.coords)
+        interiors = [list(ring.coords) for ring in getattr(shape, "interiors", None) or ()]
+        return {"vertices": list(exterior.coords), "holes": interiors} if interiors else list(exterior.coords)
     return shape
 
 
