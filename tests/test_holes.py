@@ -410,3 +410,23 @@ def test_random_holes_are_accepted_exactly_when_shapely_finds_them_valid_and_apa
         # Rejections of shapely-valid rings are the near-degenerate ones fcgrasp's
         # checks name: (nearly) zero area, a (nearly) collinear ring, a short edge.
         assert any(word in str(err) for word in ("zero area", "zero length", "collinear")), str(err)
+
+
+def test_cli_image_with_holes_grips_a_washer_from_inside(tmp_path, capsys):
+    from PIL import Image  # matplotlib's dependency
+
+    from fcgrasp.cli import main
+
+    picture = np.full((120, 120), 250, dtype=np.uint8)
+    yy, xx = np.mgrid[:120, :120]
+    r = np.hypot(xx - 60, yy - 60)
+    picture[(r < 50) & (r > 22)] = 30  # a dark washer, bore 44 px across
+    Image.fromarray(picture).save(tmp_path / "washer.png")
+    code = main(["image", str(tmp_path / "washer.png"), "--invert", "--holes", "--approach", "top",
+                 "--finger-width", "6", "--seed", "1", "--generations", "30", "--json",
+                 "--plot", str(tmp_path / "washer_grasp.png")])
+    captured = capsys.readouterr()
+    assert code == 0, captured.err
+    result = json.loads(captured.out)
+    assert result["force_closure"] is True and all(result["approachable"])
+    assert (tmp_path / "washer_grasp.png").stat().st_size > 0

@@ -111,19 +111,19 @@ def _is_image(spec: str) -> bool:
     return Path(spec).suffix.lower() in IMAGE_SUFFIXES and Path(spec).exists()
 
 
-def _write_plot(result: Any, path: str, outline: Any = None) -> None:
+def _write_plot(result: Any, path: str, outline: Any = None, holes: Any = None) -> None:
     from . import plot
 
     plt = plot._pyplot()
     fig, (left, right) = plt.subplots(1, 2, figsize=(12, 5.5), gridspec_kw=dict(width_ratios=[1.15, 1]))
-    plot.grasp(result, ax=left, background=outline)
+    plot.grasp(result, ax=left, background=outline, holes=holes)
     plot.convergence(result, ax=right)
     fig.tight_layout()
     fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
 
 
-def _report(result: Any, args: argparse.Namespace, outline: Any = None) -> int:
+def _report(result: Any, args: argparse.Namespace, outline: Any = None, holes: Any = None) -> int:
     from .io import save_result
 
     if args.json:
@@ -141,7 +141,7 @@ def _report(result: Any, args: argparse.Namespace, outline: Any = None) -> int:
         if not args.json:
             print(f"\nresult written to {args.out}")
     if args.plot:
-        _write_plot(result, args.plot, outline)
+        _write_plot(result, args.plot, outline, holes)
         if not args.json:
             print(f"plot written to {args.plot}")
     return 0
@@ -153,27 +153,33 @@ def _solve(args: argparse.Namespace) -> int:
     if _is_image(args.shape):
         return _image(args)
     image_options = {k: v for k, v in _image_options(args).items() if v not in (None, False)}
+    if getattr(args, "holes", False):
+        image_options["holes"] = True
     if image_options:
         raise FcgraspError(f"--{next(iter(image_options)).replace('_', '-')} applies to image files only")
-    result = solve(load_shape(args.shape), **_ga_options(args))
-    status = _report(result, args)
-    _report_robustness(result, args)
+    shape = load_shape(args.shape)
+    result = solve(shape, **_ga_options(args))
+    holes = getattr(shape, "holes", None)
+    status = _report(result, args, holes=holes)
+    _report_robustness(result, args, shape if holes else None)
     return status
 
 
-def _report_robustness(result: Any, args: argparse.Namespace) -> None:
-    """--regions: the independent contact regions; --robust SIGMA: p_force_closure."""
+def _report_robustness(result: Any, args: argparse.Namespace, polygon: Any = None) -> None:
+    """--regions: the independent contact regions; --robust SIGMA: p_force_closure
+    (on ``polygon`` when given: a part with holes, which the result's vertices lack)."""
+    part = result.vertices if polygon is None else polygon
     if getattr(args, "regions", False):
         from .regions import contact_regions
 
-        r = contact_regions(result.vertices, result.contacts, mu=result.mu)
+        r = contact_regions(part, result.contacts, mu=result.mu)
         print(f"contact regions: radius = {r.radius:.6g}{' (saturated)' if r.saturated else ''}")
         for i, (e, lo, hi, length) in enumerate(zip(r.edges, r.t_low, r.t_high, r.lengths)):
             print(f"  finger {i}: edge {e}, t in [{lo:.6g}, {hi:.6g}], length {length:.6g}")
     if getattr(args, "robust", None) is not None:
         from .robust import robust_quality
 
-        q = robust_quality(result.vertices, result.contacts, mu=result.mu, position_sigma=args.robust, seed=result.seed)
+        q = robust_quality(part, result.contacts, mu=result.mu, position_sigma=args.robust, seed=result.seed)
         print(f"p_force_closure = {q.p_force_closure:.4f} +- {q.standard_error:.4f} "
               f"(position sigma {args.robust:g}, {q.samples} samples), epsilon mean {q.epsilon_mean:.6g}")
 
@@ -189,6 +195,13 @@ def _image(args: argparse.Namespace) -> int:
         return _image_parts(args)
     if getattr(args, "min_area", None) is not None:
         raise FcgraspError("--min-area applies with --all only")
+    if getattr(args, "holes", False):
+        from .geometry import Polygon
+        from .imaging import image_outlines
+
+        outline = image_outlines(path, holes=True, **_image_options(args))[0]
+        result = solve(Polygon(outline.vertices, holes=list(outline.holes)), **_ga_options(args))
+        return _report(result, args, outline, holes=outline.holes)
     outline = image_outline(path, **_image_options(args))
     result = solve(outline.vertices, **_ga_options(args))
     return _report(result, args, outline)
@@ -205,11 +218,14 @@ def _parts_of_image(path: str, args: argparse.Namespace) -> list[Any]:
 
 def _hole_note(index: int, outline: Any) -> str:
     n = len(outline.holes)
-    return (
-        f"part {index} has {n} hole{'s' if n > 1 else ''}: grasped as a solid part (fcgrasp.Polygon has no holes)"
-        if n
-        else ""
-    )
+    return f"part {index} has {n} hole{'s' if n > 1 else ''}, kept as holes" if n else ""
+
+
+def _part_polygon(outline: Any) -> Any:
+    """The polygon of one part of a photo, with its holes."""
+    from .geometry import Polygon
+
+    return Polygon(outline.vertices, holes=list(outline.holes))
 
 
 def _image_parts(args: argparse.Namespace) -> int:
@@ -218,7 +234,7 @@ def _image_parts(args: argparse.Namespace) -> int:
     from .synth import solve_many
 
     parts = _parts_of_image(args.shape, args)
-    results = solve_many([p.vertices for p in parts], **_ga_options(args))
+    results = solve_many([_part_polygon(p) for p in parts], **_ga_options(args))
     records = [
         dict(part=i, pixels=p.pixels, holes=len(p.holes), **r.to_dict()) for i, (p, r) in enumerate(zip(parts, results))
     ]
@@ -242,7 +258,7 @@ def _image_parts(args: argparse.Namespace) -> int:
 
         plt = plot._pyplot()
         fig, ax = plt.subplots(figsize=(9, 7))
-        plot.grasps(results, ax=ax, background=parts[0])
+        plot.grasps(results, ax=ax, background=parts[0], holes=[p.holes for p in parts])
         fig.savefig(args.plot, dpi=120, bbox_inches="tight")
         plt.close(fig)
         if not args.json:
@@ -387,7 +403,7 @@ def _batch(args: argparse.Namespace) -> int:
             records = (
                 {"name": f"part {r['index']}", "pixels": parts[r["index"]].pixels, **r}
                 for r in solve_dataset(
-                    [p.vertices for p in parts], **options, client=client, chunk_size=chunk_size,
+                    [_part_polygon(p) for p in parts], **options, client=client, chunk_size=chunk_size,
                     threads=args.threads, fields=fields,
                 )
             )
@@ -462,6 +478,8 @@ def _add_image_arguments(p: argparse.ArgumentParser) -> None:
     im.add_argument("--threshold", type=float, help="grey level 0-255 between object and background (default Otsu's)")
     im.add_argument("--tolerance", type=float, help="largest distance of the outline from the polygon, in pixels")
     im.add_argument("--max-vertices", type=int, help="at most this many polygon vertices")
+    im.add_argument("--holes", action="store_true",
+                    help="keep the object's holes (fingers reach them with --approach top)")
 
 
 def _add_parts_arguments(p: argparse.ArgumentParser, all_flag: bool) -> None:

@@ -384,7 +384,14 @@ def nguyen(vertices: Any, construction: Any, ax: Any = None, *, title: bool = Tr
     return ax
 
 
-def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, names: Optional[Sequence[str]] = None) -> Any:
+def grasps(
+    results: Sequence[Any],
+    ax: Any = None,
+    *,
+    background: Any = None,
+    names: Optional[Sequence[str]] = None,
+    holes: Optional[Sequence[Any]] = None,
+) -> Any:
     """Draw several grasps (e.g. one per part of a photo) on one picture, each as
     :func:`grasp` draws it, with its name next to its centroid.
 
@@ -396,6 +403,9 @@ def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, na
         The picture under every grasp (see :func:`grasp`); the axes show all of it.
     names : sequence of str, optional
         A label per grasp (default ``part 0``, ``part 1``, ...).
+    holes : sequence, optional
+        Per grasp, its part's hole rings (or its :class:`fcgrasp.Polygon`), as
+        :func:`grasp` takes them.
 
     Returns
     -------
@@ -418,7 +428,8 @@ def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, na
     if len(names) != len(results):
         raise ValueError(f"{len(names)} names for {len(results)} results")
     for i, result in enumerate(results):
-        grasp(result, ax=ax, title=False, legend=False, background=background if i == 0 else None)
+        grasp(result, ax=ax, title=False, legend=False, background=background if i == 0 else None,
+              holes=None if holes is None else holes[i])
         c = np.asarray(result.centroid)
         ax.annotate(names[i], xy=c, xytext=(6, 6), textcoords="offset points", fontsize=8, color="#1b5e20", zorder=7)
     points = np.vstack([np.asarray(r.vertices) for r in results])
