@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from reference import FC_TOL, cone_wrenches, lp_force_closure  # noqa: F401
+from reference import lp_force_closure
 from shapely.geometry import LinearRing, Point
 from shapely.geometry import Polygon as ShapelyPolygon
 from shapely.ops import nearest_points
@@ -384,10 +384,12 @@ def test_bad_hole_arguments():
 @given(st.lists(st.lists(st.tuples(st.floats(-5, 9, allow_nan=False), st.floats(-5, 9, allow_nan=False)),
                          min_size=0, max_size=6), min_size=1, max_size=3))
 def test_random_holes_are_accepted_exactly_when_shapely_finds_them_valid_and_apart(holes):
+    message = ""
     try:
         p = fcgrasp.Polygon(SQUARE4, holes=holes)
     except fcgrasp.InvalidPolygonError as err:
-        assert str(err).startswith(("hole ", "edge ")) or "hole" in str(err)
+        message = str(err)
+        assert message.startswith(("hole ", "edge ")) or "hole" in message
         accepted = False
     else:
         accepted = True
@@ -409,7 +411,7 @@ def test_random_holes_are_accepted_exactly_when_shapely_finds_them_valid_and_apa
     elif valid:
         # Rejections of shapely-valid rings are the near-degenerate ones fcgrasp's
         # checks name: (nearly) zero area, a (nearly) collinear ring, a short edge.
-        assert any(word in str(err) for word in ("zero area", "zero length", "collinear")), str(err)
+        assert any(word in message for word in ("zero area", "zero length", "collinear")), message
 
 
 def test_cli_image_with_holes_grips_a_washer_from_inside(tmp_path, capsys):

@@ -93,7 +93,10 @@ impl PyPolygon {
         let py = slf.py();
         let vertices = slf.get().vertices(py)?;
         if slf.get().inner.n_holes() == 0 {
-            return Ok((slf.get_type().into_any(), (vertices,).into_pyobject(py)?.into_any()));
+            return Ok((
+                slf.get_type().into_any(),
+                (vertices,).into_pyobject(py)?.into_any(),
+            ));
         }
         let holes = crate::rings::polygon_holes(py, slf.get())?;
         let rebuild = py.import("fcgrasp._core")?.getattr("polygon_with_holes")?;

@@ -14,10 +14,7 @@ pub fn polygon_with_holes(
     holes: Vec<PyReadonlyArray2<'_, f64>>,
 ) -> PyResult<PyPolygon> {
     let exterior = points_of(&exterior)?;
-    let holes = holes
-        .iter()
-        .map(points_of)
-        .collect::<PyResult<Vec<_>>>()?;
+    let holes = holes.iter().map(points_of).collect::<PyResult<Vec<_>>>()?;
     let inner = py
         .detach(|| Polygon::with_holes(&exterior, &holes))
         .py(py)?;

@@ -70,8 +70,12 @@ fn contacts_on_a_bore_push_outwards_and_can_be_force_closure() {
         length: None,
         width: 8.0,
     };
-    assert!(contacts.iter().all(|c| is_reachable_from_above(&part, c, &fits)));
-    assert!(contacts.iter().all(|c| !is_reachable_from_above(&part, c, &too_wide)));
+    assert!(contacts
+        .iter()
+        .all(|c| is_reachable_from_above(&part, c, &fits)));
+    assert!(contacts
+        .iter()
+        .all(|c| !is_reachable_from_above(&part, c, &too_wide)));
 }
 
 #[test]
@@ -80,9 +84,18 @@ fn a_ring_is_gripped_from_inside_its_bore_by_fingers_from_above() {
     // fingers, and a 1-wide finger fits in it.
     let part = ring();
     for seed in [1, 2] {
-        let found = solve(&part, &settings(1.0, 0.4, Approach::Top, seed), &sequential()).unwrap();
+        let found = solve(
+            &part,
+            &settings(1.0, 0.4, Approach::Top, seed),
+            &sequential(),
+        )
+        .unwrap();
         let a = &found.analysis;
-        assert!(a.contacts.iter().all(|c| part.ring_of(c.edge) == 1), "{:?}", a.contacts);
+        assert!(
+            a.contacts.iter().all(|c| part.ring_of(c.edge) == 1),
+            "{:?}",
+            a.contacts
+        );
         assert!(a.force_closure, "seed {seed}");
         assert!(a.approachable.iter().all(|&r| r));
         assert_eq!(found.settings.approach, Approach::Top);
@@ -93,9 +106,18 @@ fn a_ring_is_gripped_from_inside_its_bore_by_fingers_from_above() {
 fn a_finger_wider_than_the_bore_grips_the_ring_outside() {
     let part = ring();
     for seed in [1, 2] {
-        let found = solve(&part, &settings(9.0, 0.3, Approach::Top, seed), &sequential()).unwrap();
+        let found = solve(
+            &part,
+            &settings(9.0, 0.3, Approach::Top, seed),
+            &sequential(),
+        )
+        .unwrap();
         let a = &found.analysis;
-        assert!(a.contacts.iter().all(|c| part.ring_of(c.edge) == 0), "{:?}", a.contacts);
+        assert!(
+            a.contacts.iter().all(|c| part.ring_of(c.edge) == 0),
+            "{:?}",
+            a.contacts
+        );
         assert!(a.approachable.iter().all(|&r| r));
     }
 }
@@ -103,8 +125,17 @@ fn a_finger_wider_than_the_bore_grips_the_ring_outside() {
 #[test]
 fn in_plane_fingers_never_end_on_the_bore() {
     let part = ring();
-    let found = solve(&part, &settings(0.0, 0.3, Approach::Normal, 3), &sequential()).unwrap();
-    assert!(found.analysis.contacts.iter().all(|c| part.ring_of(c.edge) == 0));
+    let found = solve(
+        &part,
+        &settings(0.0, 0.3, Approach::Normal, 3),
+        &sequential(),
+    )
+    .unwrap();
+    assert!(found
+        .analysis
+        .contacts
+        .iter()
+        .all(|c| part.ring_of(c.edge) == 0));
     assert!(found.analysis.approachable.iter().all(|&r| r));
 }
 
@@ -123,7 +154,8 @@ fn the_ga_samples_every_ring() {
     options.ga.generations = 2;
     options.alternatives = 60;
     let found = solve(&part, &options, &sequential()).unwrap();
-    let grasps = std::iter::once(&found.analysis).chain(found.alternatives.iter().map(|a| &a.analysis));
+    let grasps =
+        std::iter::once(&found.analysis).chain(found.alternatives.iter().map(|a| &a.analysis));
     for analysis in grasps {
         for c in &analysis.contacts {
             rings[part.ring_of(c.edge)] = true;

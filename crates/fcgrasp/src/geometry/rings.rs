@@ -100,14 +100,14 @@ fn first_touching_rings(rings: &[Valid]) -> Option<((usize, usize), (usize, usiz
     None
 }
 
-/// Whether `p` lies in the bounding box of `ring`.
-fn in_box(ring: &[Point2<f64>], p: &Point2<f64>) -> bool {
+/// The lower and upper corners of the bounding box of `ring`.
+fn bounding_box(ring: &[Point2<f64>]) -> (Point2<f64>, Point2<f64>) {
     let (mut lo, mut hi) = (ring[0], ring[0]);
     for q in ring {
         lo = lo.inf(q);
         hi = hi.sup(q);
     }
-    p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y
+    (lo, hi)
 }
 
 /// The index in the polygon's edge numbering of edge `local` of ring `ring`.
@@ -148,11 +148,13 @@ fn check_arrangement(rings: &[Valid]) -> Result<()> {
             )));
         }
     }
-    for r in 1..rings.len() {
-        let p = &rings[r].points[0];
-        for other in 1..rings.len() {
-            let ring = &rings[other].points;
-            if other != r && in_box(ring, p) && strictly_inside(ring, p) {
+    let boxes: Vec<(Point2<f64>, Point2<f64>)> =
+        rings.iter().map(|r| bounding_box(&r.points)).collect();
+    for (r, ring) in rings.iter().enumerate().skip(1) {
+        let p = &ring.points[0];
+        for (other, (around, (lo, hi))) in rings.iter().zip(&boxes).enumerate().skip(1) {
+            let in_box = p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+            if other != r && in_box && strictly_inside(&around.points, p) {
                 return Err(Error::InvalidPolygon(format!(
                     "{} lies inside {}; holes must not be nested",
                     ring_name(r),
@@ -317,8 +319,10 @@ mod tests {
                     let mid = p.point_on_edge(e, 0.5);
                     let inside = mid + p.inward_normal(e) * 0.1;
                     // Material: within the outer square and outside the hole.
-                    let in_outer = inside.x > 0.0 && inside.x < 4.0 && inside.y > 0.0 && inside.y < 4.0;
-                    let in_hole = inside.x > 1.0 && inside.x < 3.0 && inside.y > 1.0 && inside.y < 3.0;
+                    let in_outer =
+                        inside.x > 0.0 && inside.x < 4.0 && inside.y > 0.0 && inside.y < 4.0;
+                    let in_hole =
+                        inside.x > 1.0 && inside.x < 3.0 && inside.y > 1.0 && inside.y < 3.0;
                     assert!(in_outer && !in_hole, "edge {e}: {inside}");
                 }
             }
@@ -340,8 +344,14 @@ mod tests {
         // The last edge of each ring closes it.
         assert_eq!(p.edge(7), (Point2::new(1.0, 3.0), Point2::new(1.0, 1.0)));
         assert_eq!(p.edge(11), (Point2::new(5.0, 8.0), Point2::new(5.0, 5.0)));
-        assert_eq!((p.next_vertex(7), p.next_vertex(3), p.next_vertex(5)), (4, 0, 6));
-        assert_eq!((p.previous_edge(4), p.previous_edge(0), p.previous_edge(9)), (7, 3, 8));
+        assert_eq!(
+            (p.next_vertex(7), p.next_vertex(3), p.next_vertex(5)),
+            (4, 0, 6)
+        );
+        assert_eq!(
+            (p.previous_edge(4), p.previous_edge(0), p.previous_edge(9)),
+            (7, 3, 8)
+        );
         assert_eq!((p.ring_of(3), p.ring_of(4), p.ring_of(11)), (0, 1, 2));
         // Projection and ray casts see the holes.
         let proj = p.project(Point2::new(2.0, 2.2));
@@ -366,7 +376,11 @@ mod tests {
         assert!(p.ring_of(proj.edge) == 1, "{proj:?}");
         let proj = p.project(Point2::new(8.0, 0.1));
         assert!(p.ring_of(proj.edge) == 0, "{proj:?}");
-        assert!(p.cast_ray(Point2::new(0.0, 0.0), Vector2::new(0.0, 1.0), 100.0).unwrap() < 3.0);
+        assert!(
+            p.cast_ray(Point2::new(0.0, 0.0), Vector2::new(0.0, 1.0), 100.0)
+                .unwrap()
+                < 3.0
+        );
     }
 
     #[test]
@@ -379,24 +393,48 @@ mod tests {
         assert!(m.contains("strictly inside"), "{m}");
         let crossing = square(3., 1., 2.);
         let m = message(Polygon::with_holes(&outer, &[crossing]));
-        assert!(m.contains("of the exterior and edge") && m.contains("hole 0"), "{m}");
+        assert!(
+            m.contains("of the exterior and edge") && m.contains("hole 0"),
+            "{m}"
+        );
         let m = message(Polygon::with_holes(&outer, &[square(5., 5., 1.)]));
         assert!(m.contains("hole 0 lies outside the exterior"), "{m}");
-        let m = message(Polygon::with_holes(&outer, &[square(0.5, 0.5, 1.), square(1., 1., 1.)]));
-        assert!(m.contains("of hole 0 and edge") && m.contains("of hole 1 intersect"), "{m}");
+        let m = message(Polygon::with_holes(
+            &outer,
+            &[square(0.5, 0.5, 1.), square(1., 1., 1.)],
+        ));
+        assert!(
+            m.contains("of hole 0 and edge") && m.contains("of hole 1 intersect"),
+            "{m}"
+        );
         assert!(m.contains("disjoint"), "{m}");
-        let m = message(Polygon::with_holes(&outer, &[square(0.5, 0.5, 3.), square(1., 1., 1.)]));
+        let m = message(Polygon::with_holes(
+            &outer,
+            &[square(0.5, 0.5, 3.), square(1., 1., 1.)],
+        ));
         assert!(m.contains("hole 1 lies inside hole 0"), "{m}");
         let bowtie = vec![[1., 1.], [2., 2.], [2., 1.], [1., 2.]];
         let m = message(Polygon::with_holes(&outer, &[square(2.5, 2.5, 1.), bowtie]));
         assert!(m.starts_with("hole 1: edges 0 and 2 intersect"), "{m}");
-        let m = message(Polygon::with_holes(&outer, &[vec![[1., 1.], [2., 2.], [3., 3.]]]));
+        let m = message(Polygon::with_holes(
+            &outer,
+            &[vec![[1., 1.], [2., 2.], [3., 3.]]],
+        ));
         assert!(m.starts_with("hole 0:") && m.contains("zero area"), "{m}");
         let m = message(Polygon::with_holes(&outer, &[vec![[1., 1.], [2., 2.]]]));
         assert!(m.contains("hole 0: a polygon needs at least 3"), "{m}");
-        let m = message(Polygon::with_holes(&[[0., 0.], [1., 1.], [1., 0.], [0., 1.]], &[square(0.4, 0.1, 0.1)]));
-        assert!(m.starts_with("the exterior: edges 0 and 2 intersect"), "{m}");
-        let m = message(Polygon::with_holes(&outer, &[vec![[1., 1.], [f64::NAN, 2.], [2., 1.]]]));
+        let m = message(Polygon::with_holes(
+            &[[0., 0.], [1., 1.], [1., 0.], [0., 1.]],
+            &[square(0.4, 0.1, 0.1)],
+        ));
+        assert!(
+            m.starts_with("the exterior: edges 0 and 2 intersect"),
+            "{m}"
+        );
+        let m = message(Polygon::with_holes(
+            &outer,
+            &[vec![[1., 1.], [f64::NAN, 2.], [2., 1.]]],
+        ));
         assert!(m.starts_with("hole 0: vertex 1"), "{m}");
     }
 
@@ -404,7 +442,10 @@ mod tests {
     fn no_holes_is_the_plain_polygon() {
         let plain = Polygon::new(&square(0., 0., 4.)).unwrap();
         let same = Polygon::with_holes(&square(0., 0., 4.), &[]).unwrap();
-        assert_eq!((plain.area(), plain.centroid(), plain.rho()), (same.area(), same.centroid(), same.rho()));
+        assert_eq!(
+            (plain.area(), plain.centroid(), plain.rho()),
+            (same.area(), same.centroid(), same.rho())
+        );
         assert!(same.is_convex() && same.n_holes() == 0);
         assert_eq!(same.ring_edges(0), 0..4);
     }
