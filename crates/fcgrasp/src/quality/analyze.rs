@@ -43,7 +43,7 @@ crate::record! {
         pub focus_offset: f64,
         /// Grasping margin of each finger |2t - 1| (k,): 0 at the edge midpoint, 1 at a vertex; lower is better.
         pub margins: Vec<f64>,
-        /// Whether the finger can reach each contact along its outward normal (k,); always True on a convex polygon unless a finger of width w sits closer than w / 2 to a corner.
+        /// Whether the finger can reach each contact along its outward normal (k,); always True on a convex polygon unless a finger of width w sits closer than w / 2 to a corner, never on a hole (from above instead in a solve with approach "top").
         pub approachable: Vec<bool>,
         /// Paper measure 1: every force can stay inside its friction cone (equilibrium at mu); True is fit.
         pub force_arrangement_fit: bool,

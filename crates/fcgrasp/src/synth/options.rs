@@ -151,7 +151,7 @@ crate::record! {
         pub quality: QualitySettings => flatten,
         /// GA settings, including the seed.
         pub ga: GaConfig => flatten,
-        /// The approach check: "normal" (fingers must reach their contacts along the outward normal), "none", or None ("normal" on non-convex polygons).
+        /// The approach check: "normal" (fingers must reach their contacts along the outward normal), "top" (fingers lowered from above, a disc of finger_width that must fit outside the material: holes reachable), "none", or None ("normal" on non-convex polygons).
         pub approach: Approach,
         /// Least arc length along the boundary between any two contacts, in the polygon's units (None: finger_width when it is set, else 1 % of the perimeter; 0: no limit).
         pub min_spacing: Option<f64>,
