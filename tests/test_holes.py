@@ -432,3 +432,29 @@ def test_cli_image_with_holes_grips_a_washer_from_inside(tmp_path, capsys):
     result = json.loads(captured.out)
     assert result["force_closure"] is True and all(result["approachable"])
     assert (tmp_path / "washer_grasp.png").stat().st_size > 0
+
+
+def test_the_explorer_refuses_a_part_with_holes_by_name(tmp_path):
+    from fcgrasp.explore import load_part
+
+    (tmp_path / "washer.json").write_text(json.dumps(fcgrasp.Polygon(SQUARE4, holes=[square(1, 1, 2)]).to_dict()))
+    with pytest.raises(fcgrasp.InvalidPolygonError, match=r"washer\.json: the part has 1 hole"):
+        load_part(str(tmp_path / "washer.json"))
+    assert load_part("square").vertices.shape == (4, 2)
+
+
+extreme = st.one_of(st.floats(-10, 10), st.just(0.0), st.just(float("nan")), st.just(float("inf")),
+                    st.just(1e300), st.just(1e-300), st.floats(allow_nan=True, allow_infinity=True))
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.tuples(extreme, extreme), min_size=0, max_size=6),
+       st.lists(st.lists(st.tuples(extreme, extreme), min_size=0, max_size=6), min_size=0, max_size=3))
+def test_arbitrary_rings_never_crash(exterior, holes):
+    # Any input gives a polygon or an InvalidPolygonError, never another exception.
+    try:
+        p = fcgrasp.Polygon(exterior if exterior else np.zeros((0, 2)), holes=holes)
+    except fcgrasp.InvalidPolygonError:
+        return
+    assert p.area > 0 and np.all(np.isfinite(p.centroid)) and p.rho > 0
+    assert len(p.holes) == len(holes)

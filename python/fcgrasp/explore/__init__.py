@@ -57,6 +57,20 @@ class Part:
                 "image_size": list(self.size) if self.size else None}
 
 
+def _solid(name: str, shape: Any) -> Any:
+    """``shape``'s vertices; a part with holes (a :class:`fcgrasp.Polygon` from
+    :func:`fcgrasp.io.load_shape`) is refused: the page draws one outline."""
+    holes = getattr(shape, "holes", None)
+    if holes:
+        from ..errors import InvalidPolygonError
+
+        raise InvalidPolygonError(
+            f"{name}: the part has {len(holes)} hole(s), which the explorer cannot show; "
+            "grasp it with fcgrasp.solve or `fcgrasp solve` (docs/holes.md)"
+        )
+    return shape
+
+
 def load_part(spec: Optional[str], data: Optional[bytes] = None, **image_options: Any) -> Part:
     """A gallery name, a vertices file or a photo (path ``spec``, or its bytes ``data``
     with ``spec`` the file name) as a :class:`Part`.
@@ -76,7 +90,7 @@ def load_part(spec: Optional[str], data: Optional[bytes] = None, **image_options
         if suffix in IMAGE_TYPES and Path(spec).exists():
             data = Path(spec).read_bytes()
         else:
-            return Part(Path(spec).name, load_shape(spec))
+            return Part(Path(spec).name, _solid(spec, load_shape(spec)))
     with tempfile.TemporaryDirectory() as folder:
         path = Path(folder) / ("upload" + (suffix if suffix in IMAGE_TYPES or suffix in (".json", ".txt", ".geojson")
                                            else ".txt"))
@@ -86,7 +100,7 @@ def load_part(spec: Optional[str], data: Optional[bytes] = None, **image_options
             h, w = outline.image.shape[:2]
             url = f"data:{IMAGE_TYPES[suffix]};base64," + base64.b64encode(data).decode()
             return Part(Path(spec).name, outline.vertices, url, (w, h))
-        return Part(Path(spec).name, load_shape(path))
+        return Part(Path(spec).name, _solid(spec, load_shape(path)))
 
 
 def _number(body: dict[str, Any], name: str, default: Any, lo: float, hi: float, integer: bool = False) -> Any:
