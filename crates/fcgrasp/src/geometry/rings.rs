@@ -63,8 +63,10 @@ struct RingEdge {
 }
 
 /// The first pair of edges of different rings that share a point, as
-/// `(ring, local edge)` pairs, in the order of their x-extents' left ends; `None`
-/// when the rings are pairwise disjoint. Each ring must be simple already.
+/// `(ring, local edge)` pairs, in the order of their extents' lower ends along the
+/// swept axis; `None` when the rings are pairwise disjoint. Each ring must be simple
+/// already. The sweep tests every pair of edges of different rings whose extents
+/// overlap along both axes: O(n log n) plus those pairs.
 fn first_touching_rings(rings: &[Valid]) -> Option<((usize, usize), (usize, usize))> {
     let mut edges: Vec<RingEdge> = Vec::new();
     for (ring, valid) in rings.iter().enumerate() {
@@ -76,6 +78,18 @@ fn first_touching_rings(rings: &[Valid]) -> Option<((usize, usize), (usize, usiz
             a: pts[local],
             b: pts[(local + 1) % n],
         }));
+    }
+    // Sweep along the axis the edges extend less along (a comb of long horizontal
+    // teeth is swept along y, where few edges overlap): turning the points by a right
+    // angle, (x, y) -> (y, -x), is exact and keeps every orientation.
+    let (along_x, along_y) = edges.iter().fold((0.0, 0.0), |(x, y), e| {
+        (x + (e.b.x - e.a.x).abs(), y + (e.b.y - e.a.y).abs())
+    });
+    if along_y < along_x {
+        for e in &mut edges {
+            e.a = Point2::new(e.a.y, -e.a.x);
+            e.b = Point2::new(e.b.y, -e.b.x);
+        }
     }
     let min_x = |e: &RingEdge| e.a.x.min(e.b.x);
     edges.sort_by(|p, q| min_x(p).partial_cmp(&min_x(q)).unwrap_or(Ordering::Equal));
@@ -389,7 +403,7 @@ mod tests {
         // Touching the exterior at a vertex of the hole on edge 0.
         let touching = vec![[2.0, 0.0], [3.0, 1.0], [1.0, 1.0]];
         let m = message(Polygon::with_holes(&outer, &[touching]));
-        assert!(m.contains("edge 0 of the exterior and edge 2 of hole 0 intersect (edges 0 and 6 of the polygon)"), "{m}");
+        assert!(m.contains("edge 0 of the exterior and edge 0 of hole 0 intersect (edges 0 and 4 of the polygon)"), "{m}");
         assert!(m.contains("strictly inside"), "{m}");
         let crossing = square(3., 1., 2.);
         let m = message(Polygon::with_holes(&outer, &[crossing]));
@@ -436,6 +450,28 @@ mod tests {
             &[vec![[1., 1.], [f64::NAN, 2.], [2., 1.]]],
         ));
         assert!(m.starts_with("hole 0: vertex 1"), "{m}");
+    }
+
+    #[test]
+    fn a_comb_of_long_teeth_with_a_hole_in_its_spine_is_swept_along_its_teeth() {
+        // 20,000 teeth 990 long: along x every tooth overlaps every other.
+        let teeth = 20_000;
+        let mut outer = vec![[0.0, 0.0]];
+        for k in 0..teeth {
+            let y = 2.0 * k as f64;
+            outer.extend([[1000.0, y], [1000.0, y + 1.0]]);
+            if k + 1 < teeth {
+                outer.extend([[10.0, y + 1.0], [10.0, y + 2.0]]);
+            }
+        }
+        outer.push([0.0, 2.0 * teeth as f64 - 1.0]);
+        let top = 2.0 * teeth as f64 - 1.5;
+        let hole = vec![[2.0, 0.5], [8.0, 0.5], [8.0, top], [2.0, top]];
+        let p = Polygon::with_holes(&outer, &[hole]).unwrap();
+        assert_eq!(p.n_holes(), 1);
+        let crossing = vec![[12.0, 0.5], [20.0, 0.5], [20.0, 1.5], [12.0, 1.5]];
+        let m = message(Polygon::with_holes(&outer, &[crossing]));
+        assert!(m.contains("of the exterior and edge"), "{m}");
     }
 
     #[test]
