@@ -39,6 +39,8 @@ def _split_holes(vertices: Any) -> tuple[Any, list[Any]]:
     shapely-like polygon (``exterior.coords``, ``interiors``), a GeoJSON Polygon or
     Feature (inner rings), a dict ``{"vertices": ..., "holes": [...]}``, or an object
     with ``vertices`` and ``holes`` attributes (an image outline, a CAD shape)."""
+    if isinstance(vertices, (np.ndarray, list)):
+        return vertices, []
     if isinstance(vertices, dict):
         if vertices.get("type") == "Feature":
             vertices = vertices.get("geometry") or {}
@@ -54,7 +56,7 @@ def _split_holes(vertices: Any) -> tuple[Any, list[Any]]:
     if exterior is not None and hasattr(exterior, "coords"):
         interiors = getattr(vertices, "interiors", None) or ()
         return list(exterior.coords), [list(ring.coords) for ring in interiors]
-    if hasattr(vertices, "holes") and hasattr(vertices, "vertices") and not isinstance(vertices, np.ndarray):
+    if hasattr(vertices, "holes") and hasattr(vertices, "vertices"):
         return vertices.vertices, list(vertices.holes)
     return vertices, []
 
