@@ -179,8 +179,6 @@ def test_parts_bad_input_is_named():
         fcgrasp.image_outlines(mask, min_area=0)
     with pytest.raises(TypeError, match="min_area"):
         fcgrasp.image_outlines(mask, min_area=2.5)
-    with pytest.raises(fcgrasp.InvalidArgumentError, match="holes"):
-        fcgrasp.polygons_from_image(mask, min_area=1, holes=True)
 
 
 def three_part_photo(path):
@@ -210,7 +208,7 @@ def test_cli_image_all_grasps_every_part_on_one_picture(tmp_path, capsys):
     records = json.loads(captured.out)
     assert [r["part"] for r in records] == [0, 1, 2]
     assert [r["holes"] for r in records] == [1, 0, 0]
-    assert "part 0 has 1 hole" in captured.err
+    assert "part 0 has 1 hole, kept as holes" in captured.err
     assert all(r["force_closure"] for r in records)
     assert plot.stat().st_size > 0
     assert len((tmp_path / "parts.jsonl").read_text().splitlines()) == 3

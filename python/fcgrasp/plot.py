@@ -86,6 +86,7 @@ def grasp(
     legend: bool = True,
     background: Any = None,
     regions: Any = False,
+    holes: Any = None,
 ) -> Any:
     """Draw a grasp: polygon, contacts, friction cones, equilibrium forces (arrows),
     centroid and focus, with a legend and the key numbers in the title.
@@ -108,6 +109,9 @@ def grasp(
         True: draw the grasp's independent contact regions
         (:func:`fcgrasp.contact_regions`, uniform) as thick segments along the edges;
         or the :class:`fcgrasp.ContactRegions` to draw.
+    holes : list of array-like (m, 2) or Polygon, optional
+        The part's hole rings, drawn cut out of it (a result carries the exterior
+        only); a :class:`fcgrasp.Polygon` gives its ``holes``.
 
     Returns
     -------
@@ -116,6 +120,8 @@ def grasp(
     Examples
     --------
     >>> import fcgrasp, fcgrasp.plot
+    >>> ring = fcgrasp.Polygon([[0, 0], [6, 0], [6, 6], [0, 6]], holes=[[[2, 2], [4, 2], [4, 4], [2, 4]]])
+    >>> ax = fcgrasp.plot.grasp(fcgrasp.analyze(ring, [[3, 2], [4, 3], [2, 3.5]]), holes=ring)
     >>> r = fcgrasp.solve(fcgrasp.shapes.get("l_shape"), seed=1)
     >>> ax = fcgrasp.plot.grasp(r)
     >>> ax.figure.savefig("/tmp/l_shape_grasp.png")
@@ -133,6 +139,13 @@ def grasp(
     else:
         ax.fill(closed[:, 0], closed[:, 1], color="#dfe7f2", zorder=0)
         ax.plot(closed[:, 0], closed[:, 1], color="#34495e", lw=1.5, zorder=1, label="object")
+    rings = getattr(holes, "holes", holes) if holes is not None else ()
+    for ring in rings:
+        ring = np.asarray(ring, dtype=float)
+        loop = np.vstack([ring, ring[:1]])
+        if not on_image:
+            ax.fill(loop[:, 0], loop[:, 1], color=ax.get_facecolor(), zorder=0.5)
+        ax.plot(loop[:, 0], loop[:, 1], color="#03a9f4" if on_image else "#34495e", lw=1.5, zorder=1)
     contacts, normals = np.asarray(result.contacts), np.asarray(result.normals)
     half_angle = math.atan(result.mu)
     cone = "#ffb74d" if on_image else "#e67e22"
@@ -371,7 +384,14 @@ def nguyen(vertices: Any, construction: Any, ax: Any = None, *, title: bool = Tr
     return ax
 
 
-def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, names: Optional[Sequence[str]] = None) -> Any:
+def grasps(
+    results: Sequence[Any],
+    ax: Any = None,
+    *,
+    background: Any = None,
+    names: Optional[Sequence[str]] = None,
+    holes: Optional[Sequence[Any]] = None,
+) -> Any:
     """Draw several grasps (e.g. one per part of a photo) on one picture, each as
     :func:`grasp` draws it, with its name next to its centroid.
 
@@ -383,6 +403,9 @@ def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, na
         The picture under every grasp (see :func:`grasp`); the axes show all of it.
     names : sequence of str, optional
         A label per grasp (default ``part 0``, ``part 1``, ...).
+    holes : sequence, optional
+        Per grasp, its part's hole rings (or its :class:`fcgrasp.Polygon`), as
+        :func:`grasp` takes them.
 
     Returns
     -------
@@ -405,7 +428,8 @@ def grasps(results: Sequence[Any], ax: Any = None, *, background: Any = None, na
     if len(names) != len(results):
         raise ValueError(f"{len(names)} names for {len(results)} results")
     for i, result in enumerate(results):
-        grasp(result, ax=ax, title=False, legend=False, background=background if i == 0 else None)
+        grasp(result, ax=ax, title=False, legend=False, background=background if i == 0 else None,
+              holes=None if holes is None else holes[i])
         c = np.asarray(result.centroid)
         ax.annotate(names[i], xy=c, xytext=(6, 6), textcoords="offset points", fontsize=8, color="#1b5e20", zorder=7)
     points = np.vstack([np.asarray(r.vertices) for r in results])

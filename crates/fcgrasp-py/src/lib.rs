@@ -15,6 +15,7 @@ mod nguyen;
 mod quality;
 mod record;
 mod regions;
+mod rings;
 mod snap;
 mod synth;
 
@@ -103,6 +104,11 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(closure::_is_force_closure_direct, m)?)?;
     m.add_function(wrap_pyfunction!(closure::_is_equilibrium_direct, m)?)?;
     m.add_function(wrap_pyfunction!(closure::_epsilon_direct, m)?)?;
+
+    m.add_function(wrap_pyfunction!(rings::polygon_with_holes, m)?)?;
+    m.add_function(wrap_pyfunction!(rings::polygon_holes, m)?)?;
+    m.add_function(wrap_pyfunction!(rings::edge_rings, m)?)?;
+    m.add_function(wrap_pyfunction!(rings::reachable_from_above, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     let py = m.py();
     record::install::<quality::PyGraspAnalysis>(py, 0)?;

@@ -64,7 +64,11 @@ impl Contact {
             )));
         }
         if !off_vertex(t) {
-            let vertex = if t < 0.5 { edge } else { (edge + 1) % n };
+            let vertex = if t < 0.5 {
+                edge
+            } else {
+                polygon.next_vertex(edge)
+            };
             return Err(Error::InvalidContact(format!(
                 "the contact on edge {edge} at t = {t} is at vertex {vertex}, where the normal is undefined"
             )));

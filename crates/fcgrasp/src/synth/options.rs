@@ -82,10 +82,14 @@ pub enum Approach {
     Normal,
     /// No approach check.
     Off,
+    /// Penalise each contact that a finger lowered from above cannot reach (see
+    /// [`crate::approach::is_reachable_from_above`]): a hole's boundary is reachable
+    /// where the finger fits in the hole.
+    Top,
 }
 
 impl Approach {
-    /// Parses `"auto"`, `"normal"` or `"none"`.
+    /// Parses `"auto"`, `"normal"`, `"top"` or `"none"`.
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] naming `approach` for any other name.
@@ -101,9 +105,10 @@ impl Approach {
             "auto" => Ok(Approach::Auto),
             "normal" => Ok(Approach::Normal),
             "none" => Ok(Approach::Off),
+            "top" => Ok(Approach::Top),
             other => Err(Error::argument(
                 "approach",
-                format!("unknown approach {other:?}; expected \"normal\", \"none\", or \"auto\" or None (normal on non-convex polygons)"),
+                format!("unknown approach {other:?}; expected \"normal\", \"top\", \"none\", or \"auto\" or None (normal on non-convex polygons)"),
             )),
         }
     }
@@ -117,12 +122,13 @@ impl Approach {
         }
     }
 
-    /// The approach's name (`"auto"`, `"normal"`, `"none"`).
+    /// The approach's name (`"auto"`, `"normal"`, `"top"`, `"none"`).
     pub fn name(self) -> &'static str {
         match self {
             Approach::Auto => "auto",
             Approach::Normal => "normal",
             Approach::Off => "none",
+            Approach::Top => "top",
         }
     }
 }
@@ -145,7 +151,7 @@ crate::record! {
         pub quality: QualitySettings => flatten,
         /// GA settings, including the seed.
         pub ga: GaConfig => flatten,
-        /// The approach check: "normal" (fingers must reach their contacts along the outward normal), "none", or None ("normal" on non-convex polygons).
+        /// The approach check: "normal" (fingers must reach their contacts along the outward normal), "top" (fingers lowered from above, a disc of finger_width that must fit outside the material: holes reachable), "none", or None ("normal" on non-convex polygons).
         pub approach: Approach,
         /// Least arc length along the boundary between any two contacts, in the polygon's units (None: finger_width when it is set, else 1 % of the perimeter; 0: no limit).
         pub min_spacing: Option<f64>,
