@@ -207,7 +207,7 @@ def test_cli_image_all_grasps_every_part_on_one_picture(tmp_path, capsys):
     assert code == 0, captured.err
     records = json.loads(captured.out)
     assert [r["part"] for r in records] == [0, 1, 2]
-    assert [r["holes"] for r in records] == [1, 0, 0]
+    assert [len(r["holes"]) for r in records] == [1, 0, 0]
     assert "part 0 has 1 hole, kept as holes" in captured.err
     assert all(r["force_closure"] for r in records)
     assert plot.stat().st_size > 0

@@ -241,7 +241,7 @@ def _image_parts(args: argparse.Namespace) -> int:
     parts = _parts_of_image(args.shape, args)
     results = solve_many([_part_polygon(p) for p in parts], **_ga_options(args))
     records = [
-        dict(part=i, pixels=p.pixels, holes=len(p.holes), **r.to_dict()) for i, (p, r) in enumerate(zip(parts, results))
+        dict(part=i, pixels=p.pixels, **r.to_dict()) for i, (p, r) in enumerate(zip(parts, results))
     ]
     if args.json:
         print(json.dumps(records, indent=2))

@@ -110,8 +110,8 @@ def grasp(
         (:func:`fcgrasp.contact_regions`, uniform) as thick segments along the edges;
         or the :class:`fcgrasp.ContactRegions` to draw.
     holes : list of array-like (m, 2) or Polygon, optional
-        The part's hole rings, drawn cut out of it (a result carries the exterior
-        only); a :class:`fcgrasp.Polygon` gives its ``holes``.
+        The part's hole rings, drawn cut out of it; a :class:`fcgrasp.Polygon` gives
+        its ``holes``. Default: the result's own ``holes``.
 
     Returns
     -------
@@ -121,7 +121,7 @@ def grasp(
     --------
     >>> import fcgrasp, fcgrasp.plot
     >>> ring = fcgrasp.Polygon([[0, 0], [6, 0], [6, 6], [0, 6]], holes=[[[2, 2], [4, 2], [4, 4], [2, 4]]])
-    >>> ax = fcgrasp.plot.grasp(fcgrasp.analyze(ring, [[3, 2], [4, 3], [2, 3.5]]), holes=ring)
+    >>> ax = fcgrasp.plot.grasp(fcgrasp.analyze(ring, [[3, 2], [4, 3], [2, 3.5]]))
     >>> r = fcgrasp.solve(fcgrasp.shapes.get("l_shape"), seed=1)
     >>> ax = fcgrasp.plot.grasp(r)
     >>> ax.figure.savefig("/tmp/l_shape_grasp.png")
@@ -139,7 +139,9 @@ def grasp(
     else:
         ax.fill(closed[:, 0], closed[:, 1], color="#dfe7f2", zorder=0)
         ax.plot(closed[:, 0], closed[:, 1], color="#34495e", lw=1.5, zorder=1, label="object")
-    rings = getattr(holes, "holes", holes) if holes is not None else ()
+    if holes is None:
+        holes = getattr(result, "holes", ())
+    rings = getattr(holes, "holes", holes)
     for ring in rings:
         ring = np.asarray(ring, dtype=float)
         loop = np.vstack([ring, ring[:1]])

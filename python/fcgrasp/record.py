@@ -86,6 +86,8 @@ def from_json(field: Field, value: Any, rows: int) -> Any:
         return np.array([[_float(x, math.nan) for x in row] for row in value], dtype=float)
     if kind == "pairs":
         return tuple(tuple(int(i) for i in pair) for pair in value)
+    if kind == "rings":
+        return [np.array([[_float(x, math.nan) for x in row] for row in ring], dtype=float).reshape(-1, 2) for ring in value]
     if kind == "indices":
         return np.array(value, dtype=np.int64)
     if kind == "flags":
@@ -185,5 +187,6 @@ def parquet_type(pa: Any, field: Optional[Field]) -> Any:
         "point": pa.list_(f64),
         "indices": pa.list_(pa.int64()),
         "pairs": pa.list_(pa.list_(pa.int64())),
+        "rings": pa.list_(pa.list_(pa.list_(f64))),
         "flags": pa.list_(pa.bool_()),
     }.get(field.kind)

@@ -407,14 +407,14 @@ def _verdict(r: Any) -> str:
 
 def _analysis_figure(a: Any) -> Figure:
     panel = Panel()
-    draw_polygon(panel, a.vertices)
+    draw_polygon(panel, a.vertices, a.holes)
     draw_grasp(panel, a)
     return Figure([panel], caption=_verdict(a))
 
 
 def _result_figure(r: Any) -> Figure:
     grasp = Panel(title=f"objective {r.objective!r}, fitness {r.fitness:.3g}")
-    draw_polygon(grasp, r.vertices)
+    draw_polygon(grasp, r.vertices, r.holes)
     draw_grasp(grasp, r)
     chart = Panel(width=240, height=320, title="convergence (best, mean; log)")
     draw_convergence(chart, r.history)
@@ -434,7 +434,7 @@ def _nguyen_figure(g: Any) -> Figure:
 
 def _regions_figure(r: Any) -> Figure:
     panel = Panel()
-    draw_polygon(panel, r.vertices)
+    draw_polygon(panel, r.vertices, r.holes)
     for low, high in np.asarray(r.ends, dtype=float):
         if np.all(np.isfinite([low, high])):
             panel.line([low, high], stroke=REGION, width=4, label="contact region")

@@ -109,13 +109,13 @@ impl PyGraspAnalysis {
         Ok(self.data.inner.paper_fitness)
     }
 
-    /// Pickle support: the polygon's vertices and the analysis, field by field.
+    /// Pickle support: the polygon's rings and the analysis, field by field.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
         let this = slf.get();
         record::reduce(
             slf.py(),
             "_restore_analysis",
-            &this.data.frame.vertices,
+            &this.data.frame,
             &this.data.inner,
         )
     }
@@ -139,11 +139,10 @@ impl PyGraspAnalysis {
 #[pyfunction]
 pub fn _restore_analysis(
     py: Python<'_>,
-    vertices: &Bound<'_, PyAny>,
+    polygon: &Bound<'_, PyAny>,
     analysis: &Bound<'_, PyAny>,
 ) -> PyResult<PyGraspAnalysis> {
-    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
-    let polygon = fcgrasp::Polygon::new(&vertices).py(py)?;
+    let polygon = record::polygon_from_state(py, polygon)?;
     Ok(PyGraspAnalysis::new(
         record::from_state(analysis)?,
         &polygon,

@@ -111,6 +111,13 @@ pub fn to_python<'py>(
                 .collect::<PyResult<Vec<_>>>()?;
             PyTuple::new(py, tuples)?.into_any()
         }
+        Value::Rings(rings) => {
+            let arrays = rings
+                .iter()
+                .map(|ring| points_array(py, ring))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyList::new(py, arrays)?.into_any()
+        }
         Value::Record(_) | Value::Records(_) => to_json(py, field, value)?,
         Value::Missing if field.missing_as_rows => {
             points_array(py, &vec![[f64::NAN, f64::NAN]; rows])?
@@ -167,6 +174,13 @@ pub fn to_json<'py>(py: Python<'py>, field: &Field, value: &Value) -> PyResult<B
             PyList::new(py, lists)?.into_any()
         }
         Value::Flags(x) => PyList::new(py, x)?.into_any(),
+        Value::Rings(rings) => {
+            let items = rings
+                .iter()
+                .map(|ring| json_rows(py, ring))
+                .collect::<PyResult<Vec<_>>>()?;
+            PyList::new(py, items)?.into_any()
+        }
         Value::Record(values) => {
             let nested = field.nested.map(|f| f()).unwrap_or_default();
             dict(py, &nested, values)?.into_any()
@@ -272,11 +286,24 @@ pub type Reduced<'py> = (Bound<'py, PyAny>, (Bound<'py, PyAny>, Bound<'py, PyAny
 pub fn reduce<'py, T: serde::Serialize>(
     py: Python<'py>,
     restore: &str,
-    vertices: &[[f64; 2]],
+    frame: &PolygonFrame,
     value: &T,
 ) -> PyResult<Reduced<'py>> {
     let restore = py.import("fcgrasp._core")?.getattr(restore)?;
-    Ok((restore, (state(py, &vertices)?, state(py, value)?)))
+    let polygon = (&frame.vertices, &frame.holes);
+    Ok((restore, (state(py, &polygon)?, state(py, value)?)))
+}
+
+/// The polygon of a result pickled by [`reduce`]: its exterior and holes (or, from
+/// an older pickle, its vertices alone), validated again.
+pub fn polygon_from_state(py: Python<'_>, state: &Bound<'_, PyAny>) -> PyResult<Polygon> {
+    let (vertices, holes): (Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>) =
+        match from_state::<(Vec<[f64; 2]>, Vec<Vec<[f64; 2]>>)>(state) {
+            Ok(rings) => rings,
+            Err(_) => (from_state(state)?, Vec::new()),
+        };
+    use crate::error::IntoPyResult;
+    Polygon::with_holes(&vertices, &holes).py(py)
 }
 
 /// A core value back from [`state`]'s data.

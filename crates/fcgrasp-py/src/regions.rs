@@ -65,13 +65,13 @@ impl PyContactRegions {
             .into_any())
     }
 
-    /// Pickle support: the polygon's vertices and the regions, field by field.
+    /// Pickle support: the polygon's rings and the regions, field by field.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
         let this = slf.get();
         record::reduce(
             slf.py(),
             "_restore_regions",
-            &this.data.frame.vertices,
+            &this.data.frame,
             &this.data.inner,
         )
     }
@@ -94,11 +94,10 @@ impl PyContactRegions {
 #[pyfunction]
 pub fn _restore_regions(
     py: Python<'_>,
-    vertices: &Bound<'_, PyAny>,
+    polygon: &Bound<'_, PyAny>,
     regions: &Bound<'_, PyAny>,
 ) -> PyResult<PyContactRegions> {
-    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
-    let polygon = fcgrasp::Polygon::new(&vertices).py(py)?;
+    let polygon = record::polygon_from_state(py, polygon)?;
     Ok(PyContactRegions::new(
         record::from_state(regions)?,
         &polygon,
@@ -187,13 +186,13 @@ impl PyRobustQuality {
         self.record_dict(py)
     }
 
-    /// Pickle support: the polygon's vertices and the estimate, field by field.
+    /// Pickle support: the polygon's rings and the estimate, field by field.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
         let this = slf.get();
         record::reduce(
             slf.py(),
             "_restore_robust",
-            &this.data.frame.vertices,
+            &this.data.frame,
             &this.data.inner,
         )
     }
@@ -217,11 +216,10 @@ impl PyRobustQuality {
 #[pyfunction]
 pub fn _restore_robust(
     py: Python<'_>,
-    vertices: &Bound<'_, PyAny>,
+    polygon: &Bound<'_, PyAny>,
     quality: &Bound<'_, PyAny>,
 ) -> PyResult<PyRobustQuality> {
-    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
-    let polygon = fcgrasp::Polygon::new(&vertices).py(py)?;
+    let polygon = record::polygon_from_state(py, polygon)?;
     Ok(PyRobustQuality {
         data: Framed::new(record::from_state(quality)?, &polygon),
     })

@@ -72,13 +72,13 @@ impl PySolution {
         self.record_dict(py)
     }
 
-    /// Pickle support: the polygon's vertices and the solution, field by field.
+    /// Pickle support: the polygon's rings and the solution, field by field.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
         let this = slf.get();
         record::reduce(
             slf.py(),
             "_restore_solution",
-            &this.data.frame.vertices,
+            &this.data.frame,
             &this.data.inner,
         )
     }
@@ -130,11 +130,11 @@ impl PyAlternative {
         self.record_dict(py)
     }
 
-    /// Pickle support: the polygon's vertices and the alternative, field by field.
+    /// Pickle support: the polygon's rings and the alternative, field by field.
     fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<record::Reduced<'py>> {
         let this = slf.get();
-        let vertices: Vec<[f64; 2]> = this.polygon.vertices().iter().map(|p| [p.x, p.y]).collect();
-        record::reduce(slf.py(), "_restore_alternative", &vertices, &this.inner)
+        let frame = fcgrasp::PolygonFrame::of(&this.polygon);
+        record::reduce(slf.py(), "_restore_alternative", &frame, &this.inner)
     }
 
     fn __repr__(&self) -> String {
@@ -164,11 +164,10 @@ impl PyAlternative {
 #[pyfunction]
 pub fn _restore_alternative(
     py: Python<'_>,
-    vertices: &Bound<'_, PyAny>,
+    polygon: &Bound<'_, PyAny>,
     alternative: &Bound<'_, PyAny>,
 ) -> PyResult<PyAlternative> {
-    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
-    let polygon = Polygon::new(&vertices).py(py)?;
+    let polygon = record::polygon_from_state(py, polygon)?;
     Ok(PyAlternative {
         inner: record::from_state(alternative)?,
         polygon,
@@ -184,11 +183,10 @@ pub fn install_alternative(py: Python<'_>) -> PyResult<()> {
 #[pyfunction]
 pub fn _restore_solution(
     py: Python<'_>,
-    vertices: &Bound<'_, PyAny>,
+    polygon: &Bound<'_, PyAny>,
     solution: &Bound<'_, PyAny>,
 ) -> PyResult<PySolution> {
-    let vertices: Vec<[f64; 2]> = record::from_state(vertices)?;
-    let polygon = Polygon::new(&vertices).py(py)?;
+    let polygon = record::polygon_from_state(py, polygon)?;
     Ok(PySolution::new(record::from_state(solution)?, polygon))
 }
 

@@ -43,6 +43,8 @@ pub enum Kind {
     Matrix,
     /// Pairs of edge indices (Nguyen's pairing `((e1, e2), (e3, e4))`).
     Pairs,
+    /// A list of closed rings of points, each `(m, 2)` (a polygon's holes).
+    Rings,
     /// A nested record (its columns are the record's own).
     Record,
     /// A list of nested records of one type (its columns are each record's own).
@@ -70,6 +72,7 @@ impl Kind {
             Kind::Point => "point",
             Kind::Matrix => "matrix",
             Kind::Pairs => "pairs",
+            Kind::Rings => "rings",
             Kind::Record => "record",
             Kind::Records => "records",
         }
@@ -125,6 +128,8 @@ pub enum Value {
     Matrix(Vec<Vec<f64>>),
     /// [`Kind::Pairs`].
     Pairs(Vec<[usize; 2]>),
+    /// [`Kind::Rings`].
+    Rings(Vec<Vec<[f64; 2]>>),
     /// [`Kind::Record`]: the nested record's values, in its column order.
     Record(Vec<Value>),
     /// [`Kind::Records`]: each nested record's values, in its column order.
@@ -224,6 +229,7 @@ scalar_column!([Vector2<f64>; 3], Points, |x| Value::Points(
     x.iter().map(|v| [v.x, v.y]).collect()
 ));
 scalar_column!([[usize; 2]; 2], Pairs, |x| Value::Pairs(x.to_vec()));
+scalar_column!(Vec<Vec<[f64; 2]>>, Rings, |x| Value::Rings(x.clone()));
 scalar_column!(String, Text, |x| Value::Text(x.clone()));
 scalar_column!([Vector2<f64>; 4], Points, |x| Value::Points(
     x.iter().map(|v| [v.x, v.y]).collect()

@@ -404,6 +404,8 @@ crate::record! {
         pub centroid: [f64; 2],
         /// rho = the largest distance from c to a vertex (the torque scale of the wrenches).
         pub rho: f64,
+        /// The polygon's holes, each ring (m, 2) in the caller's order; none for a polygon without holes.
+        pub holes: Vec<Vec<[f64; 2]>>,
     }
 }
 
@@ -423,6 +425,9 @@ impl PolygonFrame {
             vertices: polygon.exterior().iter().map(|p| [p.x, p.y]).collect(),
             centroid: [c.x, c.y],
             rho: polygon.rho(),
+            holes: (0..polygon.n_holes())
+                .map(|k| polygon.hole(k).iter().map(|p| [p.x, p.y]).collect())
+                .collect(),
         }
     }
 }
