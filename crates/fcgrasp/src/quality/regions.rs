@@ -187,6 +187,56 @@ impl Grasp {
         is_force_closure(buffer)
     }
 
+    /// Every radius in `(0, full)` where the uniform box's force closure may change:
+    /// where a region reaches its edge's end, and the roots of the triple products of
+    /// each corner's wrenches, which are affine in `r` between those ends.
+    fn uniform_candidates(&self, full: f64) -> Vec<f64> {
+        let k = self.slots.len();
+        let mut candidates: Vec<f64> = Vec::with_capacity(16 * k);
+        let (mut w0, mut w1) = (Vec::with_capacity(2 * k), Vec::with_capacity(2 * k));
+        let mut u = vec![0.0; k];
+        let mut ends: Vec<f64> = Vec::with_capacity(k + 2);
+        for upper in [false, true] {
+            ends.clear();
+            Vec::push(&mut ends, 0.0);
+            Vec::push(&mut ends, full);
+            for s in &self.slots {
+                let end = if upper {
+                    s.highest - s.nominal
+                } else {
+                    s.nominal - s.lowest
+                };
+                if end > 0.0 && end < full {
+                    Vec::push(&mut ends, end);
+                    Vec::push(&mut candidates, end);
+                }
+            }
+            ends.sort_unstable_by(f64::total_cmp);
+            self.corner(ends[0], upper, &mut u);
+            self.wrenches_at(&u, &mut w1);
+            for pair in ends.windows(2) {
+                if pair[1] > pair[0] {
+                    std::mem::swap(&mut w0, &mut w1);
+                    self.corner(pair[1], upper, &mut u);
+                    self.wrenches_at(&u, &mut w1);
+                    push_triple_roots(&w0, &w1, pair[0], pair[1], &mut candidates);
+                }
+            }
+        }
+        candidates
+    }
+
+    /// The lower (or upper) corner of the uniform box of radius `r`, into `u`.
+    fn corner(&self, r: f64, upper: bool, u: &mut [f64]) {
+        for (slot, ui) in self.slots.iter().zip(u.iter_mut()) {
+            *ui = if upper {
+                (slot.nominal + r).min(slot.highest)
+            } else {
+                (slot.nominal - r).max(slot.lowest)
+            };
+        }
+    }
+
     /// The uniform box of radius `r`, into `low` and `high`.
     fn uniform_box(&self, r: f64, low: &mut [f64], high: &mut [f64]) {
         for ((slot, lo), hi) in self.slots.iter().zip(low.iter_mut()).zip(high.iter_mut()) {
@@ -211,12 +261,11 @@ fn box_is_force_closure(
 /// double's resolution from any start).
 const MAX_BISECTIONS: usize = 1100;
 
-/// The largest `x` in `[0, full]` with `holds(x)`, given `holds(0)` and not
-/// `holds(full)`, for `holds` monotone (true then false): `(certified, critical)`,
+/// The largest `x` in `[good, bad]` with `holds(x)`, given `holds(good)` and not
+/// `holds(bad)`, for `holds` monotone (true then false): `(certified, critical)`,
 /// the last `x` where it held and the first where it failed, adjacent to the
 /// resolution of doubles.
-fn bisect(full: f64, mut holds: impl FnMut(f64) -> bool) -> (f64, f64) {
-    let (mut good, mut bad) = (0.0f64, full);
+fn bisect(mut good: f64, mut bad: f64, mut holds: impl FnMut(f64) -> bool) -> (f64, f64) {
     for _ in 0..MAX_BISECTIONS {
         let mid = good + (bad - good) / 2.0;
         if !(mid > good && mid < bad) {
@@ -229,6 +278,92 @@ fn bisect(full: f64, mut holds: impl FnMut(f64) -> bool) -> (f64, f64) {
         }
     }
     (good, bad)
+}
+
+/// Up to this many wrenches (4 fingers with friction) the critical values are found
+/// from the roots of the triple products ([`search_roots`]); above it by bisection
+/// alone (the triples grow as the cube of the wrenches).
+const ROOT_SEARCH_LIMIT: usize = 8;
+
+/// A root of the triple products is confirmed by testing this fraction of itself
+/// either side of it: a tenth of [`REGION_BACKOFF`], far enough from the root that
+/// the sign tests are clear of their rounding guard (and so fast).
+const ROOT_CONFIRMATION: f64 = 1e-7;
+
+/// Appends the roots in `(x0, x1)` of the triple products `(w_a x w_b) . w_c` of
+/// wrenches that are affine in `x` between `w0` (at `x0`) and `w1` (at `x1`).
+///
+/// Only the torques move (the forces stay on their edges), and a triple product is
+/// linear in the three torques, so it is affine in `x` and has at most one root,
+/// where its values at the two ends change sign.
+fn push_triple_roots(
+    w0: &[Vector3<f64>],
+    w1: &[Vector3<f64>],
+    x0: f64,
+    x1: f64,
+    out: &mut Vec<f64>,
+) {
+    let m = w0.len().min(w1.len());
+    for a in 0..m {
+        for b in a + 1..m {
+            let (c0, c1) = (w0[a].cross(&w0[b]), w1[a].cross(&w1[b]));
+            for c in b + 1..m {
+                let (d0, d1) = (c0.dot(&w0[c]), c1.dot(&w1[c]));
+                if (d0 < 0.0 && d1 > 0.0) || (d0 > 0.0 && d1 < 0.0) {
+                    out.push(x0 + (x1 - x0) * (d0 / (d0 - d1)));
+                }
+            }
+        }
+    }
+}
+
+/// The largest `x` in `[0, full]` with `holds(x)`, as [`bisect`], given every value
+/// where `holds` may change (the roots of the triple products, whose signs decide
+/// force closure) in `candidates`. Between two neighbouring candidates `holds` is
+/// constant, so a binary search over the gaps' midpoints finds the candidate where it
+/// turns false; the tests [`ROOT_CONFIRMATION`] of `offset + root` either side of it
+/// confirm it (`offset + x` is the distance from the nominal contact that the
+/// back-off is measured in), and where they do not (a root the tolerance of the test
+/// moves, or rounding) the bracket of the two midpoints is bisected.
+fn search_roots(
+    full: f64,
+    offset: f64,
+    candidates: &mut Vec<f64>,
+    mut holds: impl FnMut(f64) -> bool,
+) -> (f64, f64) {
+    candidates.retain(|&c| c > 0.0 && c < full);
+    candidates.sort_unstable_by(f64::total_cmp);
+    candidates.dedup();
+    let n = candidates.len();
+    // The points 0, the candidates, full; gap `j` lies between points `j` and `j + 1`.
+    let point = |j: usize| match j {
+        0 => 0.0,
+        j if j <= n => candidates[j - 1],
+        _ => full,
+    };
+    let middle = |j: usize| point(j) + (point(j + 1) - point(j)) / 2.0;
+    // Gaps below `lo` hold, gaps from `hi` on fail (gap n + 1 stands for `full`).
+    let (mut lo, mut hi) = (0usize, n + 1);
+    while lo < hi {
+        let j = lo + (hi - lo) / 2;
+        if holds(middle(j)) {
+            lo = j + 1;
+        } else {
+            hi = j;
+        }
+    }
+    let good = if lo == 0 { 0.0 } else { middle(lo - 1) };
+    let bad = if lo > n { full } else { middle(lo) };
+    if (1..=n).contains(&lo) {
+        let root = candidates[lo - 1];
+        let step = ROOT_CONFIRMATION * (offset + root);
+        let (below, above) = ((root - step).max(0.0), root + step);
+        if (below == 0.0 || holds(below)) && !holds(above) {
+            // The test turns false within (below, above]: at the root, exactly.
+            return (below, root);
+        }
+    }
+    bisect(good, bad, holds)
 }
 
 /// The independent contact regions of a grasp (see [`ContactRegions`] and the module
@@ -299,10 +434,16 @@ pub fn contact_regions(
     let radius = if saturated {
         full
     } else {
-        let (certified, critical) = bisect(full, |r| {
+        let holds = |r| {
             grasp.uniform_box(r, &mut low, &mut high);
             box_is_force_closure(&grasp, &low, &high, &mut buffer)
-        });
+        };
+        let (certified, critical) = if 2 * k <= ROOT_SEARCH_LIMIT {
+            let mut candidates = grasp.uniform_candidates(full);
+            search_roots(full, 0.0, &mut candidates, holds)
+        } else {
+            bisect(0.0, full, holds)
+        };
         let radius = certified.min(critical * (1.0 - REGION_BACKOFF));
         grasp.uniform_box(radius, &mut low, &mut high);
         radius
@@ -375,10 +516,23 @@ fn push_end(
     if grasp.closure_at(corner, buffer) {
         return;
     }
-    let (certified, critical) = bisect(room, |d| {
-        corner[i] = current + sign * d;
-        grasp.closure_at(corner, buffer)
-    });
+    let (certified, critical) = if buffer.len() <= ROOT_SEARCH_LIMIT {
+        // The wrenches at the limit are in the buffer; those at the current end next.
+        let at_limit = buffer.clone();
+        corner[i] = current;
+        grasp.wrenches_at(corner, buffer);
+        let mut candidates: Vec<f64> = Vec::new();
+        push_triple_roots(buffer, &at_limit, 0.0, room, &mut candidates);
+        search_roots(room, (current - slot.nominal).abs(), &mut candidates, |d| {
+            corner[i] = current + sign * d;
+            grasp.closure_at(corner, buffer)
+        })
+    } else {
+        bisect(0.0, room, |d| {
+            corner[i] = current + sign * d;
+            grasp.closure_at(corner, buffer)
+        })
+    };
     // Back off by a fraction of the critical end's distance from the nominal contact.
     let critical_distance = (current + sign * critical - slot.nominal).abs();
     let backed = critical_distance * (1.0 - REGION_BACKOFF);
@@ -446,6 +600,63 @@ mod tests {
         let r = regions(&sq, &[[0.1, 0.0], [0.9, 1.0]], 0.3, RegionMode::Maximal);
         assert!(!r.force_closure && r.radius == 0.0);
         assert!(r.t_low.iter().all(|t| t.is_nan()) && r.lengths == vec![0.0, 0.0]);
+    }
+
+    /// The search over the triple products' roots finds the critical radius that
+    /// plain bisection on the box test finds, on random grasps of 2 to 4 fingers
+    /// (convex and non-convex parts, with clipping at the edges' ends).
+    #[test]
+    fn root_search_matches_bisection() {
+        let mut lcg = Lcg::new(17);
+        let l_shape = Polygon::new(&[
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ])
+        .unwrap();
+        let mut compared = 0;
+        for case in 0..600 {
+            let p = if case % 3 == 0 {
+                l_shape.clone()
+            } else {
+                regular(3 + case % 7)
+            };
+            let k = 2 + case % 3;
+            let n = p.n_edges();
+            let cs: Vec<Contact> = (0..k)
+                .map(|_| {
+                    let e = (lcg.next_u64() % n as u64) as usize;
+                    Contact::on_edge(&p, e, 0.5 + 0.49 * lcg.signed()).unwrap()
+                })
+                .collect();
+            let mu = [0.0, 0.1, 0.3, 0.8][case % 4];
+            let r = contact_regions(&p, &cs, mu, RegionMode::Uniform, None).unwrap();
+            if !r.force_closure || r.saturated {
+                continue;
+            }
+            compared += 1;
+            let grasp = Grasp::new(&p, &cs, mu);
+            let full = grasp
+                .slots
+                .iter()
+                .map(|s| (s.nominal - s.lowest).max(s.highest - s.nominal))
+                .fold(0.0, f64::max);
+            let (mut low, mut high, mut buffer) = (vec![0.0; k], vec![0.0; k], Vec::new());
+            let (_, critical) = bisect(0.0, full, |x| {
+                grasp.uniform_box(x, &mut low, &mut high);
+                box_is_force_closure(&grasp, &low, &high, &mut buffer)
+            });
+            let expected = critical * (1.0 - REGION_BACKOFF);
+            assert!(
+                (r.radius - expected).abs() <= 1e-8 * expected,
+                "case {case}: {} vs {expected}",
+                r.radius
+            );
+        }
+        assert!(compared > 150, "only {compared}");
     }
 
     /// Random corners and points inside the box are force closure; growing the

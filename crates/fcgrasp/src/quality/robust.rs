@@ -1,7 +1,7 @@
 //! Grasp quality under uncertainty: Monte Carlo over where the fingers land (sliding along the boundary, across vertices) and over the friction coefficient.
 
 use super::analyze::check_finger_count;
-use crate::closure::{epsilon, is_force_closure};
+use crate::closure::epsilon;
 use crate::error::{check_mu, short, Error, Result};
 use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
@@ -94,13 +94,19 @@ pub fn check_uncertainty(position_sigma: f64, mu_sigma: f64, samples: usize) -> 
     Ok(())
 }
 
-/// The quantile `q` of sorted values, interpolated linearly between order
-/// statistics (numpy's default method).
-fn quantile(sorted: &[f64], q: f64) -> f64 {
-    let h = (sorted.len() - 1) as f64 * q;
-    let below = h.floor() as usize;
-    let above = (below + 1).min(sorted.len() - 1);
-    sorted[below] + (h - below as f64) * (sorted[above] - sorted[below])
+/// The quantile `q` of `values`, interpolated linearly between order statistics
+/// (numpy's default method), and the index of the lower one. The two order
+/// statistics are selected in linear time (`values` is reordered, not sorted); the
+/// values before `start` must be the `start` least, in any order (as a previous
+/// call for a smaller `q` leaves them).
+fn quantile(values: &mut [f64], start: usize, q: f64) -> (f64, usize) {
+    let h = (values.len() - 1) as f64 * q;
+    let below = (h.floor() as usize).max(start);
+    let (_, &mut lower, rest) =
+        values[start..].select_nth_unstable_by(below - start, f64::total_cmp);
+    // The next order statistic is the least of the values above it.
+    let upper = rest.iter().copied().min_by(f64::total_cmp).unwrap_or(lower);
+    (lower + (h - below as f64) * (upper - lower), below)
 }
 
 /// Robust quality of a grasp: each sample slides every contact along the boundary by
@@ -143,70 +149,66 @@ pub fn robust_quality(
     let frame = WrenchFrame::of(polygon);
     let perimeter = polygon.perimeter();
     let arcs: Vec<f64> = contacts.iter().map(|c| c.s * perimeter).collect();
-    let chunks = samples.div_ceil(CHUNK);
-    let per_chunk: Vec<Result<Vec<f64>>> = (0..chunks)
-        .into_par_iter()
-        .map_init(
-            || Vec::with_capacity(2 * contacts.len()),
-            |wrenches, chunk| {
-                if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
-                    return Err(Error::Cancelled);
-                }
-                let mut rng = stream(seed, chunk as u64);
-                let count = CHUNK.min(samples - chunk * CHUNK);
-                let mut out = Vec::with_capacity(count);
-                for _ in 0..count {
-                    let mut friction = mu;
-                    if mu_sigma > 0.0 {
-                        // Truncated at 0: redrawn while negative (accepted with
-                        // probability at least 1/2 since mu >= 0).
-                        loop {
-                            friction = mu + mu_sigma * gaussian(&mut rng);
-                            if friction >= 0.0 {
-                                break;
-                            }
+    // Each chunk of samples writes its own slice of `eps`: no allocation per chunk.
+    let mut eps = vec![0.0; samples];
+    eps.par_chunks_mut(CHUNK).enumerate().try_for_each_init(
+        || Vec::with_capacity(2 * contacts.len()),
+        |wrenches, (chunk, out)| {
+            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Error::Cancelled);
+            }
+            let mut rng = stream(seed, chunk as u64);
+            for sample in out.iter_mut() {
+                let mut friction = mu;
+                if mu_sigma > 0.0 {
+                    // Truncated at 0: redrawn while negative (accepted with
+                    // probability at least 1/2 since mu >= 0).
+                    loop {
+                        friction = mu + mu_sigma * gaussian(&mut rng);
+                        if friction >= 0.0 {
+                            break;
                         }
                     }
-                    wrenches.clear();
-                    for &arc in &arcs {
-                        let slid = if position_sigma > 0.0 {
-                            arc + position_sigma * gaussian(&mut rng)
-                        } else {
-                            arc
-                        };
-                        let (edge, t) = polygon.locate(slid / perimeter);
-                        // A slide that lands within the vertex tolerance of a vertex
-                        // (probability ~1e-9) is kept just inside its edge.
-                        let margin = 2.0 * VERTEX_TOLERANCE;
-                        let t = t.clamp(margin, 1.0 - margin);
-                        push_contact_wrenches(
-                            &frame,
-                            polygon.point_on_edge(edge, t),
-                            polygon.inward_normal(edge),
-                            polygon.edge_direction(edge),
-                            friction,
-                            wrenches,
-                        );
-                    }
-                    out.push(if is_force_closure(wrenches) {
-                        epsilon(wrenches)
-                    } else {
-                        0.0
-                    });
                 }
-                Ok(out)
-            },
-        )
-        .collect();
-    let mut eps = Vec::with_capacity(samples);
-    for chunk in per_chunk {
-        eps.extend(chunk?);
-    }
+                wrenches.clear();
+                for &arc in &arcs {
+                    let slid = if position_sigma > 0.0 {
+                        arc + position_sigma * gaussian(&mut rng)
+                    } else {
+                        arc
+                    };
+                    let (edge, t) = polygon.locate(slid / perimeter);
+                    // A slide that lands within the vertex tolerance of a vertex
+                    // (probability ~1e-9) is kept just inside its edge.
+                    let margin = 2.0 * VERTEX_TOLERANCE;
+                    let t = t.clamp(margin, 1.0 - margin);
+                    push_contact_wrenches(
+                        &frame,
+                        polygon.point_on_edge(edge, t),
+                        polygon.inward_normal(edge),
+                        polygon.edge_direction(edge),
+                        friction,
+                        wrenches,
+                    );
+                }
+                // Positive exactly when force closure: one test decides both.
+                *sample = epsilon(wrenches);
+            }
+            Ok(())
+        },
+    )?;
     let closed = eps.iter().filter(|&&e| e > 0.0).count();
     let n = samples as f64;
     let p = closed as f64 / n;
     let epsilon_mean = eps.iter().sum::<f64>() / n;
-    eps.sort_unstable_by(f64::total_cmp);
+    // Ascending quantiles, each selected among the values above the last one's.
+    let mut quantiles = [0.0; 3];
+    let mut start = 0;
+    for (out, q) in quantiles.iter_mut().zip([0.05, 0.5, 0.95]) {
+        let (value, below) = quantile(&mut eps, start, q);
+        *out = value;
+        start = below;
+    }
     Ok(RobustQuality {
         contacts: contacts.to_vec(),
         mu,
@@ -217,7 +219,7 @@ pub fn robust_quality(
         p_force_closure: p,
         standard_error: (p * (1.0 - p) / n).sqrt(),
         epsilon_mean,
-        epsilon_quantiles: [0.05, 0.5, 0.95].map(|q| quantile(&eps, q)),
+        epsilon_quantiles: quantiles,
     })
 }
 
@@ -268,6 +270,31 @@ mod tests {
             "{} vs {expected}",
             q.p_force_closure
         );
+    }
+
+    #[test]
+    fn quantiles_by_selection_are_those_of_the_sorted_values() {
+        let mut lcg = crate::test_support::Lcg::new(3);
+        for n in [1usize, 2, 3, 10, 101, 1000] {
+            let values: Vec<f64> = (0..n)
+                .map(|i| if i % 3 == 0 { 0.0 } else { lcg.signed().abs() })
+                .collect();
+            let mut sorted = values.clone();
+            sorted.sort_unstable_by(f64::total_cmp);
+            // One at a time, and in ascending order on the same array.
+            let mut chained = values.clone();
+            let mut start = 0;
+            for q in [0.0, 0.05, 0.5, 0.95, 1.0] {
+                let h = (n - 1) as f64 * q;
+                let (b, a) = (h.floor() as usize, (h.floor() as usize + 1).min(n - 1));
+                let expected = sorted[b] + (h - b as f64) * (sorted[a] - sorted[b]);
+                let mut scratch = values.clone();
+                assert_eq!(quantile(&mut scratch, 0, q).0, expected, "n {n} q {q}");
+                let (value, below) = quantile(&mut chained, start, q);
+                assert_eq!(value, expected, "chained n {n} q {q}");
+                start = below;
+            }
+        }
     }
 
     #[test]
