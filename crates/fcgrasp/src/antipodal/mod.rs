@@ -323,11 +323,17 @@ impl Pair {
 /// The best grasp of a region `ring` of `pair`: its `(t_i, t_j)`, angle and margin.
 fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64, f64)> {
     let map = &pair.map;
-    let ds: Vec<Pt> = ring.iter().map(|&t| map.d(t)).collect();
-    let scale = ds.iter().map(|d| d[0].hypot(d[1])).fold(0.0, f64::max);
+    // Each vertex's d and |d|, computed once.
+    let ds: Vec<(Pt, f64)> = ring
+        .iter()
+        .map(|&t| {
+            let d = map.d(t);
+            (d, d[0].hypot(d[1]))
+        })
+        .collect();
+    let scale = ds.iter().map(|&(_, len)| len).fold(0.0, f64::max);
     let mut axis = [0.0, 0.0];
-    for d in &ds {
-        let len = d[0].hypot(d[1]);
+    for &(d, len) in &ds {
         if len > 1e-12 * scale {
             axis = [axis[0] + d[0] / len, axis[1] + d[1] / len];
         }
@@ -335,8 +341,8 @@ fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64
     let angle = |d: Pt| cross(axis, d).atan2(dot(axis, d));
     let (first, last) = ds
         .iter()
-        .filter(|d| d[0].hypot(d[1]) > 1e-12 * scale)
-        .map(|&d| angle(d))
+        .filter(|&&(_, len)| len > 1e-12 * scale)
+        .map(|&(d, _)| angle(d))
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
             (l.min(x), h.max(x))
         });
@@ -353,9 +359,9 @@ fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64
         .unwrap_or_else(|| {
             let k = (0..ring.len())
                 .min_by(|&x, &y| {
-                    (angle(ds[x]) - best)
+                    (angle(ds[x].0) - best)
                         .abs()
-                        .total_cmp(&(angle(ds[y]) - best).abs())
+                        .total_cmp(&(angle(ds[y].0) - best).abs())
                 })
                 .unwrap_or(0);
             (ring[k], ring[k])
@@ -525,6 +531,38 @@ fn reachable_parts(
     Ok((parts, true))
 }
 
+/// The regions by their best grasp's angle (angles within 1e-12 rad tie, rounding,
+/// and go to the widest margin), then edges, direction and parameters; a stable
+/// sort. The keys are computed once and an index sorted, so that the records (and
+/// their comparison of strings and vectors) move and compare once, not per step.
+fn best_first(regions: Vec<AntipodalRegion>) -> Vec<AntipodalRegion> {
+    let keys: Vec<(f64, f64, [usize; 2], bool, [f64; 2])> = regions
+        .iter()
+        .map(|r| {
+            (
+                (r.angle * 1e12).round(),
+                r.margin,
+                [r.edges[0], r.edges[1]],
+                r.direction == Direction::Open.name(),
+                [r.t[0], r.t[1]],
+            )
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..regions.len()).collect();
+    order.sort_unstable_by(|&x, &y| {
+        let (a, b) = (&keys[x], &keys[y]);
+        a.0.total_cmp(&b.0)
+            .then(b.1.total_cmp(&a.1))
+            .then(a.2.cmp(&b.2))
+            .then(a.3.cmp(&b.3))
+            .then(a.4[0].total_cmp(&b.4[0]))
+            .then(a.4[1].total_cmp(&b.4[1]))
+            .then(x.cmp(&y))
+    });
+    let mut slots: Vec<Option<AntipodalRegion>> = regions.into_iter().map(Some).collect();
+    order.iter().filter_map(|&k| slots[k].take()).collect()
+}
+
 /// Every antipodal grasp region of `polygon` (see the module docs), best first.
 ///
 /// `cancel`, when given, is checked once per edge (and per grid row of a region
@@ -636,20 +674,9 @@ pub fn antipodal_grasps(
         (0..n).map(row).collect::<Result<_>>()?
     };
     regions.extend(rows.into_iter().flatten());
-    // Angles within 1e-12 rad tie (rounding), and go to the widest margin.
-    let key = |r: &AntipodalRegion| (r.angle * 1e12).round();
-    regions.sort_by(|a, b| {
-        key(a)
-            .total_cmp(&key(b))
-            .then(b.margin.total_cmp(&a.margin))
-            .then(a.edges.cmp(&b.edges))
-            .then(a.direction.cmp(&b.direction))
-            .then(a.t[0].total_cmp(&b.t[0]))
-            .then(a.t[1].total_cmp(&b.t[1]))
-    });
     Ok(AntipodalGrasps {
         settings: settings.clone(),
-        regions,
+        regions: best_first(regions),
     })
 }
 

@@ -175,15 +175,17 @@ fn widest_in_convex(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
             }
         }
     }
-    let best = candidates
+    // Each candidate's margin, evaluated once.
+    let margins: Vec<(f64, f64)> = candidates.iter().map(|&u| (u, g(u))).collect();
+    let best = margins
         .iter()
-        .map(|&u| g(u))
+        .map(|&(_, m)| m)
         .fold(f64::NEG_INFINITY, f64::max);
     let level = best - 1e-9 * best.abs().max(1e-300);
-    let (lo, hi) = candidates
+    let (lo, hi) = margins
         .iter()
-        .filter(|&&u| g(u) >= level)
-        .fold((1.0f64, 0.0f64), |(l, h), &u| (l.min(u), h.max(u)));
+        .filter(|&&(_, m)| m >= level)
+        .fold((1.0f64, 0.0f64), |(l, h), &(u, _)| (l.min(u), h.max(u)));
     let u = if lo <= hi { 0.5 * (lo + hi) } else { 0.5 };
     let at = [p[0] + u * (q[0] - p[0]), p[1] + u * (q[1] - p[1])];
     (at, g(u).max(0.0))
