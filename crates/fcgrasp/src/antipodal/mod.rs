@@ -42,6 +42,11 @@ pub const PARALLEL_EDGES: usize = 64;
 /// Cells per side of the grid on which a region cut by reachability is certified.
 pub const REACH_GRID: usize = 32;
 
+/// A cell of that grid that is neither certified reachable nor certified blocked is
+/// split into quarters, and so on, up to this many times: near the border of the
+/// blocked set the grid is [`REACH_GRID`] `* 2^REACH_REFINE` (256) cells a side.
+pub const REACH_REFINE: usize = 3;
+
 crate::record! {
     /// The settings of [`antipodal_grasps`].
     #[derive(Debug, Clone, PartialEq)]
@@ -431,8 +436,12 @@ fn region_record(
 }
 
 /// The parts of `ring` that the jaws certainly reach: all of it, or the rectangles
-/// of certified cells of a [`REACH_GRID`] grid over it (runs along rows, merged
-/// with equal runs of the rows next to them), each clipped to the region.
+/// of certified cells of a fine grid over it (runs along rows, merged with equal
+/// runs of the rows next to them), each clipped to the region. The grid has
+/// [`REACH_GRID`] cells a side; a cell neither certified reachable nor certified
+/// blocked ([`reach::blocked`]) is split in quarters, up to [`REACH_REFINE`] times,
+/// so only cells of the finest grid that straddle the border of the blocked set
+/// (or hold grasps too close to it to certify) are left out.
 fn reachable_parts(
     polygon: &Polygon,
     pair: &Pair,
@@ -454,43 +463,67 @@ fn reachable_parts(
             )
         },
     );
-    let g = REACH_GRID;
+    let g = REACH_GRID << REACH_REFINE;
     let step = [(hi[0] - lo[0]) / g as f64, (hi[1] - lo[1]) / g as f64];
     let mut scratch = Vec::new();
-    let cell = |x0: f64, x1: f64, y0: f64, y1: f64, scratch: &mut Vec<Pt>| {
+    let cell = |c0: usize, c1: usize, r0: usize, r1: usize, scratch: &mut Vec<Pt>| {
         let mut piece = ring.clone();
-        plane::clip(&mut piece, 1.0, 0.0, -x0, scratch);
-        plane::clip(&mut piece, -1.0, 0.0, x1, scratch);
-        plane::clip(&mut piece, 0.0, 1.0, -y0, scratch);
-        plane::clip(&mut piece, 0.0, -1.0, y1, scratch);
+        plane::clip(
+            &mut piece,
+            1.0,
+            0.0,
+            -(lo[0] + c0 as f64 * step[0]),
+            scratch,
+        );
+        plane::clip(&mut piece, -1.0, 0.0, lo[0] + c1 as f64 * step[0], scratch);
+        plane::clip(
+            &mut piece,
+            0.0,
+            1.0,
+            -(lo[1] + r0 as f64 * step[1]),
+            scratch,
+        );
+        plane::clip(&mut piece, 0.0, -1.0, lo[1] + r1 as f64 * step[1], scratch);
         piece
     };
-    // Per row, the runs of columns whose cells hold no part of the region or only
-    // certified grasps; runs of equal columns in consecutive rows merge.
-    let mut rectangles: Vec<(usize, usize, usize, usize)> = Vec::new(); // col0, col1, row0, row1
-    let mut open: Vec<(usize, usize, usize)> = Vec::new(); // col0, col1, row0 of the rows above
-    for row in 0..g {
+    // Which cells of the finest grid hold no part of the region or only certified
+    // grasps (row-major), filled cell by cell of the coarse grid, refining each
+    // uncertain cell in quarters.
+    let mut ok = vec![false; g * g];
+    let coarse = 1usize << REACH_REFINE;
+    let mut pending: Vec<(usize, usize, usize)> = Vec::new(); // col0, row0, size in fine cells
+    for row in 0..REACH_GRID {
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return Err(Error::Cancelled);
         }
-        let (y0, y1) = (
-            lo[1] + row as f64 * step[1],
-            lo[1] + (row + 1) as f64 * step[1],
-        );
+        for col in 0..REACH_GRID {
+            pending.push((col * coarse, row * coarse, coarse));
+            while let Some((c0, r0, size)) = pending.pop() {
+                let piece = cell(c0, c0 + size, r0, r0 + size, &mut scratch);
+                let empty = piece.len() < 3 || !(plane::area(&piece) > 0.0);
+                if empty || reach::reachable(polygon, pair.edges, close, &piece, jaw_width) {
+                    for r in r0..r0 + size {
+                        ok[r * g + c0..r * g + c0 + size].fill(true);
+                    }
+                } else if size > 1 && !reach::blocked(polygon, pair.edges, close, &piece) {
+                    let half = size / 2;
+                    for (dc, dr) in [(0, 0), (half, 0), (0, half), (half, half)] {
+                        pending.push((c0 + dc, r0 + dr, half));
+                    }
+                }
+            }
+        }
+    }
+    // Per row, the runs of columns whose cells are fine; runs of equal columns in
+    // consecutive rows merge.
+    let mut rectangles: Vec<(usize, usize, usize, usize)> = Vec::new(); // col0, col1, row0, row1
+    let mut open: Vec<(usize, usize, usize)> = Vec::new(); // col0, col1, row0 of the rows above
+    for row in 0..g {
         let mut runs = Vec::new();
         let mut run: Option<usize> = None;
         for col in 0..=g {
-            let ok = col < g && {
-                let (x0, x1) = (
-                    lo[0] + col as f64 * step[0],
-                    lo[0] + (col + 1) as f64 * step[0],
-                );
-                let piece = cell(x0, x1, y0, y1, &mut scratch);
-                piece.len() < 3
-                    || !(plane::area(&piece) > 0.0)
-                    || reach::reachable(polygon, pair.edges, close, &piece, jaw_width)
-            };
-            match (ok, run) {
+            let fine = col < g && ok[row * g + col];
+            match (fine, run) {
                 (true, None) => run = Some(col),
                 (false, Some(start)) => {
                     runs.push((start, col));
@@ -517,13 +550,7 @@ fn reachable_parts(
     rectangles.extend(open.into_iter().map(|(c0, c1, r0)| (c0, c1, r0, g)));
     let mut parts = Vec::new();
     for (c0, c1, r0, r1) in rectangles {
-        let piece = cell(
-            lo[0] + c0 as f64 * step[0],
-            lo[0] + c1 as f64 * step[0],
-            lo[1] + r0 as f64 * step[1],
-            lo[1] + r1 as f64 * step[1],
-            &mut scratch,
-        );
+        let piece = cell(c0, c1, r0, r1, &mut scratch);
         if piece.len() >= 3 && plane::area(&piece) > 0.0 {
             parts.push(piece);
         }

@@ -13,6 +13,16 @@
 //! reachable when every other edge keeps farther than the half-width from that
 //! convex set (the same exact segment-against-box clip as the finger approach of
 //! [`crate::approach`], here against a convex hull).
+//!
+//! The converse, [`blocked`], certifies that **no** grasp of a piece is reachable:
+//! one edge `p q` crosses the line jaw's path (the band of width 0, inside every
+//! band) of every grasp of it. The path from `a` along `-(b - a)` crosses `p q` iff
+//! `p` and `q` lie strictly on opposite sides of the line `a b` (the signs of
+//! `cross(b - a, p - a)`, bilinear in `(t_i, t_j)`) and the path meets the line `p q`
+//! ahead (the signs of `cross(q - p, a - p)` and `cross(q - p, b - a)`, affine). An
+//! affine or bilinear function keeps one strict sign over a box iff it does at the
+//! box's corners, so these signs at the corners of the piece's bounding box certify
+//! the whole piece, exactly.
 
 use super::plane::Pt;
 use crate::geometry::Polygon;
@@ -61,11 +71,24 @@ fn hull(mut points: Vec<Pt>) -> Vec<Pt> {
     lower
 }
 
+/// Whether the segments `p1 p2` and `q1 q2` meet (touching counts). Collinear
+/// segments meet only where their projections on the common line overlap (the
+/// sign test alone would count every pair on one line, such as two edges of a part
+/// along one straight side, as crossing).
 fn segments_cross(p1: Pt, p2: Pt, q1: Pt, q2: Pt) -> bool {
     let d1 = cross(sub(p2, p1), sub(q1, p1));
     let d2 = cross(sub(p2, p1), sub(q2, p1));
     let d3 = cross(sub(q2, q1), sub(p1, q1));
     let d4 = cross(sub(q2, q1), sub(p2, q1));
+    if d1 == 0.0 && d2 == 0.0 {
+        let e = sub(p2, p1);
+        let along = |x: Pt| {
+            let r = sub(x, p1);
+            r[0] * e[0] + r[1] * e[1]
+        };
+        let (a, b) = (along(q1), along(q2));
+        return a.min(b) <= e[0] * e[0] + e[1] * e[1] && a.max(b) >= 0.0;
+    }
     d1 * d2 <= 0.0 && d3 * d4 <= 0.0
 }
 
@@ -202,4 +225,82 @@ pub fn reachable(
         }
     }
     true
+}
+
+/// Whether no grasp of the convex `piece` (in `(t_i, t_j)` of edges `i`, `j`) is
+/// reachable, certified (see the module docs): for closing jaws, some edge other
+/// than a contact's own crosses the path of that contact's jaw for every grasp of
+/// the piece (the ray from the contact away from the other one); for opening jaws,
+/// some edge but the two contact edges crosses the segment `ab` of every grasp.
+/// `false` means only "not certified".
+pub fn blocked(polygon: &Polygon, edges: [usize; 2], close: bool, piece: &[Pt]) -> bool {
+    if piece.is_empty() {
+        return false;
+    }
+    let (lo, hi) = piece.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    );
+    let at = |e: usize, t: f64| {
+        let p = polygon.point_on_edge(e, t);
+        [p.x, p.y]
+    };
+    // The contacts at the ends of the piece's parameter ranges, and the grasps at
+    // the corners of its bounding box.
+    let (a, b) = (
+        [at(edges[0], lo[0]), at(edges[0], hi[0])],
+        [at(edges[1], lo[1]), at(edges[1], hi[1])],
+    );
+    let corners = [(a[0], b[0]), (a[1], b[0]), (a[0], b[1]), (a[1], b[1])];
+    // Strictly one sign at every point: affine and bilinear functions of the
+    // parameters take their extremes over a box at its corners.
+    let one_sign = |values: &mut dyn Iterator<Item = f64>| {
+        let (mut positive, mut negative) = (true, true);
+        for v in values {
+            positive &= v > 0.0;
+            negative &= v < 0.0;
+        }
+        if positive {
+            1
+        } else if negative {
+            -1
+        } else {
+            0
+        }
+    };
+    // p and q strictly on opposite sides of the line a b of every grasp.
+    let splits = |p: Pt, q: Pt| {
+        let side = |x: Pt| one_sign(&mut corners.iter().map(|&(a, b)| cross(sub(b, a), sub(x, a))));
+        let (sp, sq) = (side(p), side(q));
+        sp != 0 && sp == -sq
+    };
+    if close {
+        // The jaw at a comes along -(b - a), the one at b along +(b - a).
+        for (side, ends, sign) in [(0usize, a, -1.0), (1usize, b, 1.0)] {
+            let crossed = obstacles(polygon, &[edges[side]]).iter().any(|&(p, q)| {
+                let e = sub(q, p);
+                // The path x(s) = origin + s direction meets the line p q at s > 0
+                // iff cross(e, origin - p) and cross(e, direction) differ in sign.
+                let at_origin = one_sign(&mut ends.iter().map(|&o| cross(e, sub(o, p))));
+                let along = one_sign(&mut corners.iter().map(|&(a, b)| sign * cross(e, sub(b, a))));
+                at_origin != 0 && at_origin == -along && splits(p, q)
+            });
+            if crossed {
+                return true;
+            }
+        }
+        false
+    } else {
+        obstacles(polygon, &edges).iter().any(|&(p, q)| {
+            let e = sub(q, p);
+            let sa = one_sign(&mut a.iter().map(|&x| cross(e, sub(x, p))));
+            let sb = one_sign(&mut b.iter().map(|&x| cross(e, sub(x, p))));
+            sa != 0 && sa == -sb && splits(p, q)
+        })
+    }
 }
