@@ -563,7 +563,9 @@ fn reachable_parts(
 /// sort. The keys are computed once and an index sorted, so that the records (and
 /// their comparison of strings and vectors) move and compare once, not per step.
 fn best_first(regions: Vec<AntipodalRegion>) -> Vec<AntipodalRegion> {
-    let keys: Vec<(f64, f64, [usize; 2], bool, [f64; 2])> = regions
+    /// Rounded angle, margin, edges, whether opening, parameters.
+    type Key = (f64, f64, [usize; 2], bool, [f64; 2]);
+    let keys: Vec<Key> = regions
         .iter()
         .map(|r| {
             (
