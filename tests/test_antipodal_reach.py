@@ -14,7 +14,20 @@ import reference as ref
 U_SHAPE = np.array([[0, 0], [3, 0], [3, 3], [2, 3], [2, 1], [1, 1], [1, 3], [0, 3]], dtype=float)
 # A comb: three slots of different widths, with collinear tops (edges along one line).
 COMB = np.array(
-    [[0, 0], [4, 0], [4, 2], [3.4, 2], [3.4, 0.8], [2.6, 0.8], [2.6, 2], [2.2, 2], [2.2, 0.6], [1.0, 0.6], [1.0, 2], [0, 2]],
+    [
+        [0, 0],
+        [4, 0],
+        [4, 2],
+        [3.4, 2],
+        [3.4, 0.8],
+        [2.6, 0.8],
+        [2.6, 2],
+        [2.2, 2],
+        [2.2, 0.6],
+        [1.0, 0.6],
+        [1.0, 2],
+        [0, 2],
+    ],
     dtype=float,
 )
 
