@@ -369,12 +369,12 @@ fn search_roots(
 /// The independent contact regions of a grasp (see [`ContactRegions`] and the module
 /// docs for the certificate).
 ///
-/// `mode` [`RegionMode::Uniform`] finds the largest radius `r` (by bisection on the
-/// exact box test, to the resolution of doubles) and reports it less
-/// [`REGION_BACKOFF`] of itself; [`RegionMode::Maximal`] then pushes each end
-/// outward in turn (contact order, lower end first) as far as the box stays force
-/// closure, each by the same bisection, so that afterwards no single end can move
-/// out. A grasp that is not force closure gets radius 0 and empty regions.
+/// `mode` [`RegionMode::Uniform`] finds the largest radius `r` (from the roots of the
+/// corners' triple products, confirmed by the exact box test, else by bisection on
+/// it to the resolution of doubles) and reports it less [`REGION_BACKOFF`] of
+/// itself; [`RegionMode::Maximal`] then pushes each end outward in turn (contact
+/// order, lower end first) as far as the box stays force closure, each by the same
+/// search, so that afterwards no single end can move out. A grasp that is not force closure gets radius 0 and empty regions.
 ///
 /// `cancel`, when given, is checked between the steps of the maximal mode.
 ///
