@@ -3,7 +3,8 @@
 //! Setting: 3 fingers, `mu = 0.3`, a regular 10-gon of circumradius 1; the contact
 //! regions of 64 fixed force-closure grasps (cycled, one per iteration), and the robust
 //! quality of one grasp with 10^4 samples (position sigma 1 % of the perimeter,
-//! `mu_sigma = 0.1`) on rayon's pool.
+//! `mu_sigma = 0.1`) on rayon's pool; and the uniform regions of a batch of 2,048 of
+//! those grasps on rayon's pool.
 //!
 //! Run with `cargo bench -p fcgrasp --bench regions`; figures in `benches/README.md`.
 
@@ -14,6 +15,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use fcgrasp::closure::is_force_closure;
 use fcgrasp::quality::{contact_regions, robust_quality, RegionMode};
 use fcgrasp::{primitive_wrenches, Contact, Polygon};
+use rayon::prelude::*;
 
 const MU: f64 = 0.3;
 
@@ -65,6 +67,18 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    // A batch of 2,048 grasps (the 64 cycled) on rayon's pool, as the batched
+    // Python call runs it: the time is per batch.
+    let batch: Vec<&Vec<Contact>> = set.iter().cycle().take(2048).collect();
+    group.bench_function("contact_regions_3_fingers_uniform_batch_2048", |b| {
+        b.iter(|| {
+            let out: Vec<_> = batch
+                .par_iter()
+                .map(|cs| contact_regions(&p, cs, MU, RegionMode::Uniform, None).expect("valid"))
+                .collect();
+            black_box(out)
+        })
+    });
     let sigma = 0.01 * p.perimeter();
     group.bench_function("robust_quality_3_fingers_10k_samples", |b| {
         b.iter(|| {
