@@ -42,6 +42,11 @@ pub const PARALLEL_EDGES: usize = 64;
 /// Cells per side of the grid on which a region cut by reachability is certified.
 pub const REACH_GRID: usize = 32;
 
+/// A cell of that grid that is neither certified reachable nor certified blocked is
+/// split into quarters, and so on, up to this many times: near the border of the
+/// blocked set the grid is [`REACH_GRID`] `* 2^REACH_REFINE` (256) cells a side.
+pub const REACH_REFINE: usize = 3;
+
 crate::record! {
     /// The settings of [`antipodal_grasps`].
     #[derive(Debug, Clone, PartialEq)]
@@ -323,11 +328,17 @@ impl Pair {
 /// The best grasp of a region `ring` of `pair`: its `(t_i, t_j)`, angle and margin.
 fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64, f64)> {
     let map = &pair.map;
-    let ds: Vec<Pt> = ring.iter().map(|&t| map.d(t)).collect();
-    let scale = ds.iter().map(|d| d[0].hypot(d[1])).fold(0.0, f64::max);
+    // Each vertex's d and |d|, computed once.
+    let ds: Vec<(Pt, f64)> = ring
+        .iter()
+        .map(|&t| {
+            let d = map.d(t);
+            (d, d[0].hypot(d[1]))
+        })
+        .collect();
+    let scale = ds.iter().map(|&(_, len)| len).fold(0.0, f64::max);
     let mut axis = [0.0, 0.0];
-    for d in &ds {
-        let len = d[0].hypot(d[1]);
+    for &(d, len) in &ds {
         if len > 1e-12 * scale {
             axis = [axis[0] + d[0] / len, axis[1] + d[1] / len];
         }
@@ -335,8 +346,8 @@ fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64
     let angle = |d: Pt| cross(axis, d).atan2(dot(axis, d));
     let (first, last) = ds
         .iter()
-        .filter(|d| d[0].hypot(d[1]) > 1e-12 * scale)
-        .map(|&d| angle(d))
+        .filter(|&&(_, len)| len > 1e-12 * scale)
+        .map(|&(d, _)| angle(d))
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
             (l.min(x), h.max(x))
         });
@@ -353,9 +364,9 @@ fn best_grasp(pair: &Pair, direction: Direction, ring: &[Pt]) -> Option<(Pt, f64
         .unwrap_or_else(|| {
             let k = (0..ring.len())
                 .min_by(|&x, &y| {
-                    (angle(ds[x]) - best)
+                    (angle(ds[x].0) - best)
                         .abs()
-                        .total_cmp(&(angle(ds[y]) - best).abs())
+                        .total_cmp(&(angle(ds[y].0) - best).abs())
                 })
                 .unwrap_or(0);
             (ring[k], ring[k])
@@ -425,8 +436,12 @@ fn region_record(
 }
 
 /// The parts of `ring` that the jaws certainly reach: all of it, or the rectangles
-/// of certified cells of a [`REACH_GRID`] grid over it (runs along rows, merged
-/// with equal runs of the rows next to them), each clipped to the region.
+/// of certified cells of a fine grid over it (runs along rows, merged with equal
+/// runs of the rows next to them), each clipped to the region. The grid has
+/// [`REACH_GRID`] cells a side; a cell neither certified reachable nor certified
+/// blocked ([`reach::blocked`]) is split in quarters, up to [`REACH_REFINE`] times,
+/// so only cells of the finest grid that straddle the border of the blocked set
+/// (or hold grasps too close to it to certify) are left out.
 fn reachable_parts(
     polygon: &Polygon,
     pair: &Pair,
@@ -448,43 +463,67 @@ fn reachable_parts(
             )
         },
     );
-    let g = REACH_GRID;
+    let g = REACH_GRID << REACH_REFINE;
     let step = [(hi[0] - lo[0]) / g as f64, (hi[1] - lo[1]) / g as f64];
     let mut scratch = Vec::new();
-    let cell = |x0: f64, x1: f64, y0: f64, y1: f64, scratch: &mut Vec<Pt>| {
+    let cell = |c0: usize, c1: usize, r0: usize, r1: usize, scratch: &mut Vec<Pt>| {
         let mut piece = ring.clone();
-        plane::clip(&mut piece, 1.0, 0.0, -x0, scratch);
-        plane::clip(&mut piece, -1.0, 0.0, x1, scratch);
-        plane::clip(&mut piece, 0.0, 1.0, -y0, scratch);
-        plane::clip(&mut piece, 0.0, -1.0, y1, scratch);
+        plane::clip(
+            &mut piece,
+            1.0,
+            0.0,
+            -(lo[0] + c0 as f64 * step[0]),
+            scratch,
+        );
+        plane::clip(&mut piece, -1.0, 0.0, lo[0] + c1 as f64 * step[0], scratch);
+        plane::clip(
+            &mut piece,
+            0.0,
+            1.0,
+            -(lo[1] + r0 as f64 * step[1]),
+            scratch,
+        );
+        plane::clip(&mut piece, 0.0, -1.0, lo[1] + r1 as f64 * step[1], scratch);
         piece
     };
-    // Per row, the runs of columns whose cells hold no part of the region or only
-    // certified grasps; runs of equal columns in consecutive rows merge.
-    let mut rectangles: Vec<(usize, usize, usize, usize)> = Vec::new(); // col0, col1, row0, row1
-    let mut open: Vec<(usize, usize, usize)> = Vec::new(); // col0, col1, row0 of the rows above
-    for row in 0..g {
+    // Which cells of the finest grid hold no part of the region or only certified
+    // grasps (row-major), filled cell by cell of the coarse grid, refining each
+    // uncertain cell in quarters.
+    let mut ok = vec![false; g * g];
+    let coarse = 1usize << REACH_REFINE;
+    let mut pending: Vec<(usize, usize, usize)> = Vec::new(); // col0, row0, size in fine cells
+    for row in 0..REACH_GRID {
         if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
             return Err(Error::Cancelled);
         }
-        let (y0, y1) = (
-            lo[1] + row as f64 * step[1],
-            lo[1] + (row + 1) as f64 * step[1],
-        );
+        for col in 0..REACH_GRID {
+            pending.push((col * coarse, row * coarse, coarse));
+            while let Some((c0, r0, size)) = pending.pop() {
+                let piece = cell(c0, c0 + size, r0, r0 + size, &mut scratch);
+                let empty = piece.len() < 3 || !(plane::area(&piece) > 0.0);
+                if empty || reach::reachable(polygon, pair.edges, close, &piece, jaw_width) {
+                    for r in r0..r0 + size {
+                        ok[r * g + c0..r * g + c0 + size].fill(true);
+                    }
+                } else if size > 1 && !reach::blocked(polygon, pair.edges, close, &piece) {
+                    let half = size / 2;
+                    for (dc, dr) in [(0, 0), (half, 0), (0, half), (half, half)] {
+                        pending.push((c0 + dc, r0 + dr, half));
+                    }
+                }
+            }
+        }
+    }
+    // Per row, the runs of columns whose cells are fine; runs of equal columns in
+    // consecutive rows merge.
+    let mut rectangles: Vec<(usize, usize, usize, usize)> = Vec::new(); // col0, col1, row0, row1
+    let mut open: Vec<(usize, usize, usize)> = Vec::new(); // col0, col1, row0 of the rows above
+    for row in 0..g {
         let mut runs = Vec::new();
         let mut run: Option<usize> = None;
         for col in 0..=g {
-            let ok = col < g && {
-                let (x0, x1) = (
-                    lo[0] + col as f64 * step[0],
-                    lo[0] + (col + 1) as f64 * step[0],
-                );
-                let piece = cell(x0, x1, y0, y1, &mut scratch);
-                piece.len() < 3
-                    || !(plane::area(&piece) > 0.0)
-                    || reach::reachable(polygon, pair.edges, close, &piece, jaw_width)
-            };
-            match (ok, run) {
+            let fine = col < g && ok[row * g + col];
+            match (fine, run) {
                 (true, None) => run = Some(col),
                 (false, Some(start)) => {
                     runs.push((start, col));
@@ -511,18 +550,46 @@ fn reachable_parts(
     rectangles.extend(open.into_iter().map(|(c0, c1, r0)| (c0, c1, r0, g)));
     let mut parts = Vec::new();
     for (c0, c1, r0, r1) in rectangles {
-        let piece = cell(
-            lo[0] + c0 as f64 * step[0],
-            lo[0] + c1 as f64 * step[0],
-            lo[1] + r0 as f64 * step[1],
-            lo[1] + r1 as f64 * step[1],
-            &mut scratch,
-        );
+        let piece = cell(c0, c1, r0, r1, &mut scratch);
         if piece.len() >= 3 && plane::area(&piece) > 0.0 {
             parts.push(piece);
         }
     }
     Ok((parts, true))
+}
+
+/// The regions by their best grasp's angle (angles within 1e-12 rad tie, rounding,
+/// and go to the widest margin), then edges, direction and parameters; a stable
+/// sort. The keys are computed once and an index sorted, so that the records (and
+/// their comparison of strings and vectors) move and compare once, not per step.
+fn best_first(regions: Vec<AntipodalRegion>) -> Vec<AntipodalRegion> {
+    /// Rounded angle, margin, edges, whether opening, parameters.
+    type Key = (f64, f64, [usize; 2], bool, [f64; 2]);
+    let keys: Vec<Key> = regions
+        .iter()
+        .map(|r| {
+            (
+                (r.angle * 1e12).round(),
+                r.margin,
+                [r.edges[0], r.edges[1]],
+                r.direction == Direction::Open.name(),
+                [r.t[0], r.t[1]],
+            )
+        })
+        .collect();
+    let mut order: Vec<usize> = (0..regions.len()).collect();
+    order.sort_unstable_by(|&x, &y| {
+        let (a, b) = (&keys[x], &keys[y]);
+        a.0.total_cmp(&b.0)
+            .then(b.1.total_cmp(&a.1))
+            .then(a.2.cmp(&b.2))
+            .then(a.3.cmp(&b.3))
+            .then(a.4[0].total_cmp(&b.4[0]))
+            .then(a.4[1].total_cmp(&b.4[1]))
+            .then(x.cmp(&y))
+    });
+    let mut slots: Vec<Option<AntipodalRegion>> = regions.into_iter().map(Some).collect();
+    order.iter().filter_map(|&k| slots[k].take()).collect()
 }
 
 /// Every antipodal grasp region of `polygon` (see the module docs), best first.
@@ -636,20 +703,9 @@ pub fn antipodal_grasps(
         (0..n).map(row).collect::<Result<_>>()?
     };
     regions.extend(rows.into_iter().flatten());
-    // Angles within 1e-12 rad tie (rounding), and go to the widest margin.
-    let key = |r: &AntipodalRegion| (r.angle * 1e12).round();
-    regions.sort_by(|a, b| {
-        key(a)
-            .total_cmp(&key(b))
-            .then(b.margin.total_cmp(&a.margin))
-            .then(a.edges.cmp(&b.edges))
-            .then(a.direction.cmp(&b.direction))
-            .then(a.t[0].total_cmp(&b.t[0]))
-            .then(a.t[1].total_cmp(&b.t[1]))
-    });
     Ok(AntipodalGrasps {
         settings: settings.clone(),
-        regions,
+        regions: best_first(regions),
     })
 }
 
