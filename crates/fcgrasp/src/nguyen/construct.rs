@@ -1,9 +1,10 @@
 //! Nguyen's construction on one pairing of four edges: the deepest choice of `P12`, `P34` and the resulting grasp.
 
 use super::sector::{in_cone, Pair, Sector};
+use super::small::SmallPolygon;
 use crate::closure;
 use crate::error::short;
-use crate::geometry::points::{area_centroid, clip_half_plane, convex_hull, signed_area};
+use crate::geometry::points::{area_centroid, clip_half_plane, signed_area};
 use crate::geometry::Polygon;
 use crate::grasp::contact::Contact;
 use crate::grasp::wrench::primitive_wrenches;
@@ -189,27 +190,29 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     g.parallelogram34 = Some(pair34.parallelogram(0.0));
     // Step 4.
     let rho2 = polygon.rho() * polygon.rho();
-    // The candidates for `Δ = P34 - P12` at a depth: `(Π34(a) - Π12(a)) ∩ ±C(a)`, with
-    // the norm of their farthest vertex.
-    let candidates = |depth: f64| -> Option<(f64, Vec<Point2<f64>>)> {
+    // The candidates for `Δ = P34 - P12` at a depth: `(Π34(a) - Π12(a)) ∩ ±C(a)`,
+    // with the norm of their farthest vertex and that vertex (the last of the
+    // farthest).
+    let candidates = |depth: f64| -> Option<(f64, Vector2<f64>)> {
         let a = pair12.parallelogram(depth);
         let b = pair34.parallelogram(depth);
-        let diff = convex_hull(
-            b.iter()
-                .flat_map(|q| a.iter().map(move |p| Point2::from(q - p)))
-                .collect(),
-        );
-        let cone = c.shrunk(depth);
+        let diff = SmallPolygon::difference_hull(&a, &b);
+        let directions = c.shrunk(depth).directions();
         // `C` first; `-C` only when it reaches clearly farther (ties go to `C`).
-        let mut best: Option<(f64, Vec<Point2<f64>>)> = None;
+        let mut best: Option<(f64, Vector2<f64>)> = None;
         for negate in [false, true] {
-            let k = in_cone(&diff, &cone, negate);
-            if signed_area(&k) <= AREA_TOLERANCE * rho2 {
+            let k = in_cone(&diff, directions, negate);
+            let k = k.as_slice();
+            if signed_area(k) <= AREA_TOLERANCE * rho2 {
                 continue;
             }
             let far = k.iter().map(|v| v.coords.norm()).fold(0.0, f64::max);
             if best.as_ref().is_none_or(|(b, _)| far > b * (1.0 + 1e-9)) {
-                best = Some((far, k));
+                let farthest = k
+                    .iter()
+                    .max_by(|x, y| x.coords.norm().total_cmp(&y.coords.norm()))
+                    .map_or(Vector2::zeros(), |v| v.coords);
+                best = Some((far, farthest));
             }
         }
         best
@@ -233,13 +236,7 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     }
     // The farthest candidate at the final depth, then a slightly smaller depth so that
     // it lies strictly inside every constraint.
-    let delta = match feasible(lo) {
-        Some((_, k)) => k
-            .iter()
-            .max_by(|x, y| x.coords.norm().total_cmp(&y.coords.norm()))
-            .map_or(Vector2::zeros(), |v| v.coords),
-        None => Vector2::zeros(),
-    };
+    let delta = feasible(lo).map_or(Vector2::zeros(), |(_, farthest)| farthest);
     let slack = lo * (1.0 - 1e-6);
     let mut s = pair12.parallelogram(slack).to_vec();
     for (cv, d) in pair34.constraints(slack, delta) {

@@ -51,6 +51,7 @@
 
 mod construct;
 mod sector;
+mod small;
 
 use crate::error::{Error, Result};
 use crate::geometry::Polygon;

@@ -1,6 +1,7 @@
 //! The sectors of directions of Nguyen's steps 1 and 2, and the band coordinates of a pair of edges (step 3).
 
-use crate::geometry::points::{clip_half_plane, signed_area};
+use super::small::SmallPolygon;
+use crate::geometry::points::signed_area;
 use crate::geometry::Polygon;
 use crate::record::{self, field, Field, Kind, Value};
 use nalgebra::{Point2, Vector2};
@@ -163,19 +164,24 @@ impl Pair {
     }
 }
 
-/// The part of `region` inside the cone `S` (`negate`: inside `-S`).
-pub(super) fn in_cone(region: &[Point2<f64>], sector: &Sector, negate: bool) -> Vec<Point2<f64>> {
-    let [mut lo, mut hi] = sector.directions();
+/// The part of `region` inside the cone with bounding `directions` (as
+/// [`Sector::directions`] gives them; `negate`: inside the opposite cone).
+pub(super) fn in_cone(
+    region: &SmallPolygon,
+    directions: [Vector2<f64>; 2],
+    negate: bool,
+) -> SmallPolygon {
+    let [mut lo, mut hi] = directions;
     if negate {
         lo = -lo;
         hi = -hi;
     }
     // cross(lo, x) >= 0 and cross(x, hi) >= 0.
-    let k = clip_half_plane(region, Vector2::new(-lo.y, lo.x), 0.0);
-    if k.len() < 3 {
+    let k = region.clip(Vector2::new(-lo.y, lo.x), 0.0);
+    if k.as_slice().len() < 3 {
         return k;
     }
-    clip_half_plane(&k, Vector2::new(hi.y, -hi.x), 0.0)
+    k.clip(Vector2::new(hi.y, -hi.x), 0.0)
 }
 
 /// The column beside a sector's angle interval that holds its bounding directions.
