@@ -141,7 +141,8 @@ impl Polygon {
     }
     /// Length of edge `i`.
     pub fn edge_length(&self, i: usize) -> f64 {
-        let i = i % self.n_edges();
+        let n = self.n_edges();
+        let i = if i < n { i } else { i % n };
         self.cumulative[i + 1] - self.cumulative[i]
     }
     /// Unit direction `tau` of edge `i`, from its first to its second vertex.

@@ -56,6 +56,14 @@ pub fn contact_for_gene_within(polygon: &Polygon, s: f64, edge_margin: f64) -> C
 #[inline]
 fn locate_gene(polygon: &Polygon, s: f64, edge_margin: f64) -> (usize, f64) {
     let (edge, t) = polygon.locate(s);
+    let lowest = lowest_parameter(polygon, edge, edge_margin);
+    (edge, t.clamp(lowest, 1.0 - lowest))
+}
+
+/// The least parameter `t` (and `1 - t` the largest) of a gene's contact on `edge`
+/// with edge margin `edge_margin` (see [`contact_for_gene_within`]).
+#[inline]
+fn lowest_parameter(polygon: &Polygon, edge: usize, edge_margin: f64) -> f64 {
     let mut lowest = 1e3 * VERTEX_TOLERANCE;
     if edge_margin > 0.0 {
         let held = edge_margin * (1.0 + 4.0 * LIMIT_SLACK) / polygon.edge_length(edge);
@@ -63,7 +71,7 @@ fn locate_gene(polygon: &Polygon, s: f64, edge_margin: f64) -> (usize, f64) {
             lowest = lowest.max(held);
         }
     }
-    (edge, t.clamp(lowest, 1.0 - lowest))
+    lowest
 }
 
 /// Evaluates an objective on genes (shared by the threads of a parallel evaluation).
@@ -77,6 +85,9 @@ pub(super) struct Evaluator<'a> {
     limits: Limits,
     /// Penalty per unit of [`Limits::shortfall`].
     limit_penalty: f64,
+    /// Per edge, the least parameter of a gene's contact ([`lowest_parameter`]),
+    /// computed once rather than with a division per gene.
+    lowest: Vec<f64>,
 }
 
 /// One thread's buffers for [`Evaluator::fitness`].
@@ -107,6 +118,9 @@ impl<'a> Evaluator<'a> {
             blocked_penalty: approach_penalty(polygon, &options),
             limits,
             limit_penalty: options.limit_penalty(),
+            lowest: (0..polygon.n_edges())
+                .map(|edge| lowest_parameter(polygon, edge, limits.edge_margin))
+                .collect(),
         }
     }
 
@@ -132,7 +146,10 @@ impl<'a> Evaluator<'a> {
         scratch.located.clear();
         let mut margin = 0.0;
         for &s in genes {
-            let (edge, t) = locate_gene(polygon, s, self.limits.edge_margin);
+            // As `locate_gene`, with the clamp from the table.
+            let (edge, t) = polygon.locate(s);
+            let lowest = self.lowest[edge];
+            let t = t.clamp(lowest, 1.0 - lowest);
             margin += (2.0 * t - 1.0).abs();
             if limited {
                 // As the result reports the contact (`contact_for_gene_within`).

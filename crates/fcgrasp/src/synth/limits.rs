@@ -242,7 +242,9 @@ impl Limits {
 /// assert!((fcgrasp::synth::arc_between(0.9, 0.1) - 0.2).abs() < 1e-15);
 /// ```
 pub fn arc_between(a: f64, b: f64) -> f64 {
-    let d = (a - b).abs().rem_euclid(1.0);
+    let d = (a - b).abs();
+    // `rem_euclid` is a library call, and the identity below 1 (perimeter coordinates).
+    let d = if d < 1.0 { d } else { d.rem_euclid(1.0) };
     d.min(1.0 - d)
 }
 

@@ -164,6 +164,48 @@ pub struct GaOutcome {
     pub evaluations: usize,
 }
 
+/// Up to this many elites are found by one pass over the scores.
+const FEW_ELITES: usize = 8;
+
+/// The indices of the `best.len()` lowest `scores` (ties by index), in that order,
+/// into `best`: one pass, keeping them sorted by insertion.
+fn best_few(scores: &[f64], best: &mut [usize]) {
+    let k = best.len();
+    let better = |a: usize, b: usize| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)).is_lt();
+    let mut len = 0;
+    for i in 0..scores.len() {
+        if len == k && !better(i, best[k - 1]) {
+            continue;
+        }
+        let mut j = if len == k { k - 1 } else { len };
+        while j > 0 && better(i, best[j - 1]) {
+            best[j] = best[j - 1];
+            j -= 1;
+        }
+        best[j] = i;
+        len = (len + 1).min(k);
+    }
+}
+
+/// Sorts an individual's genes (`f64::total_cmp`: a total order, so any sort gives
+/// the same genes): an insertion sort inlined for the few genes of a grasp.
+#[inline]
+fn sort_genes(genes: &mut [f64]) {
+    if genes.len() > 16 {
+        genes.sort_by(f64::total_cmp);
+        return;
+    }
+    for i in 1..genes.len() {
+        let g = genes[i];
+        let mut j = i;
+        while j > 0 && genes[j - 1].total_cmp(&g).is_gt() {
+            genes[j] = genes[j - 1];
+            j -= 1;
+        }
+        genes[j] = g;
+    }
+}
+
 fn score(value: f64) -> f64 {
     if value.is_nan() {
         f64::INFINITY
@@ -237,7 +279,7 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
     let mut rng = Pcg64Mcg::seed_from_u64(config.seed);
     let mut population: Vec<f64> = (0..size * genes).map(|_| rng.random::<f64>()).collect();
     for individual in population.chunks_mut(genes) {
-        individual.sort_by(f64::total_cmp);
+        sort_genes(individual);
     }
     let mut scores = vec![0.0; size];
     evaluate(&population, &mut scores);
@@ -259,8 +301,11 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
         if cancel.is_some_and(|flag| flag.load(Ordering::Relaxed)) {
             return Err(Error::Cancelled);
         }
-        // Only the `elite` best need ordering.
-        if elite > 0 {
+        // Only the `elite` best need ordering: by score, then index (a total order,
+        // so the `elite` first are the same however they are found).
+        if elite > 0 && elite <= FEW_ELITES {
+            best_few(&scores, &mut order[..elite]);
+        } else if elite > 0 {
             order.select_nth_unstable_by(elite - 1, |&a, &b| {
                 scores[a].total_cmp(&scores[b]).then(a.cmp(&b))
             });
@@ -277,7 +322,7 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
         for _ in 0..immigrants {
             let child = &mut next[filled * genes..(filled + 1) * genes];
             child.iter_mut().for_each(|g| *g = rng.random::<f64>());
-            child.sort_by(f64::total_cmp);
+            sort_genes(child);
             filled += 1;
         }
         while filled < size {
@@ -305,7 +350,7 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
                     levels,
                     knots,
                 );
-                child.sort_by(f64::total_cmp);
+                sort_genes(child);
                 next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
                 filled += 1;
             }
@@ -422,6 +467,18 @@ mod tests {
             (out.generations, out.history.len(), out.evaluations),
             (0, 1, 100)
         );
+    }
+
+    #[test]
+    fn best_few_are_the_sorted_first_by_score_then_index() {
+        let scores = [3.0, 1.0, f64::INFINITY, 1.0, -0.0, 0.0, 2.0, 1.0];
+        let mut all: Vec<usize> = (0..scores.len()).collect();
+        all.sort_by(|&a, &b| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)));
+        for k in 1..=scores.len() {
+            let mut best = vec![0; k];
+            best_few(&scores, &mut best);
+            assert_eq!(best, all[..k], "k = {k}");
+        }
     }
 
     #[test]
