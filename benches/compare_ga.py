@@ -12,8 +12,13 @@ Measures, with the paper's objective (3 fingers, mu = 0.3, population 100,
    (target: fcgrasp >= 100x faster). Both do the same work: 100 + 100 * 98 fitness
    evaluations (the 2 elites are not re-evaluated), same fitness.
 3. ``fcgrasp.solve_many`` on 1,000 random convex polygons with 1 and 2 threads
-   (target: >= 1.7x on 2 threads).
-4. Growth of the solve time with fingers, population, generations and edges.
+   (target: >= 1.8x on 2 threads).
+4. Growth of the solve time with fingers (2 to 16), population, generations and
+   edges (4 to 10,000).
+5. The two decagons (regular, and squashed to aspect 0.7) on one thread
+   (``threads=1``): ``solve`` against the NumPy GA on the same polygon (targets:
+   <= 1.2 ms median, >= 200x), and ``nguyen_grasps`` on the regular 32-gon (target:
+   <= 0.5 s).
 
 Output is markdown. The machine may be shared: the load average is printed before
 and after.
@@ -46,7 +51,9 @@ MU = 0.3
 FINGERS = 3
 POPULATION = 100
 GENERATIONS = 100
-EDGES = (4, 10, 100, 1000)
+EDGES = (4, 10, 100, 1000, 10000)
+#: The decagons of the one-thread targets: the regular one and one squashed to aspect 0.7.
+DECAGONS = {"decagon": 1.0, "decagon_0.7": 0.7}
 
 # The NumPy GA's settings: those of fcgrasp's defaults for objective="paper".
 STATIC_PENALTY = 1.0  # U_s
@@ -77,6 +84,7 @@ def parse_args() -> argparse.Namespace:
     p.add_argument("--shapes", type=int, default=None, help="shapes in the solve_many batch (default 1000; quick 200)")
     p.add_argument("--many-repeat", type=int, default=None, help="runs per solve_many timing (default 3; quick 1)")
     p.add_argument("--no-growth", action="store_true", help="skip the growth table")
+    p.add_argument("--no-decagons", action="store_true", help="skip the one-thread decagon and Nguyen targets")
     p.add_argument("--seed", type=int, default=20240601, help="base seed (default 20240601)")
     args = p.parse_args()
     quick = args.quick
@@ -282,10 +290,17 @@ ONE_THREAD: Config = (10, FINGERS, POPULATION, GENERATIONS, 1)
 def growth_configs() -> list[Config]:
     """Every setting the tables need: edges at the defaults, then one setting varied on the 10-gon."""
     configs: list[Config] = [(n, FINGERS, POPULATION, GENERATIONS, None) for n in EDGES] + [ONE_THREAD]
-    configs += [(10, f, POPULATION, GENERATIONS, None) for f in (2, 3, 4, 6, 8)]
+    configs += [(10, f, POPULATION, GENERATIONS, None) for f in (2, 3, 4, 6, 8, 12, 16)]
     configs += [(10, FINGERS, p, GENERATIONS, None) for p in (50, 100, 200)]
     configs += [(10, FINGERS, POPULATION, g, None) for g in (50, 100, 200)]
     return list(dict.fromkeys(configs))
+
+
+def shape(key: "int | str") -> np.ndarray:
+    """The regular ``key``-gon, or the decagon named ``key`` in :data:`DECAGONS`."""
+    if isinstance(key, str):
+        return np.asarray(fcgrasp.shapes.regular_polygon(10)) * [1.0, DECAGONS[key]]
+    return np.asarray(fcgrasp.shapes.regular_polygon(key))
 
 
 def time_solves(configs: list[Config], repeat: int, seed0: int) -> dict[Config, dict]:
@@ -296,7 +311,7 @@ def time_solves(configs: list[Config], repeat: int, seed0: int) -> dict[Config, 
     the Python call, the process CPU time (which a busy machine inflates much less,
     as time spent descheduled is not counted) and ``result.elapsed_s``.
     """
-    polygons = {n: fcgrasp.shapes.regular_polygon(n) for n in {c[0] for c in configs}}
+    polygons = {n: shape(n) for n in {c[0] for c in configs}}
     raw: dict[Config, dict[str, list]] = {c: dict(wall=[], cpu=[], inner=[], results=[]) for c in configs}
     for i in range(repeat):
         for c in configs:
@@ -391,7 +406,7 @@ def main() -> int:
     )
     print()
 
-    polygons = {n: fcgrasp.shapes.regular_polygon(n) for n in EDGES}
+    polygons = {n: shape(n) for n in EDGES}
     # Warm-up: faults in the extension's code and numpy/scipy paths.
     for n in EDGES:
         fcgrasp.solve(polygons[n], seed=0, generations=5)
@@ -516,7 +531,7 @@ def main() -> int:
     print()
     print(
         f"Force closure found on {fc_share:.1%} of the shapes; 1- and 2-thread results identical: "
-        f"{'yes' if identical else 'NO'}. Target >= 1.7x on 2 threads: {speedup:.2f}x, {met(speedup >= 1.7)}. "
+        f"{'yes' if identical else 'NO'}. Target >= 1.8x on 2 threads: {speedup:.2f}x, {met(speedup >= 1.8)}. "
         f"CPU / wall is the process's CPU time over wall time: near 2 with 2 threads means both cores were "
         f"ours; well below 2 means other work held a core (see the load average)."
     )
@@ -544,6 +559,49 @@ def main() -> int:
             )
         print()
         print("(The edges rows are the measurements of the first table.)")
+        print()
+
+    # 5. the decagons on one thread, and Nguyen -------------------------------------------
+    if not args.no_decagons:
+        names = list(DECAGONS)
+        one = time_solves([(name, FINGERS, POPULATION, GENERATIONS, 1) for name in names], args.repeat, args.seed)
+        print(f"### The two decagons on one thread (`threads=1`, {args.repeat} seeds each; NumPy GA {args.numpy_runs} run(s))")
+        print()
+        print("| polygon | fcgrasp median ms | min ms | CPU ms | in Rust, ms | NumPy+SciPy median s | ratio (wall) | median fitness |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|")
+        worst_ms, worst_ratio = 0.0, math.inf
+        for name in names:
+            r = one[(name, FINGERS, POPULATION, GENERATIONS, 1)]
+            wall = []
+            for i in range(args.numpy_runs):
+                t0 = time.perf_counter()
+                numpy_ga(shape(name), seed=args.seed + i)
+                wall.append(time.perf_counter() - t0)
+            t_np = statistics.median(wall)
+            ratio = t_np / r["median"]
+            worst_ms, worst_ratio = max(worst_ms, r["median"]), min(worst_ratio, ratio)
+            print(
+                f"| {name} | {ms(r['median'])} | {ms(r['min'])} | {ms(r['cpu'])} | {ms(r['inner'])} | {t_np:.3g} | "
+                f"{ratio:,.0f}x | {r['fitness']:.3g} |"
+            )
+        print()
+        print(
+            f"Targets <= 1.2 ms median on both: {ms(worst_ms)} ms, {met(worst_ms <= 1.2e-3)}; "
+            f">= 200x the NumPy GA: {worst_ratio:,.0f}x, {met(worst_ratio >= 200)}."
+        )
+        print()
+        thirty_two = fcgrasp.Polygon(shape(32))
+        fcgrasp.nguyen_grasps(thirty_two)  # warm-up
+        nguyen = []
+        for _ in range(max(3, args.many_repeat)):
+            t0 = time.perf_counter()
+            found = fcgrasp.nguyen_grasps(thirty_two)
+            nguyen.append(time.perf_counter() - t0)
+        t_ng = statistics.median(nguyen)
+        print(
+            f"`nguyen_grasps` on the regular 32-gon ({len(found):,} grasps; median of {len(nguyen)}): "
+            f"{t_ng:.3g} s ({', '.join(f'{x:.3g}' for x in nguyen)}); target <= 0.5 s, {met(t_ng <= 0.5)}."
+        )
         print()
 
     # machine -------------------------------------------------------------------------
