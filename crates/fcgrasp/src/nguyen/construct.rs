@@ -192,8 +192,9 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     let rho2 = polygon.rho() * polygon.rho();
     // The candidates for `Δ = P34 - P12` at a depth: `(Π34(a) - Π12(a)) ∩ ±C(a)`,
     // with the norm of their farthest vertex and that vertex (the last of the
-    // farthest).
-    let candidates = |depth: f64| -> Option<(f64, Vector2<f64>)> {
+    // farthest). When `C` alone reaches farther than `enough`, `-C` is not tried:
+    // whichever of the two is chosen then reaches farther than `enough`.
+    let candidates = |depth: f64, enough: f64| -> Option<(f64, Vector2<f64>)> {
         let a = pair12.parallelogram(depth);
         let b = pair34.parallelogram(depth);
         let diff = SmallPolygon::difference_hull(&a, &b);
@@ -214,21 +215,26 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
                     .map_or(Vector2::zeros(), |v| v.coords);
                 best = Some((far, farthest));
             }
+            if best.as_ref().is_some_and(|(b, _)| *b > enough) {
+                break;
+            }
         }
         best
     };
-    let Some((reach, _)) = candidates(0.0) else {
+    let Some((reach, _)) = candidates(0.0, f64::INFINITY) else {
         return g.fail(
             4,
             "no line with its direction in C = C12 ∩ -C34 joins a point of Π12 to a point of Π34"
                 .to_string(),
         );
     };
-    let feasible = |depth: f64| candidates(depth).filter(|(far, _)| *far > depth * reach);
+    let feasible =
+        |depth: f64, enough: f64| candidates(depth, enough).filter(|(far, _)| *far > depth * reach);
     let (mut lo, mut hi) = (0.0, 1.0);
     for _ in 0..DEPTH_STEPS {
         let mid = 0.5 * (lo + hi);
-        if feasible(mid).is_some() {
+        // Only whether it is feasible: `C` alone may settle it.
+        if feasible(mid, mid * reach).is_some() {
             lo = mid;
         } else {
             hi = mid;
@@ -236,7 +242,7 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
     }
     // The farthest candidate at the final depth, then a slightly smaller depth so that
     // it lies strictly inside every constraint.
-    let delta = feasible(lo).map_or(Vector2::zeros(), |(_, farthest)| farthest);
+    let delta = feasible(lo, f64::INFINITY).map_or(Vector2::zeros(), |(_, farthest)| farthest);
     let slack = lo * (1.0 - 1e-6);
     let mut s = pair12.parallelogram(slack).to_vec();
     for (cv, d) in pair34.constraints(slack, delta) {
