@@ -458,3 +458,36 @@ def test_arbitrary_rings_never_crash(exterior, holes):
         return
     assert p.area > 0 and np.all(np.isfinite(p.centroid)) and p.rho > 0
     assert len(p.holes) == len(holes)
+
+
+# --- results keep their holes ---------------------------------------------------------
+
+
+def test_results_carry_their_holes_through_dicts_pickles_files_and_plots(tmp_path):
+    pytest.importorskip("matplotlib")
+    import fcgrasp.plot
+
+    hole = square(1, 1, 2)
+    part = fcgrasp.Polygon(SQUARE4, holes=[hole])
+    analysis = fcgrasp.analyze(part, [[2, 0], [2, 4]])
+    result = fcgrasp.solve(part, seed=1)
+    for r in (analysis, result):
+        assert len(r.holes) == 1
+        np.testing.assert_array_equal(r.holes[0], np.array(hole, float))
+        assert r.to_dict()["holes"] == [np.array(hole, float).tolist()]
+        again = pickle.loads(pickle.dumps(r))
+        np.testing.assert_array_equal(again.holes[0], r.holes[0])
+        assert again.to_dict() == r.to_dict()
+    # A simple polygon's results have none.
+    assert fcgrasp.analyze(SQUARE4, [[2, 0], [2, 4]]).holes == []
+    # Through a results file and back.
+    path = fcgrasp.io.save_results([result], tmp_path / "holed.jsonl")
+    np.testing.assert_array_equal(fcgrasp.io.load_results(path)[0].holes[0], r.holes[0])
+    # The plot cuts the hole out without being told: one drawn ring more than a
+    # simple part's picture.
+    simple = fcgrasp.solve(SQUARE4, seed=1)
+    lines_with = len(fcgrasp.plot.grasp(result).lines)
+    lines_without = len(fcgrasp.plot.grasp(simple).lines)
+    assert lines_with == lines_without + 1
+    # The notebook picture draws it as well.
+    assert result._repr_svg_().count("<polygon") == simple._repr_svg_().count("<polygon") + 1
