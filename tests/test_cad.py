@@ -91,6 +91,24 @@ def test_svg_holes_are_returned_and_kept_as_holes(tmp_path):
     np.testing.assert_allclose(part.centroid, [holed.centroid.x, holed.centroid.y], rtol=1e-12)
 
 
+@pytest.mark.parametrize("radius", [3.0, 5.5, 7.0, 8.0, 10.0, 12.5])
+def test_svg_circles_of_any_radius_load_alone_and_as_holes(tmp_path, radius):
+    # A flattened circle may end a rounding error away from where it started.
+    alone = load_shape(write(tmp_path, "disc.svg", f'{SVG_HEAD} viewBox="0 0 40 40">'
+                             f'<circle cx="20" cy="20" r="{radius}"/></svg>'))
+    # Inscribed in the circle, within the chordal tolerance (0.1 % of the extent):
+    # the area it misses is at most the tolerance times the circumference.
+    def inscribed(ring, extent):
+        missing = 1e-3 * extent * 2 * math.pi * radius
+        return math.pi * radius**2 - missing < area(ring) < math.pi * radius**2
+
+    assert inscribed(np.asarray(alone), 2 * radius * math.sqrt(2))
+    holed = load_shape(write(tmp_path, "plate.svg", f'{SVG_HEAD} viewBox="0 0 40 40"><rect width="40" height="40"/>'
+                             f'<circle cx="20" cy="20" r="{radius}"/></svg>'))
+    assert holed.n_holes == 1 and inscribed(holed.holes[0], 40 * math.sqrt(2))
+    assert holed.area == pytest.approx(1600.0 - area(holed.holes[0]), rel=1e-12)
+
+
 def bulged_plate(path, units=4):
     """A 50 x 30 plate whose right side is a half circle (bulge 1), a bore of
     radius 3 at (10, 10) and a slot made of LINEs and an ARC."""

@@ -491,3 +491,33 @@ def test_results_carry_their_holes_through_dicts_pickles_files_and_plots(tmp_pat
     assert lines_with == lines_without + 1
     # The notebook picture draws it as well.
     assert result._repr_svg_().count("<polygon") == simple._repr_svg_().count("<polygon") + 1
+
+
+def test_fingers_from_above_need_no_face_so_their_width_sets_no_edge_margin():
+    # A washer flattened like a CAD circle: chords about 1 and 0.98 long, shorter than
+    # a 4-wide finger. In the plane the default margin (half the width) leaves no
+    # admissible point; from above the default is 5 % of the median edge, as without a
+    # finger.
+    outer, inner = regular(0, 0, 20, 128), regular(0, 0, 10, 64)
+    washer = fcgrasp.Polygon(outer, holes=[inner])
+    lengths = [np.hypot(*(np.roll(ring, -1, axis=0) - ring).T) for ring in (np.array(outer), np.array(inner))]
+    median = float(np.median(np.concatenate(lengths)))
+    r = fcgrasp.solve(washer, seed=2, approach="top", finger_width=4.0)
+    assert r.edge_margin == pytest.approx(0.05 * median, rel=1e-12)
+    assert r.force_closure and r.approachable.all()
+    with pytest.raises(fcgrasp.InvalidArgumentError, match="edge_margin"):
+        fcgrasp.solve(washer, seed=2, approach="normal", finger_width=4.0)
+
+
+@pytest.mark.parametrize("holes, message", [
+    (5, "holes must be a list of rings .* got int"),
+    ("abc", "holes must be a list of rings .* got str"),
+    ({"a": 1}, "holes must be a list of rings .* got dict"),
+    ([[1, 1], [1, 3], [3, 3]], "looks like one ring of points: wrap it in a list"),
+])
+def test_malformed_holes_in_a_shape_file_name_the_file_and_the_fix(tmp_path, holes, message):
+    path = tmp_path / "part.json"
+    path.write_text(json.dumps({"vertices": SQUARE4, "holes": holes}))
+    with pytest.raises(fcgrasp.InvalidPolygonError, match=message) as err:
+        fcgrasp.io.load_shape(path)
+    assert str(path) in str(err.value)

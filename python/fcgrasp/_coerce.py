@@ -89,9 +89,14 @@ def core_polygon(vertices: Any, holes: Any = None) -> _core.Polygon:
     else:
         vertices, own = _split_holes(vertices)
     if holes is not None:
-        if isinstance(holes, (str, bytes)) or not hasattr(holes, "__iter__"):
+        if isinstance(holes, (str, bytes, dict)) or not hasattr(holes, "__iter__"):
             raise TypeError(f"holes must be a list of (m, 2) rings, got {type(holes).__name__}")
         own = list(own) + list(holes)
+    if own and np.ndim(own[0]) == 1 and len(own) >= 3 and all(np.ndim(p) == 1 and len(p) == 2 for p in own):
+        raise InvalidPolygonError(
+            "holes must be a list of rings, each (m, 2); this looks like one ring of points: "
+            "wrap it in a list, holes=[[[x, y], ...]]"
+        )
     arr = _ring_array(vertices, "vertices")
     if not own:
         return _core.Polygon(arr)

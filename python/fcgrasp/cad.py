@@ -80,17 +80,22 @@ def _require(module: str) -> Any:
 
 
 def _ring(points: Any) -> Optional[np.ndarray]:
-    """Points as an (n, 2) ring without repeats or a closing duplicate; None when
-    fewer than 3 distinct points remain or it encloses no area."""
+    """Points as an (n, 2) ring without repeats or a closing duplicate (points within
+    1e-9 of the ring's extent of the one before, or of the first: the rounding of a
+    flattened curve); None when fewer than 3 distinct points remain or it encloses no
+    area."""
     arr = np.asarray(points, dtype=float).reshape(-1, 2)
     if len(arr) and not np.all(np.isfinite(arr)):
         return None
-    keep = [0] if len(arr) else []
+    if not len(arr):
+        return None
+    tolerance = 1e-9 * float(np.hypot(*(arr.max(axis=0) - arr.min(axis=0))))
+    keep = [0]
     for i in range(1, len(arr)):
-        if not np.array_equal(arr[i], arr[keep[-1]]):
+        if np.hypot(*(arr[i] - arr[keep[-1]])) > tolerance:
             keep.append(i)
     arr = arr[keep]
-    if len(arr) > 1 and np.array_equal(arr[0], arr[-1]):
+    while len(arr) > 1 and np.hypot(*(arr[0] - arr[-1])) <= tolerance:
         arr = arr[:-1]
     if len(arr) < 3 or _area(arr) == 0.0:
         return None

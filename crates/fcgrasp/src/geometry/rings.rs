@@ -221,10 +221,12 @@ impl Polygon {
         let (lower, diagonal) = (rings[0].lower, rings[0].diagonal);
         // A power of two near the size: scaling by it is exact.
         let unit = 2f64.powi(diagonal.log2().round() as i32);
-        // Twice the material's area and its first moments about `lower`, in units.
+        // Twice the material's area and its first moments about `lower`, in units;
+        // each ring's own area and centroid about its own lower corner, so that a
+        // small hole far from the exterior's corner does not cancel to nothing.
         let (mut twice, mut moment) = (0.0, nalgebra::Vector2::zeros());
         for (r, ring) in rings.iter().enumerate() {
-            let (a2, c) = area_centroid(&ring.points, lower, unit);
+            let (a2, c) = area_centroid(&ring.points, ring.lower, unit);
             let weight = if r == 0 { a2.abs() } else { -a2.abs() };
             twice += weight;
             moment += (c - lower) / unit * weight;
@@ -306,6 +308,20 @@ mod tests {
         assert!(!p.is_convex() && p.is_ccw());
         assert_eq!((p.n_edges(), p.n_holes(), p.exterior().len()), (8, 1, 4));
         assert_eq!(p.hole(0)[0], Point2::new(1.0, 1.0));
+    }
+
+    #[test]
+    fn a_tiny_hole_far_from_the_corner_keeps_the_centroid_finite() {
+        // A 1e-8 right triangle at (1, 1) in a 4 x 4 square: area 0.5e-16 out.
+        let p = Polygon::with_holes(
+            &[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]],
+            &[vec![[1.0, 1.0], [1.0, 1.0 + 1e-8], [1.0 + 1e-8, 1.0]]],
+        )
+        .unwrap();
+        let (c, a) = (p.centroid(), 0.5e-16);
+        let expected = (2.0 * 16.0 - (1.0 + 1e-8 / 3.0) * a) / (16.0 - a);
+        assert!((c.x - expected).abs() < 1e-14 && (c.y - expected).abs() < 1e-14);
+        assert!((p.area() - 16.0).abs() < 1e-14);
     }
 
     #[test]

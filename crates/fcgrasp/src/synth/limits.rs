@@ -192,7 +192,14 @@ impl Limits {
                 given
             }
             None => {
-                let value = default_edge_margin(polygon, width);
+                // A finger lowered from above touches at a point: it needs no face on
+                // the edge, so its width sets no margin.
+                let face = if options.approach == super::options::Approach::Top {
+                    0.0
+                } else {
+                    width
+                };
+                let value = default_edge_margin(polygon, face);
                 check_edge_margin(polygon, value).map_err(|e| default_note(e, " / 2"))?;
                 value
             }
