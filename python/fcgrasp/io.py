@@ -34,10 +34,10 @@ def _holed(exterior: Any, holes: Any, where: str) -> Any:
     """The :class:`fcgrasp.Polygon` of ``exterior`` with ``holes``; its errors name ``where``."""
     from .geometry import Polygon
 
-    if not isinstance(holes, list):
+    if not isinstance(holes, (list, tuple)):
         raise InvalidPolygonError(f"{where}: holes must be a list of rings [[[x, y], ...], ...], got {type(holes).__name__}")
     try:
-        return Polygon(exterior, holes=holes)
+        return Polygon(exterior, holes=list(holes))
     except (InvalidPolygonError, TypeError) as err:
         raise InvalidPolygonError(f"{where}: {err}") from None
 
