@@ -8,7 +8,7 @@
 //! material (away from a hole's inside).
 
 use super::points::area_centroid;
-use super::sweep::segments_touch;
+use super::sweep::{first_touching_pair_of_rings, segments_touch};
 use super::validate::{self, Valid};
 use super::Polygon;
 use crate::error::{short, Error, Result};
@@ -93,10 +93,19 @@ fn first_touching_rings(rings: &[Valid]) -> Option<((usize, usize), (usize, usiz
     }
     let min_x = |e: &RingEdge| e.a.x.min(e.b.x);
     edges.sort_by(|p, q| min_x(p).partial_cmp(&min_x(q)).unwrap_or(Ordering::Equal));
+    // Beyond this much work on the active list (edges that overlap a lot, such as
+    // interleaved slanted combs), the Shamos–Hoey sweep over all rings decides in
+    // O(n log n).
+    let mut budget = 32 * edges.len() + 4096;
     let mut active: Vec<usize> = Vec::new();
     for i in 0..edges.len() {
         let e = &edges[i];
         let x = min_x(e);
+        let work = active.len();
+        if work > budget {
+            return touching_rings_by_sweep(rings);
+        }
+        budget -= work;
         active.retain(|&j| edges[j].a.x.max(edges[j].b.x) >= x);
         let (low, high) = (e.a.y.min(e.b.y), e.a.y.max(e.b.y));
         for &j in &active {
@@ -112,6 +121,23 @@ fn first_touching_rings(rings: &[Valid]) -> Option<((usize, usize), (usize, usiz
         active.push(i);
     }
     None
+}
+
+/// [`first_touching_rings`] by the Shamos–Hoey sweep over every ring's edges: each
+/// ring is simple already, so any touching pair it finds joins two rings.
+fn touching_rings_by_sweep(rings: &[Valid]) -> Option<((usize, usize), (usize, usize))> {
+    let mut pts = Vec::with_capacity(rings.iter().map(|r| r.points.len()).sum());
+    let mut ends = Vec::with_capacity(rings.len());
+    for ring in rings {
+        pts.extend_from_slice(&ring.points);
+        ends.push(pts.len());
+    }
+    let locate = |edge: usize| {
+        let ring = ends.partition_point(|&end| end <= edge);
+        let start = if ring == 0 { 0 } else { ends[ring - 1] };
+        (ring, edge - start)
+    };
+    first_touching_pair_of_rings(&pts, &ends).map(|(i, j)| (locate(i), locate(j)))
 }
 
 /// The lower and upper corners of the bounding box of `ring`.
@@ -289,6 +315,80 @@ mod tests {
             [x0 + side, y0 + side],
             [x0, y0 + side],
         ]
+    }
+
+    /// Triangles scattered on a small grid (so that they often share points, edges
+    /// and crossings exactly) inside a 10 x 10 exterior, as validated rings.
+    fn scattered_rings(rng: &mut crate::test_support::Lcg, holes: usize) -> Vec<Valid> {
+        let grid =
+            |rng: &mut crate::test_support::Lcg| (5.0 + 4.0 * rng.signed()).round() * 0.5 + 2.5;
+        let mut rings = vec![validate::simple_polygon(&square(0.0, 0.0, 10.0)).unwrap()];
+        while rings.len() <= holes {
+            let t = [
+                [grid(rng), grid(rng)],
+                [grid(rng), grid(rng)],
+                [grid(rng), grid(rng)],
+            ];
+            if let Ok(valid) = validate::simple_polygon(&t) {
+                rings.push(valid);
+            }
+        }
+        rings
+    }
+
+    #[test]
+    fn the_sweep_over_all_rings_agrees_with_the_extent_sweep() {
+        let mut rng = crate::test_support::Lcg::new(7);
+        let (mut touching, mut apart) = (0, 0);
+        for case in 0..3000 {
+            let rings = scattered_rings(&mut rng, 1 + case % 4);
+            let by_extent = first_touching_rings(&rings);
+            let by_sweep = touching_rings_by_sweep(&rings);
+            assert_eq!(by_extent.is_some(), by_sweep.is_some(), "case {case}");
+            if let Some(((r1, e1), (r2, e2))) = by_sweep {
+                // The pair found joins two rings and really touches.
+                assert_ne!(r1, r2, "case {case}");
+                let edge = |r: usize, e: usize| {
+                    let p = &rings[r].points;
+                    (p[e], p[(e + 1) % p.len()])
+                };
+                let ((a, b), (c, d)) = (edge(r1, e1), edge(r2, e2));
+                assert!(segments_touch(&a, &b, &c, &d), "case {case}");
+                touching += 1;
+            } else {
+                apart += 1;
+            }
+        }
+        assert!(touching > 300 && apart > 300, "{touching} {apart}");
+    }
+
+    #[test]
+    fn interleaved_slanted_combs_are_checked_in_n_log_n() {
+        // A hole shaped like a comb whose 20,000 teeth lean at 45 degrees inside a
+        // slanted exterior: every tooth overlaps many others along both axes.
+        let teeth = 20_000;
+        let mut hole = Vec::with_capacity(2 * teeth + 2);
+        for i in 0..teeth {
+            let x = i as f64;
+            hole.push([x, 1.0]);
+            hole.push([x + 50.0, 51.0]);
+            hole.push([x + 50.5, 51.0]);
+            hole.push([x + 0.5, 1.0]);
+        }
+        let last = teeth as f64;
+        hole.push([last, 0.5]);
+        hole.push([0.0, 0.5]);
+        let exterior = [
+            [-1.0, -1.0],
+            [last + 60.0, -1.0],
+            [last + 60.0, 60.0],
+            [-1.0, 60.0],
+        ];
+        let started = std::time::Instant::now();
+        let p = Polygon::with_holes(&exterior, &[hole]);
+        assert!(p.is_ok(), "{:?}", p.err());
+        // Not a timing assertion on the result: a quadratic check would take minutes.
+        assert!(started.elapsed().as_secs() < 60);
     }
 
     fn message(result: Result<Polygon>) -> String {

@@ -379,10 +379,40 @@ fn reversals(pts: &[Point2<f64>], axis: impl Fn(&Point2<f64>) -> f64) -> usize {
 
 /// The Shamos–Hoey sweep: O(n log n).
 fn shamos_hoey(pts: &[Point2<f64>]) -> Option<(usize, usize)> {
+    shamos_hoey_rings(pts, &[pts.len()])
+}
+
+/// The first pair of edges `(i, j)`, `i < j`, of several closed rings laid end to end
+/// in `pts` (ring `r` holds the vertices `ends[r - 1]..ends[r]`, from 0 for the first;
+/// edge `i` runs from vertex `i` to the next vertex of its ring) that share a point,
+/// ignoring the vertex joining consecutive edges of a ring; `None` when there is none.
+/// The edge-by-edge Shamos–Hoey sweep, O(n log n) whatever the rings' shapes. Each
+/// ring's vertices must be distinct, and consecutive edges that fold back must have
+/// been rejected before; a point shared by two rings is reported as its two edges.
+pub(super) fn first_touching_pair_of_rings(
+    pts: &[Point2<f64>],
+    ends: &[usize],
+) -> Option<(usize, usize)> {
+    shamos_hoey_rings(pts, ends)
+}
+
+/// [`first_touching_pair_of_rings`]'s sweep.
+fn shamos_hoey_rings(pts: &[Point2<f64>], ends: &[usize]) -> Option<(usize, usize)> {
     let n = pts.len();
+    // The next and previous vertex of each vertex round its ring.
+    let mut next = vec![0; n];
+    let mut prev = vec![0; n];
+    let mut start = 0;
+    for &end in ends {
+        for v in start..end {
+            next[v] = if v + 1 == end { start } else { v + 1 };
+            prev[v] = if v == start { end - 1 } else { v - 1 };
+        }
+        start = end;
+    }
     let swept: Vec<Swept> = (0..n)
         .map(|edge| {
-            let (a, b) = (pts[edge], pts[(edge + 1) % n]);
+            let (a, b) = (pts[edge], pts[next[edge]]);
             if lexicographic(&a, &b) == Ordering::Greater {
                 Swept {
                     left: b,
@@ -398,11 +428,18 @@ fn shamos_hoey(pts: &[Point2<f64>]) -> Option<(usize, usize)> {
             }
         })
         .collect();
-    // One event per vertex (the vertices are distinct): the edges that start there
-    // enter the status, then those that end there leave it.
+    // One event per vertex: the edges that start there enter the status, then those
+    // that end there leave it. Vertices are distinct within a ring; a point shared by
+    // two rings is where their edges touch.
     let mut vertices: Vec<usize> = (0..n).collect();
     vertices.sort_unstable_by(|&a, &b| lexicographic(&pts[a], &pts[b]));
-    let consecutive = |i: usize, j: usize| (i + 1) % n == j || (j + 1) % n == i;
+    if let Some(pair) = vertices
+        .windows(2)
+        .find(|w| lexicographic(&pts[w[0]], &pts[w[1]]) == Ordering::Equal)
+    {
+        return Some((pair[0].min(pair[1]), pair[0].max(pair[1])));
+    }
+    let consecutive = |i: usize, j: usize| next[i] == j || next[j] == i;
     let touching = |i: usize, j: usize| -> Option<(usize, usize)> {
         if i == j || consecutive(i, j) {
             return None;
@@ -412,7 +449,7 @@ fn shamos_hoey(pts: &[Point2<f64>]) -> Option<(usize, usize)> {
     };
     let mut status: BTreeSet<Swept> = BTreeSet::new();
     for &v in &vertices {
-        let incident = [(v + n - 1) % n, v];
+        let incident = [prev[v], v];
         let starts = |e: usize| swept[e].left == pts[v];
         for edge in incident.into_iter().filter(|&e| starts(e)) {
             let s = swept[edge];
