@@ -8,6 +8,7 @@ use crate::grasp::wrench::{
 };
 use nalgebra::Vector3;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 fn check_split(points: usize, fingers: usize) -> Result<()> {
     crate::quality::check_finger_count(fingers)?;
@@ -254,11 +255,28 @@ where
         let mut wrenches = Vec::with_capacity(2 * fingers);
         return (0..grasps).map(|index| one(&mut wrenches, index)).collect();
     }
-    let results: Vec<Result<T>> = (0..grasps)
+    // The values straight into their places; a grasp that fails leaves `None` and
+    // its index, and the lowest such index is evaluated again for its error (so the
+    // error does not depend on which thread found one first).
+    let first_bad = AtomicUsize::new(usize::MAX);
+    let mut values: Vec<Option<T>> = Vec::with_capacity(grasps);
+    (0..grasps)
         .into_par_iter()
-        .map_init(|| Vec::with_capacity(2 * fingers), one)
-        .collect();
-    results.into_iter().collect()
+        .map_init(
+            || Vec::with_capacity(2 * fingers),
+            |wrenches, index| match one(wrenches, index) {
+                Ok(value) => Some(value),
+                Err(_) => {
+                    first_bad.fetch_min(index, Ordering::Relaxed);
+                    None
+                }
+            },
+        )
+        .collect_into_vec(&mut values);
+    match first_bad.into_inner() {
+        usize::MAX => Ok(values.into_iter().flatten().collect()),
+        index => one(&mut Vec::with_capacity(2 * fingers), index).map(|_| Vec::new()),
+    }
 }
 
 /// Like [`evaluate`], but `measure` receives the contacts instead of the wrenches.

@@ -14,6 +14,7 @@
 
 mod inradius;
 mod min_norm;
+mod pivot;
 mod plane;
 mod signs;
 
@@ -21,8 +22,10 @@ use inradius::{inradius_by_hull, inradius_by_triples, is_facet_within_tolerance}
 use min_norm::max_norm;
 pub use min_norm::{hull_distance, min_norm_point, MinNormPoint};
 use nalgebra::Vector3;
+#[cfg(test)]
+use plane::plane_test_by_pairs;
 pub use plane::PLANE_TOLERANCE;
-use plane::{plane_test_by_pairs, separation_bound, PlaneTest};
+use plane::{plane_test_by_pairs_with, separation_bound, with_norms, PlaneTest};
 
 /// Relative distance from the origin to `conv(W)` under which equilibrium holds.
 pub const EQUILIBRIUM_TOLERANCE: f64 = 1e-12;
@@ -57,7 +60,15 @@ fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
     if m < 4 {
         return PlaneTest::Flat;
     }
-    signs::plane_test_by_signs(w).unwrap_or_else(|| plane_test_by_pairs(w))
+    if let Some(test) = signs::plane_test_by_signs(w) {
+        return test;
+    }
+    with_norms(w, |norms| {
+        let by_pivots = (m > signs::SMALL_SET)
+            .then(|| pivot::plane_test_by_pivots(w, norms))
+            .flatten();
+        by_pivots.unwrap_or_else(|| plane_test_by_pairs_with(w, norms))
+    })
 }
 
 /// Relative distance from the origin to `conv(W)` beyond which a separating plane's
@@ -379,6 +390,98 @@ mod tests {
         assert!(
             closed > 800 && separated > 2000,
             "{closed} closed, {separated} separated"
+        );
+    }
+
+    #[test]
+    fn pivot_test_agrees_with_the_pair_planes_on_many_wrenches() {
+        // 9 to 24 wrenches: random clouds (around the origin or shifted off it, some
+        // squashed flat, some with a wrench repeated or on the plane of two others,
+        // some at extreme scales) and the primitive wrenches of 5 to 12 fingers on
+        // regular polygons (random points, and the symmetric grasp of every edge's
+        // midpoint) from mu = 0 to 0.8: the pivot test decides as the pair loop
+        // does, and decides most of them itself.
+        use crate::grasp::contact::Contact;
+        use crate::grasp::wrench::primitive_wrenches;
+        use crate::test_support::regular;
+        let mut next = signed_uniform(17u64);
+        let (mut closed, mut separated, mut grasps) = (0, 0, 0);
+        let (mut ordinary, mut by_pivots) = (0, 0);
+        for case in 0..8000 {
+            // Neither extreme in scale, nor flat, nor symmetric, nor at tiny friction.
+            let is_ordinary = if case % 2 == 0 {
+                (case / 2) % 4 != 3 && case % 10 != 0
+            } else {
+                (case / 2) % 4 != 0 && (case / 8) % 6 >= 3
+            };
+            let pts: Vec<_> = if case % 2 == 0 {
+                let m = 9 + case % 16;
+                let shift = v(next(), next(), next()) * [0.0, 1.0, 1.5, 3.0][(case / 2) % 4];
+                let flat = if case % 10 == 0 { 1e-9 } else { 1.0 };
+                let scale = [1.0, 1e-7, 1e7, 1e-25][(case / 2) % 4];
+                let mut pts: Vec<_> = (0..m)
+                    .map(|_| (v(next(), next(), next() * flat) + shift) * scale)
+                    .collect();
+                if case % 6 == 2 {
+                    pts[5] = pts[1];
+                }
+                if case % 14 == 4 {
+                    pts[7] = pts[2] * next().abs() + pts[3] * next().abs();
+                }
+                pts
+            } else {
+                grasps += 1;
+                let k = 5 + (case / 2) % 8;
+                let n = [k, k + 1, 2 * k, 17][(case / 2) % 4];
+                let polygon = regular(n);
+                let mu = [0.0, 1e-9, 1e-4, 0.05, 0.3, 0.8][(case / 8) % 6];
+                let contacts: Vec<_> = (0..k)
+                    .map(|f| {
+                        let (edge, t) = if (case / 2) % 4 == 0 {
+                            (f * n / k, 0.5)
+                        } else {
+                            (
+                                (next().abs() * n as f64) as usize % n,
+                                0.05 + 0.9 * next().abs(),
+                            )
+                        };
+                        Contact::on_edge(&polygon, edge, t).unwrap()
+                    })
+                    .collect();
+                primitive_wrenches(&polygon, &contacts, mu)
+            };
+            let (fast, by_pairs) = (plane_test(&pts), plane_test_by_pairs(&pts));
+            assert_eq!(
+                fast == PlaneTest::ForceClosure,
+                by_pairs == PlaneTest::ForceClosure,
+                "case {case}: {fast:?} vs {by_pairs:?}"
+            );
+            if is_ordinary {
+                ordinary += 1;
+                let decided = with_norms(&pts, |n| pivot::plane_test_by_pivots(&pts, n));
+                by_pivots += usize::from(decided.is_some());
+            }
+            match fast {
+                PlaneTest::ForceClosure => closed += 1,
+                PlaneTest::Separated { pair: (i, j), side } => {
+                    separated += 1;
+                    assert!(i < j && j < pts.len(), "case {case}");
+                    let normal = pts[i].cross(&pts[j]) * side;
+                    let s = max_norm(&pts);
+                    let tol = 1e-12 * s * s * s;
+                    assert!(pts.iter().all(|x| normal.dot(x) >= -tol), "case {case}");
+                    assert!(pts.iter().any(|x| normal.dot(x) > tol), "case {case}");
+                }
+                PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
+            }
+        }
+        assert!(
+            closed > 2000 && separated > 2000 && grasps == 4000,
+            "{closed} closed, {separated} separated"
+        );
+        assert!(
+            by_pivots * 100 >= ordinary * 98,
+            "the pivot test decided only {by_pivots} of {ordinary}"
         );
     }
 

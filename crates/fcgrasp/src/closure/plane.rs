@@ -67,18 +67,26 @@ pub(super) enum PlaneTest {
 /// The pair-plane test of at least 4 wrenches by trying the plane of each pair in turn,
 /// with the tolerances.
 pub(super) fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
-    let m = w.len();
+    with_norms(w, |norms| plane_test_by_pairs_with(w, norms))
+}
+
+/// `f` of the wrenches' norms, kept on the stack for up to 32 wrenches.
+#[inline(always)]
+pub(super) fn with_norms<R>(w: &[Vector3<f64>], f: impl FnOnce(&[f64]) -> R) -> R {
     let mut stack = [0.0f64; 32];
-    let heap: Vec<f64>;
-    let norms: &[f64] = if m <= stack.len() {
+    if w.len() <= stack.len() {
         for (slot, x) in stack.iter_mut().zip(w) {
             *slot = x.norm();
         }
-        &stack[..m]
+        f(&stack[..w.len()])
     } else {
-        heap = w.iter().map(|x| x.norm()).collect();
-        &heap
-    };
+        f(&w.iter().map(|x| x.norm()).collect::<Vec<_>>())
+    }
+}
+
+/// [`plane_test_by_pairs`] given the wrenches' norms.
+pub(super) fn plane_test_by_pairs_with(w: &[Vector3<f64>], norms: &[f64]) -> PlaneTest {
+    let m = w.len();
     let scale = norms.iter().copied().fold(0.0, f64::max);
     if !(scale > 1e-20 && scale < 1e20) && scale > 0.0 && scale.is_finite() {
         // Far from 1 the tolerances (products of norms) over- or underflow; the
@@ -89,57 +97,10 @@ pub(super) fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
     let mut independent_pair = false;
     for i in 0..m {
         for j in (i + 1)..m {
-            // `w_i x (w_j -+ w_i)` is `w_i x w_j`, but for a nearly parallel or nearly
-            // opposite pair (the two edges of one friction cone at tiny mu, or of two
-            // opposed contacts) the difference or sum is exact or nearly so, and the
-            // products carry rounding of the size of `d` itself rather than of
-            // `|w_i| |w_j|`.
-            let delta = if w[i].dot(&w[j]) >= 0.0 {
-                w[j] - w[i]
-            } else {
-                w[j] + w[i]
-            };
-            let d = w[i].cross(&delta);
-            let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
-            if d.norm_squared() <= scale_ij * scale_ij {
-                continue;
-            }
-            independent_pair = true;
-            // A wrench is on the plane when it is within PLANE_TOLERANCE of its norm
-            // of it, or when the side's rounding (bounded by the products' magnitudes,
-            // `abs_cross`) could hide its sign. Relative to `|d|`, not `|w_i| |w_j|`:
-            // otherwise the whole cone of a contact at mu = 1e-7 (|d| ~ mu) counted
-            // as flat and a grasp with epsilon ~ mu as not force closure.
-            let plane = PLANE_TOLERANCE * d.norm();
-            let rounding = ROUNDING * abs_cross(&w[i], &delta);
-            let (mut above, mut below) = (false, false);
-            for (l, (x, &xn)) in w.iter().zip(norms).enumerate() {
-                if l == i || l == j {
-                    continue;
-                }
-                let side = d.dot(x);
-                let tol = plane * xn + rounding.dot(&x.abs());
-                if side > tol {
-                    above = true;
-                } else if side < -tol {
-                    below = true;
-                }
-                if above && below {
-                    break;
-                }
-            }
-            if !(above && below) {
-                return match (above, below) {
-                    (true, _) => PlaneTest::Separated {
-                        pair: (i, j),
-                        side: 1.0,
-                    },
-                    (_, true) => PlaneTest::Separated {
-                        pair: (i, j),
-                        side: -1.0,
-                    },
-                    _ => PlaneTest::Flat,
-                };
+            match pair_plane(w, norms, i, j) {
+                PairPlane::Dependent => {}
+                PairPlane::BothSides => independent_pair = true,
+                PairPlane::OneSide(test) => return test,
             }
         }
     }
@@ -148,6 +109,71 @@ pub(super) fn plane_test_by_pairs(w: &[Vector3<f64>]) -> PlaneTest {
     } else {
         PlaneTest::Flat
     }
+}
+
+/// What the plane of one pair of wrenches shows.
+pub(super) enum PairPlane {
+    /// The pair is (within tolerance) dependent: it spans no plane.
+    Dependent,
+    /// Wrenches lie strictly on both sides of the plane.
+    BothSides,
+    /// No wrench is strictly on one side: the pair-plane test's answer.
+    OneSide(PlaneTest),
+}
+
+/// The plane of the wrenches `i < j`, with the tolerances: which sides the other
+/// wrenches lie on (`norms` holds every wrench's norm).
+#[inline(always)]
+pub(super) fn pair_plane(w: &[Vector3<f64>], norms: &[f64], i: usize, j: usize) -> PairPlane {
+    // `w_i x (w_j -+ w_i)` is `w_i x w_j`, but for a nearly parallel or nearly
+    // opposite pair (the two edges of one friction cone at tiny mu, or of two
+    // opposed contacts) the difference or sum is exact or nearly so, and the
+    // products carry rounding of the size of `d` itself rather than of
+    // `|w_i| |w_j|`.
+    let delta = if w[i].dot(&w[j]) >= 0.0 {
+        w[j] - w[i]
+    } else {
+        w[j] + w[i]
+    };
+    let d = w[i].cross(&delta);
+    let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
+    if d.norm_squared() <= scale_ij * scale_ij {
+        return PairPlane::Dependent;
+    }
+    // A wrench is on the plane when it is within PLANE_TOLERANCE of its norm
+    // of it, or when the side's rounding (bounded by the products' magnitudes,
+    // `abs_cross`) could hide its sign. Relative to `|d|`, not `|w_i| |w_j|`:
+    // otherwise the whole cone of a contact at mu = 1e-7 (|d| ~ mu) counted
+    // as flat and a grasp with epsilon ~ mu as not force closure.
+    let plane = PLANE_TOLERANCE * d.norm();
+    let rounding = ROUNDING * abs_cross(&w[i], &delta);
+    let (mut above, mut below) = (false, false);
+    for (l, (x, &xn)) in w.iter().zip(norms).enumerate() {
+        if l == i || l == j {
+            continue;
+        }
+        let side = d.dot(x);
+        let tol = plane * xn + rounding.dot(&x.abs());
+        if side > tol {
+            above = true;
+        } else if side < -tol {
+            below = true;
+        }
+        if above && below {
+            return PairPlane::BothSides;
+        }
+    }
+    PairPlane::OneSide(match (above, below) {
+        (true, _) => PlaneTest::Separated {
+            pair: (i, j),
+            side: 1.0,
+        },
+        (_, true) => PlaneTest::Separated {
+            pair: (i, j),
+            side: -1.0,
+        },
+        _ => PlaneTest::Flat,
+    })
 }
 
 /// A lower bound on the distance from the origin to `conv(W)`, from the witness of

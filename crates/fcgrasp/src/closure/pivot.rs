@@ -1,0 +1,242 @@
+//! The pair-plane test of many wrenches (5 fingers and more) in `O(m^2)`, pivoting on each wrench in turn.
+//!
+//! A plane through the origin with every wrench on one closed side can be turned
+//! about the origin until it holds two wrenches `w_i`, `w_j` (the pair-plane test of
+//! [`super::is_force_closure`]). Every plane through `w_i` is a line through the
+//! origin in the plane orthogonal to `w_i`, and the other wrenches, projected there
+//! to `p_j`, lie on one side of it exactly when the plane separates. So for each
+//! pivot `w_i` the question is whether the 2D vectors `p_j` lie in a closed
+//! half-plane, which one pass over them usually answers: grow the narrowest cone
+//! `[r, l]` that holds them (its angle below pi) until a vector falls in the
+//! opposite cone, when `r`, `l` and it positively span the plane. Where the pass
+//! cannot tell (a cone of angle near pi, as when several contacts share the pivot's
+//! edge and their projections are opposite), the projections sorted by angle can:
+//! they span when every gap between neighbours is below pi.
+//!
+//! Only clear answers are taken; anything else goes to the tolerant pair loop
+//! ([`super::plane::plane_test_by_pairs`]), so the answers are its answers:
+//!
+//! * **force closure** needs, at every pivot but the last (the pairs `i < j`), three
+//!   projections `p_r, p_l, p_x` whose cross products `p_r x p_l`, `p_l x p_x`,
+//!   `p_x x p_r` all exceed [`PIVOT_MARGIN`] `max|w|^2`, or sorted projections whose
+//!   gaps are each below a right angle or have such a cross product (see
+//!   `by_angles`). Their hull then holds a disc of radius `PIVOT_MARGIN max|w| / 2`
+//!   around the origin, so every
+//!   plane through `w_i` has wrenches at least that far on both sides. The pair
+//!   loop's tolerance for the plane of `w_i, w_j` (its `1e-12` of the wrench's norm,
+//!   and the rounding of the side, which grows as `|w_j -+ w_i| / |p_j|`) is at most
+//!   about `1e-11 max|w|` per unit of `|w_i x w_j|` while every projection is at
+//!   least [`PARALLEL_LIMIT`] times that difference (a shorter one hands the grasp
+//!   over, unless it is parallel to the pivot within rounding: then the pair loop
+//!   skips the pair and the vector, of length 0 in effect, lies on every line). The
+//!   margin is over 1,000 times that tolerance, so the pair loop finds both sides of
+//!   every plane too.
+//! * **not force closure** needs a pivot whose projections fit in a cone of angle
+//!   below pi, and the pair loop's own check of the plane through the pivot and the
+//!   cone's border (first `r`, then `l`) finding every wrench on one side with some
+//!   strictly off it: that plane would stop the pair loop too (it may have stopped
+//!   earlier, at another separating plane; the answer, not force closure, is the
+//!   same).
+
+use super::plane::{pair_plane, PairPlane, PlaneTest};
+use nalgebra::{Vector2, Vector3};
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+/// Cross products of projections (relative to `max|w|^2`) above which the pivot test
+/// trusts their signs.
+pub(super) const PIVOT_MARGIN: f64 = 1e-7;
+
+/// A projection `p_j` shorter than this times `|w_j -+ w_i|` (the difference of a
+/// wrench and its pivot nearly parallel to the pivot) hands the grasp to the pair
+/// loop, whose tolerance grows as `|w_j -+ w_i| / |p_j|`.
+pub(super) const PARALLEL_LIMIT: f64 = 1e-3;
+
+/// Projections shorter than this times `max|w|` are left out of the angular order.
+const LONG: f64 = 1e-3;
+
+/// A projection shorter than this times `|w_j|` is parallel to its pivot as far as
+/// the pair loop can tell (it skips pairs shorter than its 1e-12).
+const DEPENDENT: f64 = 1e-13;
+
+/// The 2D cross product `a x b`.
+#[inline(always)]
+fn cross(a: &Vector2<f64>, b: &Vector2<f64>) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// An orthonormal basis `(u, v)` of the plane orthogonal to the unit vector `e`,
+/// with `(u, v, e)` right-handed.
+#[inline(always)]
+fn orthogonal_basis(e: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    // Cross with the axis along which `e` is shortest: the product is never short.
+    let (ax, ay, az) = (e.x.abs(), e.y.abs(), e.z.abs());
+    let axis = if ax <= ay && ax <= az {
+        Vector3::x()
+    } else if ay <= az {
+        Vector3::y()
+    } else {
+        Vector3::z()
+    };
+    let u = e.cross(&axis).normalize();
+    (u, e.cross(&u))
+}
+
+/// The pair-plane test of the wrenches `w` (with their norms) by pivots; `None` where
+/// the answer is not clear and the pair loop decides.
+pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<PlaneTest> {
+    let m = w.len();
+    let scale = norms.iter().copied().fold(0.0, f64::max);
+    if !(scale > 1e-20 && scale < 1e20) || m < 4 {
+        return None;
+    }
+    let margin = PIVOT_MARGIN * scale * scale;
+    for i in 0..m - 1 {
+        let (u, v) = orthogonal_basis(&(w[i] / norms[i]));
+        // The cone [r, l] (r clockwise of l, angle below pi) and its borders' indices.
+        let mut cone: Option<(Vector2<f64>, usize, Vector2<f64>, usize)> = None;
+        let mut spans = false;
+        for (j, x) in w.iter().enumerate() {
+            if j == i {
+                continue;
+            }
+            let p = Vector2::new(u.dot(x), v.dot(x));
+            // The pair loop's `w_i x (w_j -+ w_i)`, whose rounding sets its tolerance.
+            let delta = if w[i].dot(x) >= 0.0 {
+                x - w[i]
+            } else {
+                x + w[i]
+            };
+            let length_squared = p.norm_squared();
+            if length_squared <= DEPENDENT * DEPENDENT * norms[j] * norms[j] {
+                // Parallel to the pivot, within rounding: the pair loop skips the
+                // pair, and the vector lies on every line through the origin.
+                continue;
+            }
+            if !(length_squared >= PARALLEL_LIMIT * PARALLEL_LIMIT * delta.norm_squared()) {
+                return None;
+            }
+            let Some((r, r_index, l, l_index)) = cone.as_mut() else {
+                cone = Some((p, j, p, j));
+                continue;
+            };
+            let (from_r, to_l) = (cross(r, &p), cross(&p, l));
+            if from_r >= 0.0 && to_l >= 0.0 {
+                continue;
+            }
+            if from_r < 0.0 && to_l < 0.0 {
+                // In the opposite cone: r, l and p positively span the plane, if
+                // clearly so.
+                if from_r < -margin && to_l < -margin && cross(r, l) > margin {
+                    spans = true;
+                    break;
+                }
+                // Not clearly: leave it out of the cone (a later vector may still
+                // give a clear triple; if none does, the border's plane will not
+                // separate and the pair loop decides).
+                continue;
+            }
+            if from_r < 0.0 {
+                (*r, *r_index) = (p, j);
+            } else {
+                (*l, *l_index) = (p, j);
+            }
+        }
+        if spans {
+            continue;
+        }
+        // Every projection lies in the cone as far as the pass shows: the plane
+        // through the pivot and a border of the cone should separate.
+        let (_, r_index, _, l_index) = cone?;
+        if let Some(test) = separating(w, norms, i, [r_index, l_index]) {
+            return Some(test);
+        }
+        // The pass left some projection out (a cone of angle near pi, as when
+        // several contacts share the pivot's edge): decide by the projections in
+        // angular order.
+        match by_angles(w, i, (u, v), margin, scale)? {
+            Angles::Span => continue,
+            Angles::Gap(borders) => return separating(w, norms, i, borders),
+        }
+    }
+    Some(PlaneTest::ForceClosure)
+}
+
+/// The pair loop's answer for the first plane through the pivot `i` and one of
+/// `borders` that has every wrench on one side, some strictly off it.
+fn separating(
+    w: &[Vector3<f64>],
+    norms: &[f64],
+    i: usize,
+    borders: [usize; 2],
+) -> Option<PlaneTest> {
+    borders.into_iter().find_map(|border| {
+        match pair_plane(w, norms, i.min(border), i.max(border)) {
+            PairPlane::OneSide(test @ PlaneTest::Separated { .. }) => Some(test),
+            _ => None,
+        }
+    })
+}
+
+/// What the projections in angular order show.
+enum Angles {
+    /// Every gap between neighbours is clearly below pi.
+    Span,
+    /// The neighbours (wrench indices) on either side of a gap of pi or more.
+    Gap([usize; 2]),
+}
+
+/// The projections around the pivot `i`, at least [`LONG`] `max|w|` long, sorted by
+/// angle: whether every gap between neighbours is clearly below pi (a gap that is
+/// not is named, and the caller's check of its planes decides); `None` when fewer
+/// than three are that long.
+///
+/// The polygon through the sorted projections is star-shaped around the origin and
+/// inside their hull; a gap below a right angle between projections that long keeps
+/// its edge `LONG max|w| / sqrt 2` from the origin, and a wider one whose cross
+/// product exceeds `margin` (`PIVOT_MARGIN max|w|^2`) keeps it `margin / (2
+/// max|w|)` away: the disc the force-closure claim needs.
+fn by_angles(
+    w: &[Vector3<f64>],
+    i: usize,
+    (u, v): (Vector3<f64>, Vector3<f64>),
+    margin: f64,
+    scale: f64,
+) -> Option<Angles> {
+    let long = LONG * scale;
+    let mut stack = [(0.0f64, Vector2::zeros(), 0usize); 32];
+    let mut heap = Vec::new();
+    let mut count = 0;
+    for (j, x) in w.iter().enumerate() {
+        let p = Vector2::new(u.dot(x), v.dot(x));
+        if j == i || !(p.norm_squared() >= long * long) {
+            continue;
+        }
+        let entry = (p.y.atan2(p.x), p, j);
+        if w.len() <= stack.len() {
+            stack[count] = entry;
+        } else {
+            heap.push(entry);
+        }
+        count += 1;
+    }
+    let sorted = if w.len() <= stack.len() {
+        &mut stack[..count]
+    } else {
+        &mut heap[..]
+    };
+    if sorted.len() < 3 {
+        return None;
+    }
+    sorted.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+    let mut previous = sorted[sorted.len() - 1];
+    let mut wrap = TAU;
+    for &next in sorted.iter() {
+        let gap = next.0 + wrap - previous.0;
+        let clearly_below_pi = gap <= FRAC_PI_2 || gap < PI && cross(&previous.1, &next.1) > margin;
+        if !clearly_below_pi {
+            return Some(Angles::Gap([previous.2, next.2]));
+        }
+        (previous, wrap) = (next, 0.0);
+    }
+    Some(Angles::Span)
+}
