@@ -171,3 +171,27 @@ def test_direct_path_errors_are_the_general_paths():
                 fcgrasp.is_force_closure(vertices, np.array(given, dtype=np.float32), mu)
             assert words in str(direct.value)
             assert str(direct.value) == str(general.value)
+
+
+@pytest.mark.parametrize("form", ["points", "s", "edges"])
+def test_a_large_batch_names_its_lowest_bad_grasp_whatever_thread_finds_one(form):
+    # 20,000 grasps run on the thread pool; the bad ones (a vertex) are far apart, so
+    # different threads meet them, and the error must name the lowest every time.
+    rng = np.random.default_rng(5)
+    edges, t, s = _random_places(SQUARE, rng, 20_000, 3)
+    bad = [19_000, 7_321, 12_000]
+    t[bad, 1] = 0.0
+    s = (edges + t) / 4.0  # the unit square: every edge has length 1/4 of the perimeter
+    points = np.asarray(SQUARE, dtype=float)[edges] + t[..., None] * (
+        np.roll(np.asarray(SQUARE, dtype=float), -1, axis=0)[edges] - np.asarray(SQUARE, dtype=float)[edges]
+    )
+    keywords = {"points": {"contacts": points}, "s": {"s": s}, "edges": {"edges": edges, "t": t}}[form]
+    for _ in range(5):
+        with pytest.raises(InvalidContactError) as info:
+            fcgrasp.is_force_closure(SQUARE, mu=MU, **keywords)
+        assert "grasp 7321: contact 1" in str(info.value), str(info.value)
+    # And without the bad grasps the batch is the per-grasp answer, grasp by grasp.
+    good = np.setdiff1d(np.arange(20_000), bad)[:300]
+    batch = fcgrasp.is_force_closure(SQUARE, mu=MU, edges=edges[good], t=t[good])
+    one_by_one = [fcgrasp.is_force_closure(SQUARE, edges=edges[g], t=t[g], mu=MU) for g in good]
+    assert batch.tolist() == one_by_one

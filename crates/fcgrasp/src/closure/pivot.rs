@@ -90,30 +90,52 @@ pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<
         return None;
     }
     let margin = PIVOT_MARGIN * scale * scale;
+    // `|w_j -+ w_i|^2` is at most `|w_i|^2 + |w_j|^2` (the sign keeps the angle
+    // between them at most a right angle): a projection longer than this needs no
+    // comparison with it.
+    let surely_long = PARALLEL_LIMIT * PARALLEL_LIMIT * 2.0 * scale * scale;
+    // The others in strides: the wrenches of one finger, and of neighbouring fingers
+    // (the contacts come sorted along the boundary), are adjacent and alike, and a
+    // spread of them spans sooner. The three that spanned around the previous pivot
+    // go first (they usually span again).
+    let stride = coprime_stride(m);
+    let mut seeds = [usize::MAX; 3];
     for i in 0..m - 1 {
         let (u, v) = orthogonal_basis(&(w[i] / norms[i]));
         // The cone [r, l] (r clockwise of l, angle below pi) and its borders' indices.
         let mut cone: Option<(Vector2<f64>, usize, Vector2<f64>, usize)> = None;
         let mut spans = false;
-        for (j, x) in w.iter().enumerate() {
-            if j == i {
-                continue;
+        let strides = (1..m).scan(i, |j, _| {
+            *j += stride;
+            if *j >= m {
+                *j -= m;
             }
+            Some(*j)
+        });
+        let order = seeds
+            .into_iter()
+            .filter(|&j| j < m && j != i)
+            .chain(strides);
+        for j in order {
+            let x = &w[j];
             let p = Vector2::new(u.dot(x), v.dot(x));
-            // The pair loop's `w_i x (w_j -+ w_i)`, whose rounding sets its tolerance.
-            let delta = if w[i].dot(x) >= 0.0 {
-                x - w[i]
-            } else {
-                x + w[i]
-            };
             let length_squared = p.norm_squared();
             if length_squared <= DEPENDENT * DEPENDENT * norms[j] * norms[j] {
                 // Parallel to the pivot, within rounding: the pair loop skips the
                 // pair, and the vector lies on every line through the origin.
                 continue;
             }
-            if !(length_squared >= PARALLEL_LIMIT * PARALLEL_LIMIT * delta.norm_squared()) {
-                return None;
+            if !(length_squared >= surely_long) {
+                // The pair loop's `w_i x (w_j -+ w_i)`, whose rounding sets its
+                // tolerance.
+                let delta = if w[i].dot(x) >= 0.0 {
+                    x - w[i]
+                } else {
+                    x + w[i]
+                };
+                if !(length_squared >= PARALLEL_LIMIT * PARALLEL_LIMIT * delta.norm_squared()) {
+                    return None;
+                }
             }
             let Some((r, r_index, l, l_index)) = cone.as_mut() else {
                 cone = Some((p, j, p, j));
@@ -128,6 +150,7 @@ pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<
                 // clearly so.
                 if from_r < -margin && to_l < -margin && cross(r, l) > margin {
                     spans = true;
+                    seeds = [*r_index, *l_index, j];
                     break;
                 }
                 // Not clearly: leave it out of the cone (a later vector may still
@@ -159,6 +182,17 @@ pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<
         }
     }
     Some(PlaneTest::ForceClosure)
+}
+
+/// A step through `0..m` that visits every index (coprime with `m`), about `m / 3`.
+fn coprime_stride(m: usize) -> usize {
+    let gcd = |mut a: usize, mut b: usize| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    (m / 3..m).find(|&k| k > 0 && gcd(k, m) == 1).unwrap_or(1)
 }
 
 /// The pair loop's answer for the first plane through the pivot `i` and one of
