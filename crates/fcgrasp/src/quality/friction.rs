@@ -1,5 +1,6 @@
 //! Required friction: the two-finger cone rule, the bisection on the equilibrium test and the equilibrium forces.
 
+use super::friction_roots::{friction_roots, required_friction_by_roots};
 use super::simplex;
 use crate::closure::{self, is_equilibrium};
 use crate::geometry::Polygon;
@@ -25,13 +26,17 @@ fn cone_wrenches(pairs: &[(Vector3<f64>, Vector3<f64>)], mu: f64, out: &mut Vec<
 ///
 /// For two contacts, from the two-finger cone rule (docs/conventions.md §3: both forces lie on the
 /// line through the contacts, so each contact needs the friction `tan` of the angle
-/// between its normal and that line), which is exact at any friction. Otherwise
-/// found by bisection on `mu` (equilibrium is monotone in `mu`) to a relative
-/// precision of about 1e-13 of the equilibrium test; above about 1e3 the cone
-/// wrenches become nearly coplanar and the bisection resolves the answer less finely
-/// (about 1e-6 relative at 4e3, a few per cent at 1e5), never below the true value by
-/// more than the equilibrium tolerance. `inf` and `None` beyond
-/// [`MAX_REQUIRED_FRICTION`].
+/// between its normal and that line), which is exact at any friction. Otherwise it
+/// is a root of one of the cone wrenches' triple products (each is a cubic in `mu`,
+/// and equilibrium can only begin where one of them changes sign): the first root,
+/// in increasing order, at which the equilibrium test holds, kept where the test
+/// fails `1e-7` (relative; `1e-10` absolute where more) below it, so exact to the
+/// root's rounding. Where the test
+/// is not that sharp (above about 1e3 the cone wrenches become nearly coplanar), a
+/// bisection on `mu` (equilibrium is monotone in `mu`) to a relative precision of
+/// about 1e-13 of the equilibrium test, coarser at such friction (about 1e-6
+/// relative at 4e3, a few per cent at 1e5), never below the true value by more than
+/// the equilibrium tolerance. `inf` and `None` beyond [`MAX_REQUIRED_FRICTION`].
 ///
 /// # Example
 /// ```
@@ -79,7 +84,9 @@ pub fn required_friction(
             None => bisect_required_friction(&mut holds),
         }
     } else {
-        bisect_required_friction(&mut holds)
+        let roots = friction_roots(&pairs, MAX_REQUIRED_FRICTION);
+        required_friction_by_roots(&roots, MAX_REQUIRED_FRICTION, &mut holds)
+            .unwrap_or_else(|| bisect_required_friction(&mut holds))
     };
     if !mu_star.is_finite() {
         return (f64::INFINITY, None);
@@ -303,6 +310,79 @@ mod tests {
         let f = required_friction(&sq, &cs).1.unwrap();
         assert!(
             (f[0].y - 0.5).abs() < 1e-12 && (f[1].y + 0.5).abs() < 1e-12 && f[2].norm() < 1e-12
+        );
+    }
+
+    #[test]
+    fn the_least_friction_at_a_root_is_that_of_the_bisection() {
+        // 3 to 6 fingers at random on a square, a rotated L and a regular 7-gon, and
+        // symmetric grasps: the root search and the plain bisection on the
+        // equilibrium test agree to 2e-7 (relative, the root's confirmation), and the
+        // root search (not its fallback) decides most of them.
+        use crate::test_support::{regular, signed_uniform};
+        use crate::Contact;
+        let (c, s) = (0.4f64.cos(), 0.4f64.sin());
+        let rot = |x: f64, y: f64| [c * x - s * y + 3.0, s * x + c * y - 1.0];
+        let l =
+            [(0., 0.), (2., 0.), (2., 1.), (1., 1.), (1., 2.), (0., 2.)].map(|(x, y)| rot(x, y));
+        let polygons = [
+            Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap(),
+            Polygon::new(&l).unwrap(),
+            regular(7),
+        ];
+        let mut next = signed_uniform(29u64);
+        let (mut finite, mut by_roots) = (0, 0);
+        for case in 0..600 {
+            let polygon = &polygons[case % 3];
+            let n = polygon.n_edges();
+            let k = 3 + case % 4;
+            let cs: Vec<_> = (0..k)
+                .map(|f| {
+                    let (edge, t) = if case % 10 == 0 {
+                        (f * n / k, 0.5)
+                    } else {
+                        (
+                            (next().abs() * n as f64) as usize % n,
+                            0.05 + 0.9 * next().abs(),
+                        )
+                    };
+                    Contact::on_edge(polygon, edge, t).unwrap()
+                })
+                .collect();
+            let frame = WrenchFrame::of(polygon);
+            let pairs = normal_and_tangent_wrenches(&frame, &cs);
+            let mut buf = Vec::new();
+            let mut holds = |mu: f64| {
+                cone_wrenches(&pairs, mu, &mut buf);
+                is_equilibrium(&buf)
+            };
+            if holds(0.0) {
+                continue;
+            }
+            let bisected = bisect_required_friction(&mut holds);
+            let roots = friction_roots(&pairs, MAX_REQUIRED_FRICTION);
+            let rooted = required_friction_by_roots(&roots, MAX_REQUIRED_FRICTION, &mut holds);
+            let (mu, _) = required_friction(polygon, &cs);
+            if bisected.is_finite() {
+                finite += 1;
+                by_roots += usize::from(rooted.is_some());
+                // The root is where equilibrium begins exactly; the bisection finds
+                // where the test, within its tolerance, starts to hold: a little
+                // below, never above.
+                assert!(
+                    mu >= bisected * (1.0 - 1e-12) && mu <= bisected * (1.0 + 2e-7) + 1e-10,
+                    "case {case}: {mu} vs {bisected}"
+                );
+                // Never below where the test first holds.
+                assert!(holds(mu), "case {case}");
+            } else {
+                assert_eq!(mu, f64::INFINITY, "case {case}");
+            }
+        }
+        assert!(finite > 300, "only {finite} finite");
+        assert!(
+            by_roots * 100 >= finite * 95,
+            "roots decided {by_roots} of {finite}"
         );
     }
 

@@ -2,6 +2,7 @@
 
 mod analyze;
 mod friction;
+mod friction_roots;
 mod measures;
 mod simplex;
 
