@@ -275,7 +275,14 @@ where
         .collect_into_vec(&mut values);
     match first_bad.into_inner() {
         usize::MAX => Ok(values.into_iter().flatten().collect()),
-        index => one(&mut Vec::with_capacity(2 * fingers), index).map(|_| Vec::new()),
+        index => match one(&mut Vec::with_capacity(2 * fingers), index) {
+            Err(err) => Err(err),
+            // The same grasp gives the same answer: never reached.
+            Ok(_) => Err(Error::argument(
+                "contacts",
+                format!("grasp {index} failed on the thread pool but not again"),
+            )),
+        },
     }
 }
 

@@ -408,9 +408,10 @@ mod tests {
         let (mut closed, mut separated, mut grasps) = (0, 0, 0);
         let (mut ordinary, mut by_pivots) = (0, 0);
         for case in 0..8000 {
-            // Neither extreme in scale, nor flat, nor symmetric, nor at tiny friction.
+            // Neither extreme in scale, nor flat, nor with a tiny or short wrench, nor
+            // symmetric, nor at tiny friction.
             let is_ordinary = if case % 2 == 0 {
-                (case / 2) % 4 != 3 && case % 10 != 0
+                (case / 2) % 4 != 3 && case % 10 != 0 && case % 8 != 6 && case % 8 != 0
             } else {
                 (case / 2) % 4 != 0 && (case / 8) % 6 >= 3
             };
@@ -427,6 +428,14 @@ mod tests {
                 }
                 if case % 14 == 4 {
                     pts[7] = pts[2] * next().abs() + pts[3] * next().abs();
+                }
+                // A wrench far shorter than the others, and a short copy of one (the
+                // pair loop's rounding then exceeds its dependence threshold).
+                if case % 8 == 6 {
+                    pts.push(v(1e-15, -2e-15, 3e-15) * scale);
+                }
+                if case % 8 == 0 {
+                    pts[6] = pts[2] * 3.5e-5;
                 }
                 pts
             } else {
@@ -466,11 +475,22 @@ mod tests {
                 PlaneTest::Separated { pair: (i, j), side } => {
                     separated += 1;
                     assert!(i < j && j < pts.len(), "case {case}");
+                    // The pair loop's tolerances, relative to the plane's normal
+                    // (a tiny wrench makes a tiny normal) and its rounding, which
+                    // grows with `|w_i| |w_j -+ w_i|`.
                     let normal = pts[i].cross(&pts[j]) * side;
-                    let s = max_norm(&pts);
-                    let tol = 1e-12 * s * s * s;
-                    assert!(pts.iter().all(|x| normal.dot(x) >= -tol), "case {case}");
-                    assert!(pts.iter().any(|x| normal.dot(x) > tol), "case {case}");
+                    let rounding = 1e-11 * pts[i].norm() * (pts[i].norm() + pts[j].norm());
+                    assert!(
+                        pts.iter().all(
+                            |x| normal.dot(x) >= -(1e-12 * normal.norm() + rounding) * x.norm()
+                        ),
+                        "case {case}"
+                    );
+                    assert!(
+                        pts.iter()
+                            .any(|x| normal.dot(x) > 1e-12 * normal.norm() * x.norm()),
+                        "case {case}"
+                    );
                 }
                 PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
             }
@@ -483,6 +503,53 @@ mod tests {
             by_pivots * 100 >= ordinary * 98,
             "the pivot test decided only {by_pivots} of {ordinary}"
         );
+    }
+
+    #[test]
+    fn a_tiny_wrench_beside_a_closed_set_goes_by_the_pair_loop_found_by_review() {
+        // Force closure (epsilon 0.267) without the tiny ninth wrench; with it the
+        // pair loop finds the plane of the tiny wrench and a large one flat (its
+        // rounding, of the large one's size, exceeds the dependence threshold of the
+        // tiny one's), and the pivot test must not say otherwise.
+        let mut w: Vec<_> = [
+            [-0.5, 1.0, -1.5],
+            [-0.25, -1.5, -1.5],
+            [-1.75, -1.5, 1.5],
+            [1.75, -1.0, 1.25],
+            [-1.75, -1.5, 0.75],
+            [1.0, 1.0, -0.25],
+            [1.25, -1.25, 1.5],
+            [-0.5, 1.25, -1.75],
+        ]
+        .iter()
+        .map(|x| Vector3::from(*x))
+        .collect();
+        assert!(is_force_closure(&w));
+        w.push(v(1e-15, -2e-15, 3e-15));
+        assert_eq!(
+            plane_test(&w) == PlaneTest::ForceClosure,
+            plane_test_by_pairs(&w) == PlaneTest::ForceClosure
+        );
+    }
+
+    #[test]
+    fn a_wrench_that_is_not_finite_is_never_force_closure() {
+        // Beside a force-closure set of 6 to 15 wrenches (the sign test, the pivot
+        // test and the pair loop), a NaN or infinite wrench anywhere.
+        let mut next = signed_uniform(23u64);
+        for case in 0..300 {
+            let mut pts = octahedron();
+            pts.extend((0..case % 10).map(|_| v(next(), next(), next())));
+            assert!(is_force_closure(&pts), "case {case}");
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                for at in [0, pts.len() / 2, pts.len()] {
+                    let mut with = pts.clone();
+                    with.insert(at, v(bad, 0.0, 0.0));
+                    assert!(!is_force_closure(&with), "case {case}: {bad} at {at}");
+                    assert_eq!(epsilon(&with), 0.0, "case {case}: {bad} at {at}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -25,12 +25,12 @@
 //!   plane through `w_i` has wrenches at least that far on both sides. The pair
 //!   loop's tolerance for the plane of `w_i, w_j` (its `1e-12` of the wrench's norm,
 //!   and the rounding of the side, which grows as `|w_j -+ w_i| / |p_j|`) is at most
-//!   about `1e-11 max|w|` per unit of `|w_i x w_j|` while every projection is at
-//!   least [`PARALLEL_LIMIT`] times that difference (a shorter one hands the grasp
-//!   over, unless it is parallel to the pivot within rounding: then the pair loop
-//!   skips the pair and the vector, of length 0 in effect, lies on every line). The
-//!   margin is over 1,000 times that tolerance, so the pair loop finds both sides of
-//!   every plane too.
+//!   about `1e-11 max|w|` per unit of `|w_i x w_j|` while the projection is at least
+//!   [`PARALLEL_LIMIT`] times that difference. So every pair is checked first (one
+//!   dot product each, `pairs_within_reach`): a shorter projection hands the grasp
+//!   over, unless the pair loop's own test finds the pair dependent (it then skips
+//!   the pair). The margin is over 1,000 times that tolerance, so the pair loop finds
+//!   both sides of every plane too. A wrench that is not finite hands the grasp over.
 //! * **not force closure** needs a pivot whose projections fit in a cone of angle
 //!   below pi, and the pair loop's own check of the plane through the pivot and the
 //!   cone's border (first `r`, then `l`) finding every wrench on one side with some
@@ -38,7 +38,7 @@
 //!   earlier, at another separating plane; the answer, not force closure, is the
 //!   same).
 
-use super::plane::{pair_plane, PairPlane, PlaneTest};
+use super::plane::{pair_plane, PairPlane, PlaneTest, PLANE_TOLERANCE};
 use nalgebra::{Vector2, Vector3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
@@ -86,14 +86,14 @@ fn orthogonal_basis(e: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<PlaneTest> {
     let m = w.len();
     let scale = norms.iter().copied().fold(0.0, f64::max);
-    if !(scale > 1e-20 && scale < 1e20) || m < 4 {
+    // A NaN norm is skipped by `max`: every norm must be finite.
+    if !(scale > 1e-20 && scale < 1e20) || m < 4 || !norms.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    if !pairs_within_reach(w, norms, scale) {
         return None;
     }
     let margin = PIVOT_MARGIN * scale * scale;
-    // `|w_j -+ w_i|^2` is at most `|w_i|^2 + |w_j|^2` (the sign keeps the angle
-    // between them at most a right angle): a projection longer than this needs no
-    // comparison with it.
-    let surely_long = PARALLEL_LIMIT * PARALLEL_LIMIT * 2.0 * scale * scale;
     // The others in strides: the wrenches of one finger, and of neighbouring fingers
     // (the contacts come sorted along the boundary), are adjacent and alike, and a
     // spread of them spans sooner. The three that spanned around the previous pivot
@@ -119,23 +119,11 @@ pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<
         for j in order {
             let x = &w[j];
             let p = Vector2::new(u.dot(x), v.dot(x));
-            let length_squared = p.norm_squared();
-            if length_squared <= DEPENDENT * DEPENDENT * norms[j] * norms[j] {
-                // Parallel to the pivot, within rounding: the pair loop skips the
-                // pair, and the vector lies on every line through the origin.
+            if p.norm_squared() <= DEPENDENT * DEPENDENT * norms[j] * norms[j] {
+                // Parallel to the pivot within rounding: it lies on every line
+                // through the origin, and leaving it out of the cone only makes
+                // spanning harder.
                 continue;
-            }
-            if !(length_squared >= surely_long) {
-                // The pair loop's `w_i x (w_j -+ w_i)`, whose rounding sets its
-                // tolerance.
-                let delta = if w[i].dot(x) >= 0.0 {
-                    x - w[i]
-                } else {
-                    x + w[i]
-                };
-                if !(length_squared >= PARALLEL_LIMIT * PARALLEL_LIMIT * delta.norm_squared()) {
-                    return None;
-                }
             }
             let Some((r, r_index, l, l_index)) = cone.as_mut() else {
                 cone = Some((p, j, p, j));
@@ -182,6 +170,45 @@ pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<
         }
     }
     Some(PlaneTest::ForceClosure)
+}
+
+/// Whether the pair loop's tolerance for the plane of every pair `(i < j)` is within
+/// the margin's reach: the projection `p_j` of `w_j` orthogonal to `w_i` is at least
+/// [`PARALLEL_LIMIT`] `|w_j -+ w_i|` long, or the pair loop's own test finds the pair
+/// dependent (and skips it).
+fn pairs_within_reach(w: &[Vector3<f64>], norms: &[f64], scale: f64) -> bool {
+    // `|w_j -+ w_i|^2` is at most `|w_i|^2 + |w_j|^2` (the sign keeps the angle
+    // between them at most a right angle), so a projection longer than this needs no
+    // comparison with it; `|w_j|^2 - (e_i . w_j)^2`, its square, is within a few
+    // units in the last place of `|w_j|^2` of the truth.
+    let surely_long =
+        PARALLEL_LIMIT * PARALLEL_LIMIT * 2.0 * scale * scale + 16.0 * f64::EPSILON * scale * scale;
+    for i in 0..w.len() {
+        let e = w[i] / norms[i];
+        for j in i + 1..w.len() {
+            let along = e.dot(&w[j]);
+            if norms[j] * norms[j] - along * along >= surely_long {
+                continue;
+            }
+            // As the pair loop: `d = w_i x (w_j -+ w_i)`, whose norm is
+            // `|w_i| |p_j|`.
+            let delta = if w[i].dot(&w[j]) >= 0.0 {
+                w[j] - w[i]
+            } else {
+                w[j] + w[i]
+            };
+            let d = w[i].cross(&delta).norm_squared();
+            let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
+            if d <= scale_ij * scale_ij {
+                continue;
+            }
+            let limit = PARALLEL_LIMIT * norms[i];
+            if !(d >= limit * limit * delta.norm_squared()) {
+                return false;
+            }
+        }
+    }
+    true
 }
 
 /// A step through `0..m` that visits every index (coprime with `m`), about `m / 3`.

@@ -87,6 +87,11 @@ pub(super) fn with_norms<R>(w: &[Vector3<f64>], f: impl FnOnce(&[f64]) -> R) -> 
 /// [`plane_test_by_pairs`] given the wrenches' norms.
 pub(super) fn plane_test_by_pairs_with(w: &[Vector3<f64>], norms: &[f64]) -> PlaneTest {
     let m = w.len();
+    if !norms.iter().all(|x| x.is_finite()) {
+        // A wrench that is not finite proves nothing (an infinite one would count
+        // every plane as having wrenches on both sides).
+        return PlaneTest::Flat;
+    }
     let scale = norms.iter().copied().fold(0.0, f64::max);
     if !(scale > 1e-20 && scale < 1e20) && scale > 0.0 && scale.is_finite() {
         // Far from 1 the tolerances (products of norms) over- or underflow; the

@@ -26,17 +26,17 @@ fn cone_wrenches(pairs: &[(Vector3<f64>, Vector3<f64>)], mu: f64, out: &mut Vec<
 ///
 /// For two contacts, from the two-finger cone rule (docs/conventions.md §3: both forces lie on the
 /// line through the contacts, so each contact needs the friction `tan` of the angle
-/// between its normal and that line), which is exact at any friction. Otherwise it
-/// is a root of one of the cone wrenches' triple products (each is a cubic in `mu`,
-/// and equilibrium can only begin where one of them changes sign): the first root,
-/// in increasing order, at which the equilibrium test holds, kept where the test
-/// fails `1e-7` (relative; `1e-10` absolute where more) below it, so exact to the
-/// root's rounding. Where the test
-/// is not that sharp (above about 1e3 the cone wrenches become nearly coplanar), a
-/// bisection on `mu` (equilibrium is monotone in `mu`) to a relative precision of
-/// about 1e-13 of the equilibrium test, coarser at such friction (about 1e-6
-/// relative at 4e3, a few per cent at 1e5), never below the true value by more than
-/// the equilibrium tolerance. `inf` and `None` beyond [`MAX_REQUIRED_FRICTION`].
+/// between its normal and that line), which is exact at any friction. With 3 to 5
+/// contacts it is a root of one of the cone wrenches' triple products (each is a
+/// cubic in `mu`, and equilibrium can only begin where one of them changes sign):
+/// the first root, in increasing order, at which the equilibrium test holds, kept
+/// where the test fails `1e-7` (relative; `1e-10` absolute where more) below it, so
+/// exact to the root's rounding. Otherwise (more contacts, or a test not that sharp
+/// at the root) a bisection on `mu` to a relative precision of about 1e-13 of the
+/// equilibrium test. Above about 1e2 the cone wrenches become nearly coplanar and
+/// the tolerant test is no longer monotone in `mu`: the bisection's answer can then
+/// be off by about 1e-5 (relative) either way, and more at higher friction (a few
+/// per cent at 1e5). `inf` and `None` beyond [`MAX_REQUIRED_FRICTION`].
 ///
 /// # Example
 /// ```
@@ -261,8 +261,8 @@ mod tests {
         let p = Polygon::new(&[[0.0, 0.0], [1e6, 0.0], [1e6, 1.0], [0.0, 1.0]]).unwrap();
         let cs = contacts_at_points(&p, &[[1e5, 0.0], [6.3e5, 1.0]]).unwrap();
         // At such friction the cone wrenches are nearly coplanar and the equilibrium
-        // test is only resolved to a few per cent of mu, but it can never pass below
-        // the true value by more than its tolerance, and it must not give up at 2^19.
+        // test is only resolved to a few per cent of mu; here it stays above the true
+        // value, and it must not give up at 2^19.
         let (mu, _) = required_friction(&p, &cs);
         assert!((5.3e5 * (1.0 - 1e-6)..1e6).contains(&mu), "{mu}");
     }
@@ -315,7 +315,7 @@ mod tests {
 
     #[test]
     fn the_least_friction_at_a_root_is_that_of_the_bisection() {
-        // 3 to 6 fingers at random on a square, a rotated L and a regular 7-gon, and
+        // 3 to 5 fingers at random on a square, a rotated L and a regular 7-gon, and
         // symmetric grasps: the root search and the plain bisection on the
         // equilibrium test agree to 2e-7 (relative, the root's confirmation), and the
         // root search (not its fallback) decides most of them.
@@ -335,7 +335,7 @@ mod tests {
         for case in 0..600 {
             let polygon = &polygons[case % 3];
             let n = polygon.n_edges();
-            let k = 3 + case % 4;
+            let k = 3 + case % 3;
             let cs: Vec<_> = (0..k)
                 .map(|f| {
                     let (edge, t) = if case % 10 == 0 {
@@ -367,10 +367,11 @@ mod tests {
                 finite += 1;
                 by_roots += usize::from(rooted.is_some());
                 // The root is where equilibrium begins exactly; the bisection finds
-                // where the test, within its tolerance, starts to hold: a little
-                // below, never above.
+                // where the tolerant test starts to hold, a little below on these
+                // parts (near-coplanar wrenches, at friction above about 1e2, can
+                // put it either side).
                 assert!(
-                    mu >= bisected * (1.0 - 1e-12) && mu <= bisected * (1.0 + 2e-7) + 1e-10,
+                    (mu - bisected).abs() <= 2e-7 * bisected + 1e-10,
                     "case {case}: {mu} vs {bisected}"
                 );
                 // Never below where the test first holds.

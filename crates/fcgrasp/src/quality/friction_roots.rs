@@ -46,7 +46,7 @@ fn quadratic_roots(a: f64, b: f64, c: f64) -> [Option<f64>; 2] {
 /// Newton's method kept inside the piece.
 fn sign_changes(c: [f64; 4], low: f64, high: f64, out: &mut Vec<f64>) {
     let size = c.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    if !(size > 0.0 && size.is_finite()) {
+    if !(size > 0.0 && c.iter().all(|x| x.is_finite())) {
         return;
     }
     let c = c.map(|x| x / size);
