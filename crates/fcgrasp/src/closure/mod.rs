@@ -359,6 +359,26 @@ mod tests {
         assert!(closed > 400, "only {closed} force-closure clouds");
     }
 
+    /// A separating plane's witness is valid: the plane of `w_i, w_j` (`i < j`) has
+    /// every wrench on its `side`, some strictly, within the pair loop's tolerances,
+    /// relative to the plane's normal (a tiny wrench makes a tiny normal) and its
+    /// rounding, which grows with `|w_i| |w_j -+ w_i|`.
+    fn assert_witness(pts: &[Vector3<f64>], (i, j): (usize, usize), side: f64, case: usize) {
+        assert!(i < j && j < pts.len(), "case {case}");
+        let normal = pts[i].cross(&pts[j]) * side;
+        let rounding = 1e-11 * pts[i].norm() * (pts[i].norm() + pts[j].norm());
+        let on_plane = |x: &Vector3<f64>| (1e-12 * normal.norm() + rounding) * x.norm();
+        assert!(
+            pts.iter().all(|x| normal.dot(x) >= -on_plane(x)),
+            "case {case}"
+        );
+        assert!(
+            pts.iter()
+                .any(|x| normal.dot(x) > 1e-12 * normal.norm() * x.norm()),
+            "case {case}"
+        );
+    }
+
     #[test]
     fn sign_test_agrees_with_the_pair_planes() {
         // The branch-free sign test (or its fallback) decides as the tolerant
@@ -375,14 +395,9 @@ mod tests {
             );
             match fast {
                 PlaneTest::ForceClosure => closed += 1,
-                PlaneTest::Separated { pair: (i, j), side } => {
+                PlaneTest::Separated { pair, side } => {
                     separated += 1;
-                    assert!(i < j && j < pts.len(), "case {case}");
-                    let normal = pts[i].cross(&pts[j]) * side;
-                    let s = max_norm(&pts);
-                    let tol = 1e-12 * s * s * s;
-                    assert!(pts.iter().all(|x| normal.dot(x) >= -tol), "case {case}");
-                    assert!(pts.iter().any(|x| normal.dot(x) > tol), "case {case}");
+                    assert_witness(&pts, pair, side, case);
                 }
                 PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
             }
@@ -472,25 +487,9 @@ mod tests {
             }
             match fast {
                 PlaneTest::ForceClosure => closed += 1,
-                PlaneTest::Separated { pair: (i, j), side } => {
+                PlaneTest::Separated { pair, side } => {
                     separated += 1;
-                    assert!(i < j && j < pts.len(), "case {case}");
-                    // The pair loop's tolerances, relative to the plane's normal
-                    // (a tiny wrench makes a tiny normal) and its rounding, which
-                    // grows with `|w_i| |w_j -+ w_i|`.
-                    let normal = pts[i].cross(&pts[j]) * side;
-                    let rounding = 1e-11 * pts[i].norm() * (pts[i].norm() + pts[j].norm());
-                    assert!(
-                        pts.iter().all(
-                            |x| normal.dot(x) >= -(1e-12 * normal.norm() + rounding) * x.norm()
-                        ),
-                        "case {case}"
-                    );
-                    assert!(
-                        pts.iter()
-                            .any(|x| normal.dot(x) > 1e-12 * normal.norm() * x.norm()),
-                        "case {case}"
-                    );
+                    assert_witness(&pts, pair, side, case);
                 }
                 PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
             }
