@@ -16,7 +16,7 @@
 //! * [`approach`]: whether a finger can reach a contact along its outward normal;
 //! * [`antipodal`]: every antipodal (parallel-jaw) grasp region of a polygon, exactly;
 //! * `imaging` (cargo feature `image`): polygons from images;
-//! * [`record`]: the field tables of the result and settings types, declared once
+//! * [`record`](mod@record): the field tables of the result and settings types, declared once
 //!   with [`record!`] and read by the bindings.
 //!
 //! # Example

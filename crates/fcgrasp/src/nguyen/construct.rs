@@ -143,7 +143,7 @@ impl NguyenGrasp {
 
 /// Runs the six steps on `e1, e2` paired against `e3, e4` (the order of `edges`).
 ///
-/// The edges must be valid and distinct (see [`check_edges`]); failures of the
+/// The edges must be valid and distinct (see [`check_edges`](super::check_edges)); failures of the
 /// construction itself are reported in [`NguyenGrasp::failure`], not as errors.
 ///
 /// # Example

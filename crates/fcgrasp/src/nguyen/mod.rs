@@ -20,7 +20,7 @@
 //! 5. Back-project `P12` along `n1`, `n2` onto `e1`, `e2` (the feet of the
 //!    perpendiculars), `P34` onto `e3`, `e4`.
 //! 6. The four contacts are force closure; this module confirms it with the exact
-//!    test ([`closure::is_force_closure`] at `mu = 0`) and reports failure otherwise.
+//!    test ([`closure::is_force_closure`](crate::closure::is_force_closure) at `mu = 0`) and reports failure otherwise.
 //!
 //! **The most robust choice in step 4.** Write `depth` for the smallest of six
 //! margins, each 1 at the ideal and 0 where the construction breaks down:
