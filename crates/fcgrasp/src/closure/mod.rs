@@ -379,6 +379,31 @@ mod tests {
         );
     }
 
+    /// `plane_test` decides force closure as the tolerant pair loop does, its witness
+    /// plane is valid, and it says flat only where the pair loop does; counts the
+    /// force-closure and the separated sets.
+    fn assert_agrees_with_pairs(
+        pts: &[Vector3<f64>],
+        case: usize,
+        closed: &mut usize,
+        separated: &mut usize,
+    ) {
+        let (fast, by_pairs) = (plane_test(pts), plane_test_by_pairs(pts));
+        assert_eq!(
+            fast == PlaneTest::ForceClosure,
+            by_pairs == PlaneTest::ForceClosure,
+            "case {case}: {fast:?} vs {by_pairs:?}"
+        );
+        match fast {
+            PlaneTest::ForceClosure => *closed += 1,
+            PlaneTest::Separated { pair, side } => {
+                *separated += 1;
+                assert_witness(pts, pair, side, case);
+            }
+            PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
+        }
+    }
+
     #[test]
     fn sign_test_agrees_with_the_pair_planes() {
         // The branch-free sign test (or its fallback) decides as the tolerant
@@ -387,20 +412,7 @@ mod tests {
         let (mut closed, mut separated) = (0, 0);
         for case in 0..6000 {
             let pts = wrench_cloud(case, &mut next);
-            let (fast, by_pairs) = (plane_test(&pts), plane_test_by_pairs(&pts));
-            assert_eq!(
-                fast == PlaneTest::ForceClosure,
-                by_pairs == PlaneTest::ForceClosure,
-                "case {case}"
-            );
-            match fast {
-                PlaneTest::ForceClosure => closed += 1,
-                PlaneTest::Separated { pair, side } => {
-                    separated += 1;
-                    assert_witness(&pts, pair, side, case);
-                }
-                PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
-            }
+            assert_agrees_with_pairs(&pts, case, &mut closed, &mut separated);
         }
         assert!(
             closed > 800 && separated > 2000,
@@ -474,24 +486,11 @@ mod tests {
                     .collect();
                 primitive_wrenches(&polygon, &contacts, mu)
             };
-            let (fast, by_pairs) = (plane_test(&pts), plane_test_by_pairs(&pts));
-            assert_eq!(
-                fast == PlaneTest::ForceClosure,
-                by_pairs == PlaneTest::ForceClosure,
-                "case {case}: {fast:?} vs {by_pairs:?}"
-            );
+            assert_agrees_with_pairs(&pts, case, &mut closed, &mut separated);
             if is_ordinary {
                 ordinary += 1;
                 let decided = with_norms(&pts, |n| pivot::plane_test_by_pivots(&pts, n));
                 by_pivots += usize::from(decided.is_some());
-            }
-            match fast {
-                PlaneTest::ForceClosure => closed += 1,
-                PlaneTest::Separated { pair, side } => {
-                    separated += 1;
-                    assert_witness(&pts, pair, side, case);
-                }
-                PlaneTest::Flat => assert_eq!(by_pairs, PlaneTest::Flat, "case {case}"),
             }
         }
         assert!(

@@ -60,18 +60,7 @@ impl Polygon {
         // A power of two near the size: scaling by it is exact.
         let unit = 2f64.powi(diagonal.log2().round() as i32);
         let (_, centroid) = area_centroid(&pts, lo, unit);
-        let rho = pts
-            .iter()
-            .map(|p| (p - centroid).norm())
-            .fold(0.0, f64::max);
-        if !(rho.is_finite() && rho > 0.0 && centroid.x.is_finite() && centroid.y.is_finite()) {
-            return Err(Error::InvalidPolygon(format!(
-                "the polygon's centroid or size is not representable (centroid ({}, {}), rho {}); rescale the coordinates",
-                short(centroid.x),
-                short(centroid.y),
-                short(rho)
-            )));
-        }
+        let rho = checked_rho(&pts, centroid)?;
         let mut cumulative = Vec::with_capacity(n + 1);
         cumulative.push(0.0);
         let wrap = |i: usize| if i >= n { i - n } else { i };
@@ -431,6 +420,24 @@ impl PolygonFrame {
                 .collect(),
         }
     }
+}
+
+/// `rho`, the largest distance from `centroid` to the `vertices`, or the error that
+/// names a centroid or size that is not representable.
+pub(super) fn checked_rho(vertices: &[Point2<f64>], centroid: Point2<f64>) -> Result<f64> {
+    let rho = vertices
+        .iter()
+        .map(|p| (p - centroid).norm())
+        .fold(0.0, f64::max);
+    if !(rho.is_finite() && rho > 0.0 && centroid.x.is_finite() && centroid.y.is_finite()) {
+        return Err(Error::InvalidPolygon(format!(
+            "the polygon's centroid or size is not representable (centroid ({}, {}), rho {}); rescale the coordinates",
+            short(centroid.x),
+            short(centroid.y),
+            short(rho)
+        )));
+    }
+    Ok(rho)
 }
 
 #[cfg(test)]

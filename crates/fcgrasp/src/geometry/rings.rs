@@ -8,6 +8,7 @@
 //! material (away from a hole's inside).
 
 use super::points::area_centroid;
+use super::polygon::checked_rho;
 use super::sweep::{first_touching_pair_of_rings, segments_touch};
 use super::validate::{self, Valid};
 use super::Polygon;
@@ -270,19 +271,7 @@ impl Polygon {
                 - rings[1..].iter().map(|r| r.twice_area.abs()).sum::<f64>());
         // The farthest point of the material from any point is a vertex of the
         // exterior's hull, so the exterior's vertices give rho.
-        let rho = rings[0]
-            .points
-            .iter()
-            .map(|p| (p - centroid).norm())
-            .fold(0.0, f64::max);
-        if !(rho.is_finite() && rho > 0.0 && centroid.x.is_finite() && centroid.y.is_finite()) {
-            return Err(Error::InvalidPolygon(format!(
-                "the polygon's centroid or size is not representable (centroid ({}, {}), rho {}); rescale the coordinates",
-                short(centroid.x),
-                short(centroid.y),
-                short(rho)
-            )));
-        }
+        let rho = checked_rho(&rings[0].points, centroid)?;
         // The material is to the left of the exterior when it runs counter-clockwise,
         // and to the left of a hole when the hole runs clockwise.
         let ccw: Vec<bool> = rings
