@@ -50,8 +50,9 @@ def nguyen_grasp(vertices: Any, edges: Any, *, pairing: str = "best") -> NguyenG
     breaks down: the direction ``P12 → P34`` relative to the bisector of ``C``
     (0 on its bounding rays), each contact's ``1 - |2 t - 1|`` (0 at a vertex), and
     ``|P34 - P12|`` relative to the largest separation the parallelograms allow
-    (0 when all four lines of action meet in one point). It is found by bisection
-    on the depth over shrunk parallelograms and sectors.
+    (0 when all four lines of action meet in one point). It is found to 2^-40 by a
+    safeguarded root search on the depth (the ITP method) over shrunk
+    parallelograms and sectors.
 
     Parameters
     ----------

@@ -37,9 +37,13 @@
 //! The construction picks the `P12`, `P34` that maximise `depth`. At depth `a` the
 //! admissible points form the shrunk parallelograms `Π(a)` (every `t` in
 //! `[a/2, 1 - a/2]`) and the shrunk sector `C(a)`; feasibility is monotone in `a`,
-//! so `a` is found by bisection (40 steps), each testing whether the Minkowski
-//! difference `Π34(a) - Π12(a)` meets `C(a)` or `-C(a)` with positive area at a
-//! point far enough from the origin. `Δ = P34 - P12` is the farthest such point, and
+//! so the largest feasible `a` is found to `2^-40` by a safeguarded root search (the
+//! ITP method: interpolation where the margin is smooth, never more than four steps
+//! beyond bisection; about a dozen tests on the gallery's shapes). Each test asks
+//! whether the Minkowski difference `Π34(a) - Π12(a)` (the difference at depth 0
+//! shrunk by `1 - a` about the difference of the centres) reaches into `C(a)` or
+//! `-C(a)` by more than [`WIDTH_TOLERANCE`] `* rho` at a point far enough from the
+//! origin; the search interpolates the smaller of those two margins. `Δ = P34 - P12` is the farthest such point, and
 //! `P12` the centroid of `Π12(a') ∩ (Π34(a') - Δ)` at a depth `a'` one part in a
 //! million below the optimum (so that every margin is strictly positive).
 //!
@@ -55,7 +59,7 @@ mod small;
 
 use crate::error::{Error, Result};
 use crate::geometry::Polygon;
-pub use construct::{construct, NguyenGrasp, AREA_TOLERANCE};
+pub use construct::{construct, NguyenGrasp, WIDTH_TOLERANCE};
 pub use sector::{Sector, SECTOR_TOLERANCE};
 
 /// Checks that `edges` are four distinct edge indices of `polygon`.

@@ -184,6 +184,46 @@ pub(super) fn in_cone(
     k.clip(Vector2::new(hi.y, -hi.x), 0.0)
 }
 
+/// How deep `region` reaches into the cone with bounding `directions` (unit vectors,
+/// as for [`in_cone`]): the largest, over the points of the convex `region`, of the
+/// distance to the nearer bounding line, `min(cross(lo, x), cross(x, hi))`; negative
+/// (minus the gap) when the region lies outside the cone.
+///
+/// The function is concave and linear on each side of the line where the two
+/// distances are equal, so its maximum lies at a vertex or where an edge crosses that
+/// line.
+pub(super) fn depth_in_cone(
+    region: &SmallPolygon,
+    directions: [Vector2<f64>; 2],
+    negate: bool,
+) -> f64 {
+    let [mut lo, mut hi] = directions;
+    if negate {
+        lo = -lo;
+        hi = -hi;
+    }
+    let to_lo = Vector2::new(-lo.y, lo.x);
+    let to_hi = Vector2::new(hi.y, -hi.x);
+    let poly = region.as_slice();
+    let n = poly.len();
+    let mut deepest = f64::NEG_INFINITY;
+    for i in 0..n {
+        let (p, q) = (
+            poly[i].coords,
+            poly[if i + 1 < n { i + 1 } else { 0 }].coords,
+        );
+        let (lo_p, hi_p) = (to_lo.dot(&p), to_hi.dot(&p));
+        deepest = deepest.max(lo_p.min(hi_p));
+        let (lo_q, hi_q) = (to_lo.dot(&q), to_hi.dot(&q));
+        let (h_p, h_q) = (lo_p - hi_p, lo_q - hi_q);
+        if (h_p > 0.0) != (h_q > 0.0) && h_p != h_q {
+            let s = h_p / (h_p - h_q);
+            deepest = deepest.max(lo_p + (lo_q - lo_p) * s);
+        }
+    }
+    deepest
+}
+
 /// The column beside a sector's angle interval that holds its bounding directions.
 fn directions_column(name: &'static str) -> &'static str {
     match name {

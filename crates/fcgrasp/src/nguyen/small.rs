@@ -1,6 +1,6 @@
 //! Step 4's polygons without allocation: the Minkowski difference of two parallelograms and its clipping to a cone, on fixed-size arrays.
 //!
-//! The bisection on the depth builds these polygons some forty times per pairing,
+//! The search on the depth clips these polygons a dozen to forty times per pairing,
 //! so they live on the stack. Each function computes exactly what its general
 //! counterpart in [`crate::geometry::points`] computes, step for step
 //! ([`convex_hull`](crate::geometry::points::convex_hull) and
@@ -143,6 +143,15 @@ impl SmallPolygon {
         }
         for p in &upper[..upper_len - 1] {
             out.push(*p);
+        }
+        out
+    }
+
+    /// The polygon shrunk (or grown) by `factor` about `centre`: `centre + factor (p - centre)`.
+    pub(super) fn scaled(&self, centre: Vector2<f64>, factor: f64) -> Self {
+        let mut out = SmallPolygon::new();
+        for p in self.as_slice() {
+            out.push(Point2::from(centre + (p.coords - centre) * factor));
         }
         out
     }
