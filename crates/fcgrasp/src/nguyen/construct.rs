@@ -387,6 +387,8 @@ mod tests {
     use super::*;
     use crate::test_support::regular;
 
+    type Margin = Box<dyn Fn(f64) -> f64>;
+
     /// Runs the search on `margin`, counting its calls.
     fn search(margin: impl Fn(f64) -> f64) -> (f64, usize) {
         let mut calls = 0;
@@ -401,7 +403,7 @@ mod tests {
     fn the_depth_search_brackets_the_boundary_within_the_tolerance() {
         for root in [1e-6, 0.013, 0.3, 0.5, 0.77, 0.999_999] {
             // Smooth (linear, curved), and jumping at the boundary.
-            let cases: [(&str, Box<dyn Fn(f64) -> f64>); 3] = [
+            let cases: [(&str, Margin); 3] = [
                 ("linear", Box::new(move |d| root - d)),
                 (
                     "curved",
