@@ -251,6 +251,18 @@ fn wolfe(w: &[Vector3<f64>]) -> (Vector3<f64>, Simplex) {
     (x, simplex)
 }
 
+/// Four wrenches whose tetrahedron holds the origin, where Wolfe's algorithm ends on
+/// one (it does when the origin lies inside `conv(W)`, unless rounding stops it
+/// first); `None` where it ends elsewhere. A candidate, not a proof: the caller checks
+/// the tetrahedron itself.
+pub(super) fn enclosing_tetrahedron(w: &[Vector3<f64>]) -> Option<[usize; 4]> {
+    if w.len() < 4 {
+        return None;
+    }
+    let (x, simplex) = wolfe(w);
+    (simplex.len == 4 && x == Vector3::zeros()).then_some(simplex.index)
+}
+
 /// The point of `conv(W)` nearest the origin (Wolfe's minimum-norm-point algorithm).
 ///
 /// Terminates in a bounded number of steps on any input; for an empty `W` it returns

@@ -13,6 +13,11 @@
 //! edge and their projections are opposite), the projections sorted by angle can:
 //! they span when every gap between neighbours is below pi.
 //!
+//! Most force-closure grasps never reach the pivots: after the pairs' check below,
+//! four wrenches whose tetrahedron holds a ball of radius [`BALL_CERTIFICATE`]
+//! `max|w|` around the origin settle them (`holds_a_ball`; why the pair loop agrees is
+//! at `holds_ball`).
+//!
 //! Only clear answers are taken; anything else goes to the tolerant pair loop
 //! ([`super::plane::plane_test_by_pairs`]), so the answers are its answers:
 //!
@@ -38,6 +43,7 @@
 //!   earlier, at another separating plane; the answer, not force closure, is the
 //!   same).
 
+use super::min_norm::enclosing_tetrahedron;
 use super::plane::{pair_plane, PairPlane, PlaneTest, PLANE_TOLERANCE};
 use nalgebra::{Vector2, Vector3};
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -45,6 +51,11 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 /// Cross products of projections (relative to `max|w|^2`) above which the pivot test
 /// trusts their signs.
 pub(super) const PIVOT_MARGIN: f64 = 1e-7;
+
+/// The radius, relative to `max|w|`, of a ball around the origin inside the
+/// tetrahedron of four of the wrenches that settles force closure before the pivots
+/// (see `holds_ball`): over 60 times the pair loop's tolerance and rounding.
+pub(super) const BALL_CERTIFICATE: f64 = 1e-9;
 
 /// A projection `p_j` shorter than this times `|w_j -+ w_i|` (the difference of a
 /// wrench and its pivot nearly parallel to the pivot) hands the grasp to the pair
@@ -92,6 +103,9 @@ pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<
     }
     if !pairs_within_reach(w, norms, scale) {
         return None;
+    }
+    if holds_a_ball(w, scale) {
+        return Some(PlaneTest::ForceClosure);
     }
     let margin = PIVOT_MARGIN * scale * scale;
     // The others in strides: the wrenches of one finger, and of neighbouring fingers
@@ -211,6 +225,80 @@ fn pairs_within_reach(w: &[Vector3<f64>], norms: &[f64], scale: f64) -> bool {
     true
 }
 
+thread_local! {
+    /// The four wrenches (by index) that last held a ball on this thread: a search
+    /// (a GA's generation, a batch) tests many alike grasps, and the same four
+    /// usually hold one again. Only where to look first: each use is checked.
+    static LAST_BALL: std::cell::Cell<[usize; 4]> = const { std::cell::Cell::new([0, 1, 2, 3]) };
+}
+
+/// Whether four of the wrenches hold a ball around the origin ([`holds_ball`]): most
+/// force-closure grasps, settled at once. The four that held one last on this thread
+/// are tried first, then the tetrahedron Wolfe's algorithm ends on.
+fn holds_a_ball(w: &[Vector3<f64>], scale: f64) -> bool {
+    let last = LAST_BALL.with(|cell| cell.get());
+    if last.iter().all(|&i| i < w.len()) && holds_ball(w, last, scale) {
+        return true;
+    }
+    match enclosing_tetrahedron(w) {
+        Some(four) if holds_ball(w, four, scale) => {
+            LAST_BALL.with(|cell| cell.set(four));
+            true
+        }
+        _ => false,
+    }
+}
+
+/// Whether the tetrahedron of the wrenches `four` holds the ball of radius
+/// [`BALL_CERTIFICATE`] `scale` around the origin (`scale`: the largest norm of all
+/// the wrenches), certainly despite rounding.
+///
+/// The origin is inside when the four volumes `det(b, c, d)`, `-det(a, c, d)`,
+/// `det(a, b, d)`, `-det(a, b, c)` (its barycentric weights times the tetrahedron's
+/// volume) share a sign, and its distance from the face opposite `a` is
+/// `|det(b, c, d)| / |(c - b) x (d - b)|`. The computed determinants are within
+/// `1e-14 scale^3` of the truth and the face normals within `1e-14 scale^2` (a few
+/// units in the last place of terms of those sizes), so each face is checked with
+/// those slacks against it.
+///
+/// Why the ball decides as the pair loop would: for every direction `n`, some wrench
+/// has `n . w >= r |n|` and some `n . w <= -r |n|` (the points `+-r n / |n|` are in
+/// the hull). The pair loop tests the plane with the computed normal `d` of each pair
+/// `i, j`; its tolerance for a wrench `w_l` is at most `1e-12 |d| |w_l|` plus a
+/// rounding term of `1e-14 sqrt 2 |w_i| |w_j -+ w_i| |w_l|`, which
+/// [`pairs_within_reach`] (checked before) keeps below `1.5e-11 |d| max|w|`; the
+/// computed sides are within `1e-15 |d| max|w|`, and `w_i`, `w_j` themselves within
+/// `1e-12 |d| max|w|` of the plane. So with `r` at `1e-9 max|w|` every pair that the
+/// pair loop does not skip as dependent has wrenches clearly on both sides, and some
+/// pair is independent (wrenches within `1e-12` of one line hold no such ball): the
+/// pair loop finds force closure.
+fn holds_ball(w: &[Vector3<f64>], four: [usize; 4], scale: f64) -> bool {
+    let [a, b, c, d] = four.map(|i| w[i]);
+    let radius = BALL_CERTIFICATE * scale;
+    let volume_slack = 1e-14 * scale * scale * scale;
+    let normal_slack = 1e-14 * scale * scale;
+    let faces = [
+        (b, c, d, 1.0),
+        (a, c, d, -1.0),
+        (a, b, d, 1.0),
+        (a, b, c, -1.0),
+    ];
+    let mut sign = 0.0;
+    for (p, q, r, orientation) in faces {
+        let volume = orientation * p.dot(&q.cross(&r));
+        let normal = (q - p).cross(&(r - p)).norm();
+        if !(volume.abs() - volume_slack > radius * (normal + normal_slack)) {
+            return false;
+        }
+        let side = volume.signum();
+        if sign != 0.0 && side != sign {
+            return false;
+        }
+        sign = side;
+    }
+    true
+}
+
 /// A step through `0..m` that visits every index (coprime with `m`), about `m / 3`.
 fn coprime_stride(m: usize) -> usize {
     let gcd = |mut a: usize, mut b: usize| {
@@ -300,4 +388,97 @@ fn by_angles(
         (previous, wrap) = (next, 0.0);
     }
     Some(Angles::Span)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::super::plane::{plane_test_by_pairs, with_norms};
+    use super::*;
+    use crate::grasp::{contact::Contact, wrench::primitive_wrenches};
+    use crate::test_support::{regular, signed_uniform};
+
+    /// The distance from the origin to the plane through `p`, `q`, `r`, by the unit
+    /// normal (independently of `holds_ball`'s determinants).
+    fn distance_to_plane(p: Vector3<f64>, q: Vector3<f64>, r: Vector3<f64>) -> f64 {
+        let n = (q - p).cross(&(r - p)).normalize();
+        n.dot(&p).abs()
+    }
+
+    #[test]
+    fn a_ball_is_held_exactly_when_the_origin_is_that_far_inside() {
+        // A regular tetrahedron around the origin, moved so that the origin lies
+        // `gap` from the face opposite its first vertex (negative: outside it).
+        let base = [
+            [1.0, 1.0, 1.0],
+            [1.0, -1.0, -1.0],
+            [-1.0, 1.0, -1.0],
+            [-1.0, -1.0, 1.0],
+        ]
+        .map(Vector3::from);
+        let towards_face = -base[0].normalize();
+        for gap in [0.3, 1e-3, 5e-9, 2e-9, 5e-10, 1e-12, 0.0, -1e-6, -0.2] {
+            // The face opposite vertex 0 is 1/sqrt 3 from the centre.
+            let shift = towards_face * -(1.0 / 3f64.sqrt() - gap);
+            let w: Vec<_> = base.iter().map(|x| x + shift).collect();
+            let scale = w.iter().map(|x| x.norm()).fold(0.0, f64::max);
+            let nearest = distance_to_plane(w[1], w[2], w[3]);
+            assert!((nearest - gap.abs()).abs() < 1e-12, "{gap}: {nearest}");
+            let expected = gap > 1.5 * BALL_CERTIFICATE * scale;
+            let clearly_not = gap < 0.5 * BALL_CERTIFICATE * scale;
+            let held = holds_ball(&w, [0, 1, 2, 3], scale);
+            if expected {
+                assert!(held, "gap {gap}");
+            } else if clearly_not {
+                assert!(!held, "gap {gap}");
+            }
+            // Any order of the four: the same answer.
+            assert_eq!(held, holds_ball(&w, [2, 0, 3, 1], scale), "gap {gap}");
+        }
+    }
+
+    #[test]
+    fn the_ball_settles_most_spread_grasps_as_the_pair_loop_does() {
+        // Grasps of 5 to 8 fingers on polygons, the contacts along the boundary in
+        // order (as the GA gives them): the certificate, where it holds, agrees with
+        // the pair loop, and it holds for most force-closure grasps.
+        let mut next = signed_uniform(41);
+        let (mut closed, mut held) = (0, 0);
+        for case in 0..3000 {
+            let fingers = 5 + case % 4;
+            let polygon = regular([6, 10, 17][case % 3]);
+            let n = polygon.n_edges();
+            let mut s: Vec<f64> = (0..fingers).map(|_| 0.5 * (next() + 1.0)).collect();
+            s.sort_by(f64::total_cmp);
+            let contacts: Vec<_> = s
+                .iter()
+                .map(|&x| {
+                    let (edge, t) = polygon.locate(x);
+                    Contact::on_edge(&polygon, edge.min(n - 1), t.clamp(0.01, 0.99)).unwrap()
+                })
+                .collect();
+            let w = primitive_wrenches(&polygon, &contacts, [0.1, 0.3, 0.8][case % 3]);
+            let pairs = plane_test_by_pairs(&w) == PlaneTest::ForceClosure;
+            let norms: Vec<f64> = w.iter().map(|x| x.norm()).collect();
+            let scale = norms.iter().copied().fold(0.0, f64::max);
+            let ball = pairs_within_reach(&w, &norms, scale) && holds_a_ball(&w, scale);
+            if ball {
+                assert!(
+                    pairs,
+                    "case {case}: a ball, but the pair loop finds a plane"
+                );
+                held += 1;
+            }
+            closed += usize::from(pairs);
+            let decided = with_norms(&w, |norms| plane_test_by_pivots(&w, norms));
+            if let Some(test) = decided {
+                assert_eq!(test == PlaneTest::ForceClosure, pairs, "case {case}");
+            }
+        }
+        assert!(closed > 1000, "{closed}");
+        assert!(
+            held * 10 >= closed * 9,
+            "the ball held for {held} of {closed}"
+        );
+    }
 }

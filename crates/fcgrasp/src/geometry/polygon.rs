@@ -61,14 +61,7 @@ impl Polygon {
         let unit = 2f64.powi(diagonal.log2().round() as i32);
         let (_, centroid) = area_centroid(&pts, lo, unit);
         let rho = checked_rho(&pts, centroid)?;
-        let mut cumulative = Vec::with_capacity(n + 1);
-        cumulative.push(0.0);
         let wrap = |i: usize| if i >= n { i - n } else { i };
-        for i in 0..n {
-            let delta = pts[wrap(i + 1)] - pts[i];
-            let len = delta.x.hypot(delta.y);
-            cumulative.push(cumulative[i] + len);
-        }
         let convex = (0..n).all(|i| {
             let o = orient(&pts[i], &pts[wrap(i + 1)], &pts[wrap(i + 2)]);
             if ccw {
@@ -78,6 +71,7 @@ impl Polygon {
             }
         });
         let boundary = Boundary::new(&pts, ccw, centroid, rho);
+        let cumulative = boundary.cumulative_lengths();
         let inverse_perimeter = 1.0 / cumulative[n];
         Ok(Polygon {
             vertices: pts,
@@ -104,18 +98,8 @@ impl Polygon {
         rho: f64,
     ) -> Polygon {
         let n = pts.len();
-        let mut cumulative = Vec::with_capacity(n + 1);
-        cumulative.push(0.0);
-        let mut start = 0;
-        for &end in &ring_ends {
-            for i in start..end {
-                let next = if i + 1 == end { start } else { i + 1 };
-                let delta = pts[next] - pts[i];
-                cumulative.push(cumulative[i] + delta.x.hypot(delta.y));
-            }
-            start = end;
-        }
         let boundary = Boundary::of_rings(&pts, &ring_ends, ccw, centroid, rho);
+        let cumulative = boundary.cumulative_lengths();
         let inverse_perimeter = 1.0 / cumulative[n];
         Polygon {
             vertices: pts,

@@ -129,6 +129,9 @@ pub(super) struct EdgeFrame {
     pub(super) start: Point2<f64>,
     /// From the first vertex to the second.
     pub(super) delta: Vector2<f64>,
+    /// The edge's length (`hypot`: it does not underflow for tiny edges); the
+    /// polygon's perimeter coordinates add these up.
+    pub(super) length: f64,
     inverse_length: f64,
     length2: f64,
     /// Unit direction `tau`.
@@ -170,6 +173,7 @@ impl EdgeFrame {
         EdgeFrame {
             start,
             delta,
+            length,
             inverse_length: 1.0 / length,
             length2: delta.norm_squared(),
             direction,
@@ -228,7 +232,7 @@ impl Boundary {
     pub(super) fn new(pts: &[Point2<f64>], ccw: bool, centroid: Point2<f64>, rho: f64) -> Boundary {
         let n = pts.len();
         let edges: Vec<EdgeFrame> = (0..n)
-            .map(|i| EdgeFrame::of(pts[i], pts[(i + 1) % n], ccw))
+            .map(|i| EdgeFrame::of(pts[i], pts[if i + 1 == n { 0 } else { i + 1 }], ccw))
             .collect();
         Boundary::of_edges(edges, Vec::new(), centroid, rho)
     }
@@ -253,6 +257,19 @@ impl Boundary {
             start = end;
         }
         Boundary::of_edges(edges, ends.to_vec(), centroid, rho)
+    }
+
+    /// The running sums of the edges' lengths, from 0: `n + 1` values, the last the
+    /// perimeter.
+    pub(super) fn cumulative_lengths(&self) -> Vec<f64> {
+        let mut cumulative = Vec::with_capacity(self.edges.len() + 1);
+        let mut total = 0.0;
+        cumulative.push(total);
+        for frame in &self.edges {
+            total += frame.length;
+            cumulative.push(total);
+        }
+        cumulative
     }
 
     fn of_edges(
