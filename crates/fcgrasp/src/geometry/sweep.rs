@@ -82,7 +82,9 @@ fn within_box(a: &Point2<f64>, b: &Point2<f64>, q: &Point2<f64>) -> bool {
     q.x >= a.x.min(b.x) && q.x <= a.x.max(b.x) && q.y >= a.y.min(b.y) && q.y <= a.y.max(b.y)
 }
 
-/// Exact test whether closed segments `a b` and `c d` share any point.
+/// Exact test whether closed segments `a b` and `c d` share any point (the same
+/// whichever way round either segment is given).
+#[inline]
 pub(super) fn segments_touch(
     a: &Point2<f64>,
     b: &Point2<f64>,
@@ -133,7 +135,8 @@ pub(super) fn first_touching_pair(pts: &[Point2<f64>]) -> Option<(usize, usize)>
         return every_pair(pts);
     }
     let turned: Vec<Point2<f64>>;
-    let pts = if reversals(pts, |p| p.y) < reversals(pts, |p| p.x) {
+    let (along_x, along_y) = reversals(pts);
+    let pts = if along_y < along_x {
         turned = pts.iter().map(|p| Point2::new(p.y, -p.x)).collect();
         &turned[..]
     } else {
@@ -275,8 +278,8 @@ fn chain_sweep(pts: &[Point2<f64>], max_shifts: usize) -> Result<Option<(usize, 
         if i == j || next(i) == j || next(j) == i {
             return None;
         }
-        let (a, b) = (swept(i), swept(j));
-        segments_touch(&a.left, &a.right, &b.left, &b.right).then(|| (i.min(j), i.max(j)))
+        // The test does not depend on the order of either edge's ends.
+        segments_touch(&pts[i], &pts[next(i)], &pts[j], &pts[next(j)]).then(|| (i.min(j), i.max(j)))
     };
     // The current edges of the chains crossing the sweep line, bottom to top, and each
     // current edge's place in it.
@@ -359,22 +362,26 @@ fn chain_sweep(pts: &[Point2<f64>], max_shifts: usize) -> Result<Option<(usize, 
     }
 }
 
-/// How many times the closed polyline `pts` turns back along the coordinate `axis`.
-fn reversals(pts: &[Point2<f64>], axis: impl Fn(&Point2<f64>) -> f64) -> usize {
+/// How many times the closed polyline `pts` turns back along x, and along y (one pass
+/// for both).
+fn reversals(pts: &[Point2<f64>]) -> (usize, usize) {
     let n = pts.len();
-    let mut last = 0.0f64;
-    let mut count = 0;
+    let (mut last_x, mut last_y) = (0.0f64, 0.0f64);
+    let (mut count_x, mut count_y) = (0, 0);
     let wrap = |i: usize| if i >= n { i - n } else { i };
     for i in 0..=n {
-        let step = axis(&pts[wrap(i + 1)]) - axis(&pts[wrap(i)]);
-        if step != 0.0 {
-            if step * last < 0.0 && i < n {
-                count += 1;
-            }
-            last = step;
+        let (from, to) = (pts[wrap(i)], pts[wrap(i + 1)]);
+        let (step_x, step_y) = (to.x - from.x, to.y - from.y);
+        if step_x != 0.0 {
+            count_x += usize::from(step_x * last_x < 0.0 && i < n);
+            last_x = step_x;
+        }
+        if step_y != 0.0 {
+            count_y += usize::from(step_y * last_y < 0.0 && i < n);
+            last_y = step_y;
         }
     }
-    count
+    (count_x, count_y)
 }
 
 /// The Shamos–Hoey sweep: O(n log n).
