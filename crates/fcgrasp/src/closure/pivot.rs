@@ -197,9 +197,31 @@ fn pairs_within_reach(w: &[Vector3<f64>], norms: &[f64], scale: f64) -> bool {
     // units in the last place of `|w_j|^2` of the truth.
     let surely_long =
         PARALLEL_LIMIT * PARALLEL_LIMIT * 2.0 * scale * scale + 16.0 * f64::EPSILON * scale * scale;
-    for i in 0..w.len() {
+    // The components and squared norms side by side, so that the usual case (every
+    // pair of a pivot surely long) is one branch-free pass per pivot.
+    const ROOM: usize = 32;
+    let m = w.len();
+    let (mut x, mut y, mut z, mut squares) = ([0.0; ROOM], [0.0; ROOM], [0.0; ROOM], [0.0; ROOM]);
+    let fits = m <= ROOM;
+    if fits {
+        for (j, (v, n)) in w.iter().zip(norms).enumerate() {
+            (x[j], y[j], z[j], squares[j]) = (v.x, v.y, v.z, n * n);
+        }
+    }
+    for i in 0..m {
         let e = w[i] / norms[i];
-        for j in i + 1..w.len() {
+        if fits {
+            // As `e.dot(&w[j])` and the test below, step for step.
+            let mut all_long = true;
+            for j in i + 1..m {
+                let along = e.x * x[j] + e.y * y[j] + e.z * z[j];
+                all_long &= squares[j] - along * along >= surely_long;
+            }
+            if all_long {
+                continue;
+            }
+        }
+        for j in i + 1..m {
             let along = e.dot(&w[j]);
             if norms[j] * norms[j] - along * along >= surely_long {
                 continue;
@@ -225,28 +247,39 @@ fn pairs_within_reach(w: &[Vector3<f64>], norms: &[f64], scale: f64) -> bool {
     true
 }
 
+/// How many of the tetrahedra that held a ball a thread remembers.
+const REMEMBERED: usize = 8;
+
 thread_local! {
-    /// The four wrenches (by index) that last held a ball on this thread: a search
-    /// (a GA's generation, a batch) tests many alike grasps, and the same four
-    /// usually hold one again. Only where to look first: each use is checked.
-    static LAST_BALL: std::cell::Cell<[usize; 4]> = const { std::cell::Cell::new([0, 1, 2, 3]) };
+    /// The four wrenches (by index) of the tetrahedra that last held a ball on this
+    /// thread, the latest first: a search (a GA's generation, a batch) tests many
+    /// alike grasps, and one of the same fours usually holds one again. Only where to
+    /// look first: each use is checked.
+    static LAST_BALLS: std::cell::RefCell<[[usize; 4]; REMEMBERED]> =
+        const { std::cell::RefCell::new([[usize::MAX; 4]; REMEMBERED]) };
 }
 
 /// Whether four of the wrenches hold a ball around the origin ([`holds_ball`]): most
-/// force-closure grasps, settled at once. The four that held one last on this thread
-/// are tried first, then the tetrahedron Wolfe's algorithm ends on.
+/// force-closure grasps, settled at once. The fours that held one last on this thread
+/// are tried first (the one that holds moves to the front), then the tetrahedron
+/// Wolfe's algorithm ends on.
 fn holds_a_ball(w: &[Vector3<f64>], scale: f64) -> bool {
-    let last = LAST_BALL.with(|cell| cell.get());
-    if last.iter().all(|&i| i < w.len()) && holds_ball(w, last, scale) {
-        return true;
-    }
-    match enclosing_tetrahedron(w) {
-        Some(four) if holds_ball(w, four, scale) => {
-            LAST_BALL.with(|cell| cell.set(four));
-            true
-        }
-        _ => false,
-    }
+    LAST_BALLS.with_borrow_mut(|remembered| {
+        let found = remembered
+            .iter()
+            .position(|four| four.iter().all(|&i| i < w.len()) && holds_ball(w, *four, scale));
+        let (four, last) = match found {
+            Some(0) => return true,
+            Some(k) => (remembered[k], k),
+            None => match enclosing_tetrahedron(w) {
+                Some(four) if holds_ball(w, four, scale) => (four, REMEMBERED - 1),
+                _ => return false,
+            },
+        };
+        remembered.copy_within(0..last, 1);
+        remembered[0] = four;
+        true
+    })
 }
 
 /// Whether the tetrahedron of the wrenches `four` holds the ball of radius
