@@ -171,17 +171,23 @@ pub(super) fn in_cone(
     directions: [Vector2<f64>; 2],
     negate: bool,
 ) -> SmallPolygon {
+    let [to_lo, to_hi] = cone_sides(directions, negate);
+    let k = region.clip(to_lo, 0.0);
+    if k.as_slice().len() < 3 {
+        return k;
+    }
+    k.clip(to_hi, 0.0)
+}
+
+/// The cone with bounding `directions` (`negate`: the opposite cone) as two linear
+/// functions `c . x`, both at least 0 inside: `cross(lo, x)` and `cross(x, hi)`.
+fn cone_sides(directions: [Vector2<f64>; 2], negate: bool) -> [Vector2<f64>; 2] {
     let [mut lo, mut hi] = directions;
     if negate {
         lo = -lo;
         hi = -hi;
     }
-    // cross(lo, x) >= 0 and cross(x, hi) >= 0.
-    let k = region.clip(Vector2::new(-lo.y, lo.x), 0.0);
-    if k.as_slice().len() < 3 {
-        return k;
-    }
-    k.clip(Vector2::new(hi.y, -hi.x), 0.0)
+    [Vector2::new(-lo.y, lo.x), Vector2::new(hi.y, -hi.x)]
 }
 
 /// How deep `region` reaches into the cone with bounding `directions` (unit vectors,
@@ -197,13 +203,7 @@ pub(super) fn depth_in_cone(
     directions: [Vector2<f64>; 2],
     negate: bool,
 ) -> f64 {
-    let [mut lo, mut hi] = directions;
-    if negate {
-        lo = -lo;
-        hi = -hi;
-    }
-    let to_lo = Vector2::new(-lo.y, lo.x);
-    let to_hi = Vector2::new(hi.y, -hi.x);
+    let [to_lo, to_hi] = cone_sides(directions, negate);
     let poly = region.as_slice();
     let n = poly.len();
     let mut deepest = f64::NEG_INFINITY;
