@@ -504,6 +504,34 @@ mod tests {
     }
 
     #[test]
+    fn a_wrench_whose_norm_underflows_goes_by_the_pair_loop_found_by_review() {
+        // A wrench of norm 1e-160 along `e` (its squares underflow, and so would its
+        // unit vector), one of norm 1e19 within 1e-9 of it, and eight more of norm
+        // 1e19 around them, tilted 1e-6 alternately off the plane of `e` and `p`: their
+        // tetrahedra hold a ball, but the pair loop's rounding for the plane of the
+        // first two is of the large wrench's size and finds that plane flat. The pivot
+        // test and the ball must hand the grasp to the pair loop.
+        let e = Vector3::new(1.0, 1.0, 1.0).normalize();
+        let p = Vector3::new(1.0, -1.0, 0.0).normalize();
+        let q = e.cross(&p);
+        let (a, h) = (1e19, 1e13);
+        let around = |degrees: f64, tilt: f64| {
+            let t = degrees.to_radians();
+            (e * t.cos() + p * t.sin()) * a + q * tilt
+        };
+        let mut w = vec![e * 1e-160, (e + p * 1e-9) * 1e19];
+        w.extend((0..8).map(|k| around(20.0 + 45.0 * k as f64, if k % 2 == 0 { h } else { -h })));
+        let pairs = plane_test_by_pairs(&w);
+        assert_eq!(
+            pairs,
+            PlaneTest::Flat,
+            "the case needs the pair loop's flat plane"
+        );
+        assert_eq!(plane_test(&w), pairs);
+        assert!(!is_force_closure(&w));
+    }
+
+    #[test]
     fn a_tiny_wrench_beside_a_closed_set_goes_by_the_pair_loop_found_by_review() {
         // Force closure (epsilon 0.267) without the tiny ninth wrench; with it the
         // pair loop finds the plane of the tiny wrench and a large one flat (its

@@ -62,6 +62,10 @@ pub(super) const BALL_CERTIFICATE: f64 = 1e-9;
 /// loop, whose tolerance grows as `|w_j -+ w_i| / |p_j|`.
 pub(super) const PARALLEL_LIMIT: f64 = 1e-3;
 
+/// A wrench shorter than this hands the grasp to the pair loop (its norm's squares
+/// would underflow).
+const TINY: f64 = 1e-140;
+
 /// Projections shorter than this times `max|w|` are left out of the angular order.
 const LONG: f64 = 1e-3;
 
@@ -97,8 +101,13 @@ fn orthogonal_basis(e: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
 pub(super) fn plane_test_by_pivots(w: &[Vector3<f64>], norms: &[f64]) -> Option<PlaneTest> {
     let m = w.len();
     let scale = norms.iter().copied().fold(0.0, f64::max);
-    // A NaN norm is skipped by `max`: every norm must be finite.
-    if !(scale > 1e-20 && scale < 1e20) || m < 4 || !norms.iter().all(|x| x.is_finite()) {
+    // A NaN norm is skipped by `max`: every norm must be finite. Below `TINY` a norm's
+    // squares underflow and lose their digits (so would the unit vectors built from
+    // it): the pair loop decides.
+    if !(scale > 1e-20 && scale < 1e20)
+        || m < 4
+        || !norms.iter().all(|&x| x.is_finite() && x >= TINY)
+    {
         return None;
     }
     if !pairs_within_reach(w, norms, scale) {
@@ -238,8 +247,11 @@ fn pairs_within_reach(w: &[Vector3<f64>], norms: &[f64], scale: f64) -> bool {
             if d <= scale_ij * scale_ij {
                 continue;
             }
-            let limit = PARALLEL_LIMIT * norms[i];
-            if !(d >= limit * limit * delta.norm_squared()) {
+            // `(PARALLEL_LIMIT |w_i| |w_j -+ w_i|)^2`, squared last so that a tiny
+            // `w_i` does not underflow alone; a bound that underflows all the same
+            // proves nothing, and the pair loop decides.
+            let least = (PARALLEL_LIMIT * norms[i] * delta.norm()).powi(2);
+            if !(least >= 1e20 * f64::MIN_POSITIVE && d >= least) {
                 return false;
             }
         }
