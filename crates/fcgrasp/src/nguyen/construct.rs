@@ -36,7 +36,8 @@ fn deepest_feasible(at_zero: f64, at_one: f64, mut margin: impl FnMut(f64) -> f6
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
     let (mut at_lo, mut at_hi) = (at_zero, at_one);
     if !(at_lo > 0.0 && at_hi <= 0.0) {
-        return if at_hi > 0.0 { 1.0 } else { 0.0 };
+        // No bracket (not reached by the construction): nothing is known feasible.
+        return 0.0;
     }
     for step in 0..MOST_STEPS {
         let width = hi - lo;
@@ -264,12 +265,11 @@ pub fn construct(polygon: &Polygon, edges: [usize; 4]) -> NguyenGrasp {
             }
             let k = in_cone(&diff, directions, negate);
             let k = k.as_slice();
-            let far = k.iter().map(|v| v.coords.norm()).fold(0.0, f64::max);
             let farthest = k
                 .iter()
                 .max_by(|x, y| x.coords.norm().total_cmp(&y.coords.norm()))
                 .map_or(Vector2::zeros(), |v| v.coords);
-            (width, far, farthest)
+            (width, farthest.norm(), farthest)
         })
     };
     // The chosen candidate among those thicker than `thin` that reach farther than
@@ -438,11 +438,10 @@ mod tests {
             if hull.len() < 3 {
                 continue;
             }
-            let mut region = SmallPolygon::difference_hull(
+            let region = SmallPolygon::difference_hull(
                 &[Point2::origin(); 4],
                 &[hull[0], hull[1], hull[2], hull[hull.len() - 1]],
             );
-            region = region.scaled(Vector2::zeros(), 1.0);
             let start = std::f64::consts::PI * lcg.signed();
             let width = 0.1 + 1.4 * (lcg.signed() + 1.0);
             let cone = Sector { start, width };

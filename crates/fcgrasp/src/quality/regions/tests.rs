@@ -11,6 +11,27 @@ fn regions(p: &Polygon, points: &[[f64; 2]], mu: f64, mode: RegionMode) -> Conta
     contact_regions(p, &cs, mu, mode, None).unwrap()
 }
 
+/// Edge parameters `t` as arc lengths along each contact's edge.
+fn arc_lengths(t: &[f64], grasp: &Grasp) -> Vec<f64> {
+    t.iter()
+        .zip(&grasp.slots)
+        .map(|(t, s)| t * s.length)
+        .collect()
+}
+
+/// The corner of the box `[low, high]` whose bit `i` picks `high[i]`.
+fn box_corner(low: &[f64], high: &[f64], corner: usize) -> Vec<f64> {
+    (0..low.len())
+        .map(|i| {
+            if corner >> i & 1 == 1 {
+                high[i]
+            } else {
+                low[i]
+            }
+        })
+        .collect()
+}
+
 #[test]
 fn two_opposite_fingers_on_a_square_by_hand() {
     // Bottom finger at x = a, top at x = b, edges of the unit square (CCW: the
@@ -142,29 +163,11 @@ fn boxes_hold_inside_and_fail_just_outside() {
         checked += 1;
         let grasp = Grasp::new(&p, &cs, mu);
         let mut buffer = Vec::new();
-        let low: Vec<f64> = r
-            .t_low
-            .iter()
-            .zip(&grasp.slots)
-            .map(|(t, s)| t * s.length)
-            .collect();
-        let high: Vec<f64> = r
-            .t_high
-            .iter()
-            .zip(&grasp.slots)
-            .map(|(t, s)| t * s.length)
-            .collect();
+        let low = arc_lengths(&r.t_low, &grasp);
+        let high = arc_lengths(&r.t_high, &grasp);
         // Every corner of the box, and random points inside it.
         for corner in 0..(1usize << k) {
-            let u: Vec<f64> = (0..k)
-                .map(|i| {
-                    if corner >> i & 1 == 1 {
-                        high[i]
-                    } else {
-                        low[i]
-                    }
-                })
-                .collect();
+            let u = box_corner(&low, &high, corner);
             assert!(
                 grasp.closure_at(&u, &mut buffer),
                 "case {case} corner {corner}"
@@ -178,29 +181,15 @@ fn boxes_hold_inside_and_fail_just_outside() {
         }
         let (mut lo2, mut hi2) = (low.clone(), high.clone());
         grasp.uniform_box(r.radius * 1.01, &mut lo2, &mut hi2);
-        let broken = (0..(1usize << k)).any(|corner| {
-            let u: Vec<f64> = (0..k)
-                .map(|i| if corner >> i & 1 == 1 { hi2[i] } else { lo2[i] })
-                .collect();
-            !grasp.closure_at(&u, &mut buffer)
-        });
+        let broken = (0..(1usize << k))
+            .any(|corner| !grasp.closure_at(&box_corner(&lo2, &hi2, corner), &mut buffer));
         assert!(broken, "case {case}");
         let m = contact_regions(&p, &cs, mu, RegionMode::Maximal, None).unwrap();
         for i in 0..k {
             assert!(m.t_low[i] <= r.t_low[i] && m.t_high[i] >= r.t_high[i]);
         }
-        let mlow: Vec<f64> = m
-            .t_low
-            .iter()
-            .zip(&grasp.slots)
-            .map(|(t, s)| t * s.length)
-            .collect();
-        let mhigh: Vec<f64> = m
-            .t_high
-            .iter()
-            .zip(&grasp.slots)
-            .map(|(t, s)| t * s.length)
-            .collect();
+        let mlow = arc_lengths(&m.t_low, &grasp);
+        let mhigh = arc_lengths(&m.t_high, &grasp);
         assert!(box_is_force_closure(&grasp, &mlow, &mhigh, &mut buffer));
         for i in 0..k {
             let s = grasp.slots[i];
