@@ -11,6 +11,17 @@ fn regions(p: &Polygon, points: &[[f64; 2]], mu: f64, mode: RegionMode) -> Conta
     contact_regions(p, &cs, mu, mode, None).unwrap()
 }
 
+/// `k` contacts on random edges of `p`, each at `t = 0.5 +- spread` (uniform).
+fn random_contacts(p: &Polygon, k: usize, spread: f64, lcg: &mut Lcg) -> Vec<Contact> {
+    let n = p.n_edges();
+    (0..k)
+        .map(|_| {
+            let e = (lcg.next_u64() % n as u64) as usize;
+            Contact::on_edge(p, e, 0.5 + spread * lcg.signed()).unwrap()
+        })
+        .collect()
+}
+
 /// Edge parameters `t` as arc lengths along each contact's edge.
 fn arc_lengths(t: &[f64], grasp: &Grasp) -> Vec<f64> {
     t.iter()
@@ -104,13 +115,7 @@ fn root_search_matches_bisection() {
             regular(3 + case % 7)
         };
         let k = 2 + case % 3;
-        let n = p.n_edges();
-        let cs: Vec<Contact> = (0..k)
-            .map(|_| {
-                let e = (lcg.next_u64() % n as u64) as usize;
-                Contact::on_edge(&p, e, 0.5 + 0.49 * lcg.signed()).unwrap()
-            })
-            .collect();
+        let cs = random_contacts(&p, k, 0.49, &mut lcg);
         let mu = [0.0, 0.1, 0.3, 0.8][case % 4];
         let r = contact_regions(&p, &cs, mu, RegionMode::Uniform, None).unwrap();
         if !r.force_closure || r.saturated {
@@ -148,13 +153,7 @@ fn boxes_hold_inside_and_fail_just_outside() {
     for case in 0..300 {
         let p = regular(3 + case % 6);
         let k = 2 + case % 4;
-        let n = p.n_edges();
-        let cs: Vec<Contact> = (0..k)
-            .map(|_| {
-                let e = (lcg.next_u64() % n as u64) as usize;
-                Contact::on_edge(&p, e, 0.5 + 0.45 * lcg.signed()).unwrap()
-            })
-            .collect();
+        let cs = random_contacts(&p, k, 0.45, &mut lcg);
         let mu = 0.2 + 0.5 * (lcg.signed() + 1.0);
         let r = contact_regions(&p, &cs, mu, RegionMode::Uniform, None).unwrap();
         if !r.force_closure || r.saturated {
