@@ -5,6 +5,7 @@ use super::project::{Boundary, BoundaryProjection, EdgeFrame, DIRECT_PROJECTION_
 use super::validate;
 use crate::error::{short, Error, Result};
 use nalgebra::{Point2, Vector2};
+use std::sync::OnceLock;
 
 /// A simple polygon (no self-intersections), in the caller's vertex order.
 ///
@@ -25,6 +26,33 @@ pub struct Polygon {
     /// For a polygon with holes, where each ring's vertices (and edges) end in
     /// `vertices`: the exterior first, then the holes in order. Empty without holes.
     ring_ends: Vec<usize>,
+    /// Where [`Polygon::locate`] starts its count on a polygon of many edges, built on
+    /// its first call there ([`slice_starts`]).
+    slice_starts: OnceLock<Vec<u32>>,
+}
+
+/// [`Polygon::locate`] cuts `[0, 1)` into this many slices per edge.
+const SLICES_PER_EDGE: usize = 2;
+
+/// For each of the `SLICES_PER_EDGE n` equal slices of perimeter coordinates, how many
+/// of the vertices' arc lengths `cumulative[1..=n]` lie below every arc that
+/// [`Polygon::locate`] computes for a coordinate in the slice: those at most the
+/// slice's start, lowered by `1e-12` of it (far beyond the rounding of `s *
+/// slices` and `s * perimeter`, a few units in the last place).
+fn slice_starts(cumulative: &[f64]) -> Vec<u32> {
+    let n = cumulative.len() - 1;
+    let slices = SLICES_PER_EDGE * n;
+    let perimeter = cumulative[n];
+    let mut count = 0;
+    (0..slices)
+        .map(|slice| {
+            let below = slice as f64 / slices as f64 * perimeter * (1.0 - 1e-12);
+            while count < n && cumulative[count + 1] <= below {
+                count += 1;
+            }
+            count as u32
+        })
+        .collect()
 }
 
 impl Polygon {
@@ -83,6 +111,7 @@ impl Polygon {
             boundary,
             inverse_perimeter,
             ring_ends: Vec::new(),
+            slice_starts: OnceLock::new(),
         })
     }
 
@@ -111,6 +140,7 @@ impl Polygon {
             boundary,
             inverse_perimeter,
             ring_ends,
+            slice_starts: OnceLock::new(),
         }
     }
 
@@ -263,8 +293,15 @@ impl Polygon {
     }
     /// The point at parameter `t` of edge `i`: `v[i] + t (v[i+1] - v[i])`.
     pub fn point_on_edge(&self, i: usize, t: f64) -> Point2<f64> {
+        let (start, delta) = self.edge_start_and_delta(i);
+        start + delta * t
+    }
+    /// The first vertex of edge `i` and the step `v[i+1] - v[i]` to its second, as
+    /// [`Polygon::point_on_edge`] uses them.
+    #[inline]
+    pub(crate) fn edge_start_and_delta(&self, i: usize) -> (Point2<f64>, Vector2<f64>) {
         let f = self.frame(i);
-        f.start + f.delta * t
+        (f.start, f.delta)
     }
     /// Perimeter coordinate `s in [0, 1)` of parameter `t` on edge `i`.
     ///
@@ -291,6 +328,7 @@ impl Polygon {
     /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
     /// assert_eq!(square.locate(1.125), (0, 0.5));
     /// ```
+    #[inline]
     pub fn locate(&self, s: f64) -> (usize, f64) {
         let n = self.n_edges();
         let s = if (0.0..1.0).contains(&s) {
@@ -301,17 +339,37 @@ impl Polygon {
         let arc = s * self.perimeter();
         // First vertex whose arc length exceeds `arc`, minus one. The arc lengths are
         // sorted, so that is the number not exceeding `arc`: counted without branches
-        // for a few edges (where a binary search's branches are unpredictable).
-        let ends = &self.cumulative[1..=n];
+        // for a few edges, else from a table (`count_by_slices`, where a binary
+        // search's branches are unpredictable). A NaN `s` counts none.
+        let cumulative = &self.cumulative;
         let upper = if n <= 2 * DIRECT_PROJECTION_LIMIT {
-            ends.iter().map(|&c| usize::from(c <= arc)).sum()
+            cumulative[1..=n].iter().map(|&c| usize::from(c <= arc)).sum()
         } else {
-            ends.partition_point(|&c| c <= arc)
+            self.count_by_slices(s, arc)
         };
         let edge = upper.min(n - 1);
         let len = self.cumulative[edge + 1] - self.cumulative[edge];
         let t = ((arc - self.cumulative[edge]) / len).clamp(0.0, 1.0);
         (edge, t)
+    }
+    /// The number of vertex arc lengths `cumulative[1..=n]` not exceeding `arc`
+    /// (`s * perimeter` for the coordinate `s` in `[0, 1]`), counted from the number
+    /// below the start of `s`'s slice ([`slice_starts`]): usually within two steps,
+    /// taken without branches, then one at a time.
+    #[inline(never)]
+    fn count_by_slices(&self, s: f64, arc: f64) -> usize {
+        let n = self.n_edges();
+        let cumulative = &self.cumulative;
+        let starts = self.slice_starts.get_or_init(|| slice_starts(cumulative));
+        let slice = ((s * starts.len() as f64) as usize).min(starts.len() - 1);
+        let mut upper = starts[slice] as usize;
+        // Past `n` only when `arc` is the perimeter: the edge is `n - 1` either way.
+        upper += usize::from(cumulative[(upper + 1).min(n)] <= arc);
+        upper += usize::from(cumulative[(upper + 1).min(n)] <= arc);
+        while upper < n && cumulative[upper + 1] <= arc {
+            upper += 1;
+        }
+        upper
     }
     /// The boundary point at perimeter coordinate `s`.
     pub fn point_at(&self, s: f64) -> Point2<f64> {

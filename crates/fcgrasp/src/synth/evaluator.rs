@@ -7,7 +7,8 @@ use super::robust::robust_value;
 use crate::approach::{blocked_count, blocked_from_above_count};
 use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
-use crate::grasp::wrench::{push_contact_wrenches, WrenchFrame};
+use crate::grasp::wrench::{cone_edges, WrenchFrame};
+use nalgebra::{Point2, Vector2, Vector3};
 use std::time::{Duration, Instant};
 
 /// The contact for a gene: the boundary point at perimeter coordinate `s`, nudged off
@@ -74,6 +75,24 @@ fn lowest_parameter(polygon: &Polygon, edge: usize, edge_margin: f64) -> f64 {
     lowest
 }
 
+/// What a gene's contact needs of its edge, gathered once per run so that it reads
+/// one row: the values the polygon's accessors give, and the friction cone's edges
+/// as [`cone_edges`] builds them (so the wrenches are those of the contacts).
+#[derive(Debug, Clone, Copy)]
+struct EdgeRow {
+    /// The edge's first vertex.
+    start: Point2<f64>,
+    /// From the first vertex to the second.
+    delta: Vector2<f64>,
+    /// The cone's edges, `forces[..cone]`.
+    forces: [Vector2<f64>; 2],
+    /// The least parameter of a gene's contact ([`lowest_parameter`]).
+    lowest: f64,
+    /// Whether every contact of a gene on this edge clears the edge margin
+    /// ([`Limits::clears_margin`]), so the run need not check it.
+    clears_margin: bool,
+}
+
 /// Evaluates an objective on genes (shared by the threads of a parallel evaluation).
 pub(super) struct Evaluator<'a> {
     polygon: &'a Polygon,
@@ -85,18 +104,22 @@ pub(super) struct Evaluator<'a> {
     limits: Limits,
     /// Penalty per unit of [`Limits::shortfall`].
     limit_penalty: f64,
-    /// Per edge, the least parameter of a gene's contact ([`lowest_parameter`]),
-    /// computed once rather than with a division per gene.
-    lowest: Vec<f64>,
+    /// Per edge, what a gene's contact on it needs.
+    edges: Vec<EdgeRow>,
+    /// Forces per contact: 2, or 1 without friction.
+    cone: usize,
 }
 
 /// One thread's buffers for [`Evaluator::fitness`].
 #[derive(Default)]
 pub(super) struct Scratch {
     contacts: Vec<Contact>,
-    wrenches: Vec<nalgebra::Vector3<f64>>,
+    wrenches: Vec<Vector3<f64>>,
     located: Vec<(usize, f64, f64)>,
 }
+
+/// Up to this many wrenches (4 fingers with friction) a grasp's are kept on the stack.
+const SMALL_GRASP: usize = 8;
 
 /// Below this many new individuals a generation is evaluated on one thread.
 pub(super) const PARALLEL_EVALUATION_MIN: usize = 16;
@@ -111,6 +134,30 @@ pub(super) const PARALLEL_GENERATION_TIME: Duration = Duration::from_micros(60);
 impl<'a> Evaluator<'a> {
     /// The evaluator of `options` on `polygon`, with the limits resolved for it.
     pub(super) fn new(polygon: &'a Polygon, options: SolveSettings, limits: Limits) -> Self {
+        let edges = (0..polygon.n_edges())
+            .map(|edge| {
+                let (start, delta) = polygon.edge_start_and_delta(edge);
+                let mut forces = [Vector2::zeros(); 2];
+                let mut cone = 0;
+                cone_edges(
+                    polygon.inward_normal(edge),
+                    polygon.edge_direction(edge),
+                    options.mu,
+                    |force| {
+                        forces[cone] = force;
+                        cone += 1;
+                    },
+                );
+                let lowest = lowest_parameter(polygon, edge, limits.edge_margin);
+                EdgeRow {
+                    start,
+                    delta,
+                    forces,
+                    lowest,
+                    clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
+                }
+            })
+            .collect();
         Evaluator {
             polygon,
             frame: WrenchFrame::of(polygon),
@@ -118,16 +165,13 @@ impl<'a> Evaluator<'a> {
             blocked_penalty: approach_penalty(polygon, &options),
             limits,
             limit_penalty: options.limit_penalty(),
-            lowest: (0..polygon.n_edges())
-                .map(|edge| lowest_parameter(polygon, edge, limits.edge_margin))
-                .collect(),
+            edges,
+            cone: if options.mu > 0.0 { 2 } else { 1 },
         }
     }
 
-    /// The penalty for falling short of the limits: [`SolveSettings::limit_penalty`]
-    /// per unit of [`Limits::shortfall`]; exactly 0 for a grasp that clears them.
-    pub(super) fn limits_penalty(&self, located: &[(usize, f64, f64)]) -> f64 {
-        let shortfall = self.limits.shortfall(self.polygon, located);
+    /// [`SolveSettings::limit_penalty`] times `shortfall`; exactly 0 for none.
+    fn penalty_for(&self, shortfall: f64) -> f64 {
         if shortfall > 0.0 {
             self.limit_penalty * shortfall
         } else {
@@ -135,59 +179,130 @@ impl<'a> Evaluator<'a> {
         }
     }
 
-    fn fitness(&self, genes: &[f64], scratch: &mut Scratch) -> f64 {
-        // The same wrenches as `push_primitive_wrenches` of `contact_for_gene`, without
-        // building the contacts.
+    /// Places the contacts of `genes`: their wrenches into `wrenches` (`cone` per
+    /// gene) and, when `located` is not empty, their `(edge, t, s)` into it; returns
+    /// the sum of their offsets from the edges' midpoints, `|2t - 1|`. The same
+    /// wrenches as `push_primitive_wrenches` of `contact_for_gene_within`, without
+    /// building the contacts.
+    #[inline(always)]
+    fn place(
+        &self,
+        genes: &[f64],
+        wrenches: &mut [Vector3<f64>],
+        located: &mut [(usize, f64, f64)],
+    ) -> f64 {
         let polygon = self.polygon;
-        let mu = self.options.mu;
-        let limited = self.limits.min_spacing > 0.0 || self.limits.edge_margin > 0.0;
-        let wrenches = &mut scratch.wrenches;
-        wrenches.clear();
-        scratch.located.clear();
         let mut margin = 0.0;
-        for &s in genes {
+        for (i, (&s, slots)) in genes
+            .iter()
+            .zip(wrenches.chunks_exact_mut(self.cone))
+            .enumerate()
+        {
             // As `locate_gene`, with the clamp from the table.
             let (edge, t) = polygon.locate(s);
-            let lowest = self.lowest[edge];
-            let t = t.clamp(lowest, 1.0 - lowest);
+            let row = &self.edges[edge];
+            let t = t.clamp(row.lowest, 1.0 - row.lowest);
             margin += (2.0 * t - 1.0).abs();
-            if limited {
+            if let Some(slot) = located.get_mut(i) {
                 // As the result reports the contact (`contact_for_gene_within`).
-                let s = polygon.perimeter_coordinate(edge, t);
-                scratch.located.push((edge, t, s));
+                *slot = (edge, t, polygon.perimeter_coordinate(edge, t));
             }
-            let point = polygon.point_on_edge(edge, t);
-            let normal = polygon.inward_normal(edge);
-            let tangent = polygon.edge_direction(edge);
-            push_contact_wrenches(&self.frame, point, normal, tangent, mu, wrenches);
+            // As `Polygon::point_on_edge` and `push_contact_wrenches` (`WrenchFrame::wrench`
+            // of each cone edge).
+            let point = row.start + row.delta * t;
+            for (slot, &force) in slots.iter_mut().zip(&row.forces) {
+                *slot = self.frame.wrench(point, force);
+            }
         }
+        margin
+    }
+
+    /// Whether a run checks the spacing or the edge margin.
+    fn limited(&self) -> bool {
+        self.limits.min_spacing > 0.0 || self.limits.edge_margin > 0.0
+    }
+
+    /// The fitness of `genes`, on buffers in `scratch`.
+    fn fitness(&self, genes: &[f64], scratch: &mut Scratch) -> f64 {
+        let Scratch {
+            contacts,
+            wrenches,
+            located,
+        } = scratch;
+        wrenches.resize(genes.len() * self.cone, Vector3::zeros());
+        located.resize(if self.limited() { genes.len() } else { 0 }, (0, 0.0, 0.0));
+        let margin = self.place(genes, wrenches, located);
+        self.value(genes, wrenches, located, margin, contacts)
+    }
+
+    /// [`Evaluator::fitness`] of `K` genes with at most [`SMALL_GRASP`] wrenches, on
+    /// buffers on the stack (the loops unrolled for `K`).
+    #[inline(always)]
+    fn fitness_of<const K: usize>(&self, genes: &[f64; K], scratch: &mut Scratch) -> f64 {
+        let mut wrenches = [Vector3::zeros(); SMALL_GRASP];
+        let mut located = [(0, 0.0, 0.0); K];
+        let wrenches = &mut wrenches[..K * self.cone];
+        let located = &mut located[..if self.limited() { K } else { 0 }];
+        let margin = self.place(genes, wrenches, located);
+        self.value(genes, wrenches, located, margin, &mut scratch.contacts)
+    }
+
+    /// The fitness of placed contacts: the objective, plus the penalties for the
+    /// limits and for blocked fingers (`contacts`: a buffer for the approach check).
+    #[inline(always)]
+    fn value(
+        &self,
+        genes: &[f64],
+        wrenches: &[Vector3<f64>],
+        located: &[(usize, f64, f64)],
+        margin: f64,
+        contacts: &mut Vec<Contact>,
+    ) -> f64 {
+        let polygon = self.polygon;
         let mut value = match self.options.objective {
             Objective::Robust => robust_value(polygon, genes, &self.options, wrenches),
             _ => objective_value(&self.options, wrenches, margin, genes.len()),
         };
-        if limited {
-            let penalty = self.limits_penalty(&scratch.located);
+        if !located.is_empty() {
+            let edges = &self.edges;
+            let shortfall = self.limits.shortfall_with(polygon, located, |edge| {
+                edges[edge].clears_margin
+            });
+            let penalty = self.penalty_for(shortfall);
             // Added only when there is one: `x + 0.0` is not `x` for x = -0.0.
             if penalty > 0.0 {
                 value += penalty;
             }
         }
         if self.blocked_penalty > 0.0 {
-            scratch.contacts.clear();
-            scratch.contacts.extend(
+            contacts.clear();
+            contacts.extend(
                 genes
                     .iter()
                     .map(|&s| contact_for_gene_within(polygon, s, self.limits.edge_margin)),
             );
             let finger = &self.options.quality.finger;
             let blocked = if self.options.approach == Approach::Top {
-                blocked_from_above_count(polygon, &scratch.contacts, finger)
+                blocked_from_above_count(polygon, contacts, finger)
             } else {
-                blocked_count(polygon, &scratch.contacts, finger)
+                blocked_count(polygon, contacts, finger)
             };
             value + self.blocked_penalty * blocked as f64
         } else {
             value
+        }
+    }
+
+    /// [`Evaluator::evaluate_here`] of individuals of `K` genes.
+    fn evaluate_each<const K: usize>(
+        &self,
+        population: &[f64],
+        fitness: &mut [f64],
+        scratch: &mut Scratch,
+    ) {
+        let (individuals, _) = population.as_chunks::<K>();
+        for (value, genes) in fitness.iter_mut().zip(individuals) {
+            *value = self.fitness_of(genes, scratch);
         }
     }
 
@@ -199,8 +314,16 @@ impl<'a> Evaluator<'a> {
         scratch: &mut Scratch,
     ) {
         let genes = self.options.fingers;
-        for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
-            *value = self.fitness(individual, scratch);
+        let small = genes * self.cone <= SMALL_GRASP;
+        match genes {
+            2 if small => self.evaluate_each::<2>(population, fitness, scratch),
+            3 if small => self.evaluate_each::<3>(population, fitness, scratch),
+            4 if small => self.evaluate_each::<4>(population, fitness, scratch),
+            _ => {
+                for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
+                    *value = self.fitness(individual, scratch);
+                }
+            }
         }
     }
 }

@@ -214,11 +214,37 @@ impl Limits {
     /// edge than the margin and each pair of contacts nearer each other than the
     /// spacing, 1 plus the shortfall relative to the limit (so between 1 and 2). 0 when
     /// the grasp clears both. `contacts` are `(edge, t, s)`.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{synth::Limits, Polygon};
+    /// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// let limits = Limits { min_spacing: 0.0, edge_margin: 0.1 };
+    /// // 0.05 from a corner: half the margin short.
+    /// let short = limits.shortfall(&square, &[(0, 0.05, 0.0125), (2, 0.5, 0.625)]);
+    /// assert!((short - 1.5).abs() < 1e-9);
+    /// ```
     pub fn shortfall(&self, polygon: &Polygon, contacts: &[(usize, f64, f64)]) -> f64 {
+        self.shortfall_with(polygon, contacts, |_| false)
+    }
+
+    /// [`Limits::shortfall`], skipping the edge margin of the contacts on the edges
+    /// for which `clears_margin(edge)` holds (each must then clear it, as
+    /// [`Limits::clears_margin`] ensures).
+    #[inline]
+    pub(crate) fn shortfall_with(
+        &self,
+        polygon: &Polygon,
+        contacts: &[(usize, f64, f64)],
+        clears_margin: impl Fn(usize) -> bool,
+    ) -> f64 {
         let mut total = 0.0;
         if self.edge_margin > 0.0 {
-            let needed = self.edge_margin * (1.0 + LIMIT_SLACK);
+            let needed = self.margin_needed();
             for &(edge, t, _) in contacts {
+                if clears_margin(edge) {
+                    continue;
+                }
                 let clearance = t.min(1.0 - t) * polygon.edge_length(edge);
                 if clearance < needed {
                     total += 1.0 + (self.edge_margin - clearance).max(0.0) / self.edge_margin;
@@ -228,13 +254,14 @@ impl Limits {
         if self.min_spacing > 0.0 {
             let needed = self.min_spacing * (1.0 + LIMIT_SLACK);
             let perimeter = polygon.perimeter();
+            let holes = polygon.n_holes() > 0;
             for (i, a) in contacts.iter().enumerate() {
                 for b in &contacts[i + 1..] {
-                    let spacing = if polygon.n_holes() == 0 {
-                        arc_between(a.2, b.2) * perimeter
-                    } else {
+                    let spacing = if holes {
                         // Along the ring both lie on (apart on different rings).
                         polygon.arc_between_points(a.0, a.2, b.0, b.2)
+                    } else {
+                        arc_between(a.2, b.2) * perimeter
                     };
                     if spacing < needed {
                         total += 1.0 + (self.min_spacing - spacing).max(0.0) / self.min_spacing;
@@ -243,6 +270,32 @@ impl Limits {
             }
         }
         total
+    }
+
+    /// The least clearance that counts as clear of the edge margin.
+    fn margin_needed(&self) -> f64 {
+        self.edge_margin * (1.0 + LIMIT_SLACK)
+    }
+
+    /// Whether every contact with parameter `t` in `[lowest, 1 - lowest]` (as computed)
+    /// on an edge of length `length` clears the edge margin in [`Limits::shortfall`].
+    /// Its clearance `min(t, 1 - t) length` is then at least
+    /// `min(lowest, 1 - (1 - lowest)) length`, computed so, since every rounded
+    /// operation is monotone; that is what is compared. True without a margin.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::synth::Limits;
+    /// let limits = Limits { min_spacing: 0.0, edge_margin: 0.1 };
+    /// assert!(limits.clears_margin(1.0, 0.1 * (1.0 + 4e-9)));
+    /// assert!(!limits.clears_margin(1.0, 0.05));
+    /// ```
+    pub fn clears_margin(&self, length: f64, lowest: f64) -> bool {
+        if !(self.edge_margin > 0.0) {
+            return true;
+        }
+        let least = lowest.min(1.0 - (1.0 - lowest)) * length;
+        least >= self.margin_needed()
     }
 }
 
