@@ -175,6 +175,95 @@ const SUBSETS: SubsetTables = {
     tables
 };
 
+/// Up to this many wrenches (3 fingers with friction) the signs are laid out in
+/// [`PairFields`], which fit in a `u64`.
+const FIELD_SET: usize = 6;
+
+/// The signs of the triple products of `m <= FIELD_SET` wrenches laid out by pair:
+/// pair `a < b` of rank `p` owns the `m - 2` bits from `p (m - 2)`, one per other
+/// wrench `l` (in increasing order), set when `l` is above the pair's plane
+/// (`D(a, b, l) > 0`). The pair separates when its field is all clear or all set.
+struct PairFields {
+    /// For each triple, the bits whose sign is its product's sign (one in the field
+    /// of each of its three pairs).
+    spread: [u64; TRIPLES],
+    /// The bits whose sign is minus their triple's (`a < l < b`: `D(a, b, l)` is
+    /// `-D(a, l, b)`).
+    flips: u64,
+    /// The lowest bit of each pair's field.
+    lowest: u64,
+}
+
+/// The [`PairFields`] of `m` wrenches (empty for `m` outside `4..=FIELD_SET`).
+const fn pair_fields(m: usize) -> PairFields {
+    let mut fields = PairFields {
+        spread: [0; TRIPLES],
+        flips: 0,
+        lowest: 0,
+    };
+    if m < 4 || m > FIELD_SET {
+        return fields;
+    }
+    let width = m - 2;
+    let mut b = 1;
+    while b < m {
+        let mut a = 0;
+        while a < b {
+            let start = pair_rank(a, b) * width;
+            fields.lowest |= 1 << start;
+            let (mut l, mut slot) = (0, 0);
+            while l < m {
+                if l != a && l != b {
+                    let t = if l < a {
+                        triple_rank(l, a, b)
+                    } else if l < b {
+                        triple_rank(a, l, b)
+                    } else {
+                        triple_rank(a, b, l)
+                    };
+                    fields.spread[t] |= 1 << (start + slot);
+                    if a < l && l < b {
+                        fields.flips |= 1 << (start + slot);
+                    }
+                    slot += 1;
+                }
+                l += 1;
+            }
+            a += 1;
+        }
+        b += 1;
+    }
+    fields
+}
+
+/// [`PairFields`] by number of wrenches.
+const FIELDS: [PairFields; FIELD_SET + 1] = [
+    pair_fields(0),
+    pair_fields(1),
+    pair_fields(2),
+    pair_fields(3),
+    pair_fields(4),
+    pair_fields(5),
+    pair_fields(6),
+];
+
+/// For `M <= FIELD_SET` wrenches whose sides are `above` (laid out as
+/// [`PairFields`]), the separating pairs, each marked at the lowest bit of its field,
+/// and those of them with every other wrench above.
+#[inline(always)]
+fn separating_fields<const M: usize>(above: u64) -> (u64, u64) {
+    let fields = &FIELDS[M];
+    let width = M - 2;
+    let used = fields.lowest.wrapping_mul((1 << width) - 1);
+    let (mut all_set, mut all_clear) = (above, !above & used);
+    for shift in 1..width {
+        all_set &= above >> shift;
+        all_clear &= !above >> shift;
+    }
+    let all_above = all_set & fields.lowest;
+    (all_above | (all_clear & fields.lowest), all_above)
+}
+
 /// The triple products `D(a, b, c)` of the first `M` wrenches, by triple rank.
 #[inline(always)]
 fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
@@ -196,6 +285,39 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
     products
 }
 
+/// The triple products `D(a, b, c)` of the first `M` wrenches, by triple rank,
+/// expanded along the torques: `D(a, b, c) = z_a c_bc - z_b c_ac + z_c c_ab`, with
+/// the forces' cross products `c_ij = x_i y_j - y_i x_j` (one per pair rather than
+/// a 3D cross product, and no shuffling of vectors). They differ from
+/// [`triple_products`] by rounding only, within `1e-15 max|w|^3`: far inside the sign
+/// test's bound.
+#[inline(always)]
+fn products_by_torques<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
+    let tables = &SUBSETS;
+    let (mut x, mut y, mut z) = ([0.0f64; SMALL_SET], [0.0f64; SMALL_SET], [0.0f64; SMALL_SET]);
+    seq!(I in 0..8 {
+        if I < M {
+            (x[I], y[I], z[I]) = (w[I].x, w[I].y, w[I].z);
+        }
+    });
+    let mut crosses = [0.0f64; PAIRS];
+    seq!(P in 0..28 {
+        if P < choose(M, 2) {
+            let [a, b] = tables.pairs[P];
+            crosses[P] = x[a] * y[b] - y[a] * x[b];
+        }
+    });
+    let mut products = [0.0f64; TRIPLES];
+    seq!(T in 0..56 {
+        if T < choose(M, 3) {
+            let [a, b, c] = tables.triples[T];
+            products[T] = z[a] * crosses[pair_rank(b, c)] - z[b] * crosses[pair_rank(a, c)]
+                + z[c] * crosses[pair_rank(a, b)];
+        }
+    });
+    products
+}
+
 /// The pair-plane test (see [`super::is_force_closure`]) of 4 to [`SMALL_SET`] wrenches from
 /// the signs of their triple products; `None` when some product is within 2e-12
 /// `max|w|^3` of 0, or the largest norm is outside 1e-20..1e20, where the tolerant
@@ -208,11 +330,11 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
 /// separating pair.
 pub(super) fn plane_test_by_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
     match w.len() {
-        4 => signs_of_pairs::<4>(w).map(|signs| signs.test),
-        5 => signs_of_pairs::<5>(w).map(|signs| signs.test),
-        6 => signs_of_pairs::<6>(w).map(|signs| signs.test),
-        7 => signs_of_pairs::<7>(w).map(|signs| signs.test),
-        8 => signs_of_pairs::<8>(w).map(|signs| signs.test),
+        4 => signs_of_pairs::<4>(w, products_by_torques::<4>).map(|signs| signs.test),
+        5 => signs_of_pairs::<5>(w, products_by_torques::<5>).map(|signs| signs.test),
+        6 => signs_of_pairs::<6>(w, products_by_torques::<6>).map(|signs| signs.test),
+        7 => signs_of_pairs::<7>(w, products_by_torques::<7>).map(|signs| signs.test),
+        8 => signs_of_pairs::<8>(w, products_by_torques::<8>).map(|signs| signs.test),
         _ => None,
     }
 }
@@ -245,7 +367,7 @@ fn epsilon_of<const M: usize, Bits: QuadBits>(
     w: &[Vector3<f64>],
     tolerant_facet: impl Fn(Vector3<f64>, f64, Vector3<f64>, Vector3<f64>, f64) -> bool,
 ) -> Option<f64> {
-    let signs = signs_of_pairs::<M>(w)?;
+    let signs = signs_of_pairs::<M>(w, triple_products::<M>)?;
     if signs.test != PlaneTest::ForceClosure {
         return Some(0.0);
     }
@@ -273,9 +395,15 @@ struct PairSigns {
     largest: f64,
 }
 
-/// [`plane_test_by_signs`] of exactly `M` wrenches, with the triple products.
+/// [`plane_test_by_signs`] of exactly `M` wrenches, with their triple products as
+/// `products_of` computes them (for the decision alone: [`products_by_torques`];
+/// where the facets are sought from them too: [`triple_products`], as
+/// [`nearest_facet`] computes them).
 #[inline(always)]
-fn signs_of_pairs<const M: usize>(w: &[Vector3<f64>]) -> Option<PairSigns> {
+fn signs_of_pairs<const M: usize>(
+    w: &[Vector3<f64>],
+    products_of: impl Fn(&[Vector3<f64>]) -> [f64; TRIPLES],
+) -> Option<PairSigns> {
     let tables = &SUBSETS;
     let mut largest2 = 0.0f64;
     seq!(I in 0..8 {
@@ -293,36 +421,61 @@ fn signs_of_pairs<const M: usize>(w: &[Vector3<f64>]) -> Option<PairSigns> {
     }
     // 2e-12 |w_a| |w_b| |w_c| <= 2e-12 max|w|^3.
     let bound = 2e-12 * (largest2 * largest);
-    let products = triple_products::<M>(w);
-    let (mut positive, mut clear) = (0u64, true);
+    let products = products_of(w);
+    let mut clear = true;
     seq!(T in 0..56 {
         if T < choose(M, 3) {
-            let d = products[T];
-            clear &= d.abs() > bound;
-            positive |= u64::from(d > 0.0) << T;
+            clear &= products[T].abs() > bound;
         }
     });
     if !clear {
         return None;
     }
-    let within = (1u64 << choose(M, 3)) - 1;
-    let mut separated = 0u64;
-    let mut all_above = 0u64;
-    seq!(P in 0..28 {
-        if P < choose(M, 2) {
-            let mask = tables.pair_triples[P] & within;
-            let above = (positive ^ tables.pair_flips[P]) & mask;
-            separated |= u64::from(above == 0 || above == mask) << P;
-            all_above |= u64::from(above == mask) << P;
+    let test = if M <= FIELD_SET {
+        // One pass over the products sets every field; each pair's field is then
+        // checked at once.
+        let fields = &FIELDS[M];
+        let mut above = fields.flips;
+        seq!(T in 0..56 {
+            if T < choose(M, 3) {
+                above ^= if products[T] > 0.0 { fields.spread[T] } else { 0 };
+            }
+        });
+        let (separated, all_above) = separating_fields::<M>(above);
+        if separated == 0 {
+            PlaneTest::ForceClosure
+        } else {
+            let bit = separated.trailing_zeros() as usize;
+            let [a, b] = tables.pairs[bit / (M - 2)];
+            let side = if all_above >> bit & 1 == 1 { 1.0 } else { -1.0 };
+            PlaneTest::Separated { pair: (a, b), side }
         }
-    });
-    let test = if separated == 0 {
-        PlaneTest::ForceClosure
     } else {
-        let p = separated.trailing_zeros() as usize;
-        let [a, b] = tables.pairs[p];
-        let side = if all_above >> p & 1 == 1 { 1.0 } else { -1.0 };
-        PlaneTest::Separated { pair: (a, b), side }
+        let mut positive = 0u64;
+        seq!(T in 0..56 {
+            if T < choose(M, 3) {
+                positive |= u64::from(products[T] > 0.0) << T;
+            }
+        });
+        let within = (1u64 << choose(M, 3)) - 1;
+        let mut separated = 0u64;
+        let mut all_above = 0u64;
+        seq!(P in 0..28 {
+            if P < choose(M, 2) {
+                let mask = tables.pair_triples[P] & within;
+                let above = (positive ^ tables.pair_flips[P]) & mask;
+                separated |= u64::from(above == 0 || above == mask) << P;
+                all_above |= u64::from(above == mask) << P;
+            }
+        });
+        if separated == 0 {
+            PlaneTest::ForceClosure
+        } else {
+            let p = separated.trailing_zeros() as usize;
+            let [a, b] = tables.pairs[p];
+            let side = if all_above >> p & 1 == 1 { 1.0 } else { -1.0 };
+            PlaneTest::Separated { pair: (a, b), side }
+        }
     };
     Some(PairSigns {
         test,
@@ -510,6 +663,94 @@ mod tests {
                 assert_eq!(tables.triple_quads[t].count_ones() as usize, SMALL_SET - 3);
             }
         }
+    }
+
+    #[test]
+    fn products_by_torques_are_the_triple_products() {
+        // Small integers: both ways of computing are exact.
+        for seed in 0..20 {
+            let w = points(seed);
+            assert_eq!(
+                products_by_torques::<SMALL_SET>(&w),
+                triple_products::<SMALL_SET>(&w)
+            );
+        }
+        // Any floats: within 1e-15 max|w|^3 of the determinant as the robust crate's
+        // adaptive orientation computes it (`det(a, b, c)` is the orientation of
+        // `a, b, c` about the origin).
+        let mut lcg = Lcg::new(7);
+        let mut next = move || (lcg.next_u64() >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+        let coord = |v: Vector3<f64>| robust::Coord3D {
+            x: v.x,
+            y: v.y,
+            z: v.z,
+        };
+        let origin = robust::Coord3D {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+        };
+        for _ in 0..2000 {
+            let scale = 10f64.powf(20.0 * next());
+            let w: Vec<_> = (0..SMALL_SET)
+                .map(|_| Vector3::new(next(), next(), next() * 1e-3_f64.powf(next())) * scale)
+                .collect();
+            let largest = w.iter().map(|v| v.norm()).fold(0.0, f64::max);
+            let products = products_by_torques::<SMALL_SET>(&w);
+            for (t, &[a, b, c]) in SUBSETS.triples.iter().enumerate() {
+                let exact = robust::orient3d(coord(w[a]), coord(w[b]), coord(w[c]), origin);
+                let error = (products[t] - exact).abs();
+                assert!(
+                    error <= 1e-15 * largest.powi(3),
+                    "triple {t}: {} vs {exact}",
+                    products[t]
+                );
+            }
+        }
+    }
+
+    /// The fields of every sign pattern of the triples of `M` wrenches agree with
+    /// the pairs' masks of [`SUBSETS`]: the same separating pairs, the same sides.
+    fn fields_agree_with_the_pair_masks<const M: usize>() {
+        let tables = &SUBSETS;
+        let fields = &FIELDS[M];
+        let (triples, pairs, width) = (choose(M, 3), choose(M, 2), M - 2);
+        // Each field bit belongs to one triple.
+        let mut all = 0u64;
+        for spread in &fields.spread[..triples] {
+            assert_eq!(spread.count_ones(), 3);
+            assert_eq!(all & spread, 0);
+            all |= spread;
+        }
+        assert_eq!(all.count_ones() as usize, pairs * width);
+        for positive in 0u64..1 << triples {
+            let mut above = fields.flips;
+            for (t, spread) in fields.spread[..triples].iter().enumerate() {
+                if positive >> t & 1 == 1 {
+                    above ^= spread;
+                }
+            }
+            let (separated, all_above) = separating_fields::<M>(above);
+            for p in 0..pairs {
+                let mask = tables.pair_triples[p] & ((1 << triples) - 1);
+                let side = (positive ^ tables.pair_flips[p]) & mask;
+                let bit = p * width;
+                assert_eq!(
+                    separated >> bit & 1 == 1,
+                    side == 0 || side == mask,
+                    "M = {M}, signs {positive:b}, pair {p}"
+                );
+                assert_eq!(all_above >> bit & 1 == 1, side == mask);
+            }
+            assert_eq!(separated & !fields.lowest, 0);
+        }
+    }
+
+    #[test]
+    fn pair_fields_separate_as_the_pair_masks_do_for_every_sign_pattern() {
+        fields_agree_with_the_pair_masks::<4>();
+        fields_agree_with_the_pair_masks::<5>();
+        fields_agree_with_the_pair_masks::<6>();
     }
 
     #[test]
