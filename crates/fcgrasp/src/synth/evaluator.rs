@@ -210,8 +210,13 @@ impl<'a> Evaluator<'a> {
             // As `Polygon::point_on_edge` and `push_contact_wrenches` (`WrenchFrame::wrench`
             // of each cone edge).
             let point = row.start + row.delta * t;
-            for (slot, &force) in slots.iter_mut().zip(&row.forces) {
-                *slot = self.frame.wrench(point, force);
+            if let [plus, minus] = slots {
+                *plus = self.frame.wrench(point, row.forces[0]);
+                *minus = self.frame.wrench(point, row.forces[1]);
+            } else {
+                for (slot, &force) in slots.iter_mut().zip(&row.forces) {
+                    *slot = self.frame.wrench(point, force);
+                }
             }
         }
         margin

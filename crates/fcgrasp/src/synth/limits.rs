@@ -230,8 +230,8 @@ impl Limits {
 
     /// [`Limits::shortfall`], skipping the edge margin of the contacts on the edges
     /// for which `clears_margin(edge)` holds (each must then clear it, as
-    /// [`Limits::clears_margin`] ensures).
-    #[inline]
+    /// [`Limits::clears_margin`] ensures). Inlined: a run's few contacts unroll.
+    #[inline(always)]
     pub(crate) fn shortfall_with(
         &self,
         polygon: &Polygon,
