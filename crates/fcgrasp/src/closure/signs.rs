@@ -318,6 +318,22 @@ fn products_by_torques<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
     products
 }
 
+/// The decision for `M <= FIELD_SET` wrenches whose sides are `above` (laid out as
+/// [`PairFields`]): force closure, or the first separating pair in colexicographic
+/// order and the side of the others.
+#[inline(always)]
+fn decision_from_fields<const M: usize>(above: u64) -> PlaneTest {
+    let (separated, all_above) = separating_fields::<M>(above);
+    if separated == 0 {
+        PlaneTest::ForceClosure
+    } else {
+        let bit = separated.trailing_zeros() as usize;
+        let [a, b] = SUBSETS.pairs[bit / (M - 2)];
+        let side = if all_above >> bit & 1 == 1 { 1.0 } else { -1.0 };
+        PlaneTest::Separated { pair: (a, b), side }
+    }
+}
+
 /// The pair-plane test (see [`super::is_force_closure`]) of 4 to [`SMALL_SET`] wrenches from
 /// the signs of their triple products; `None` when some product is within 2e-12
 /// `max|w|^3` of 0, or the largest norm is outside 1e-20..1e20, where the tolerant
@@ -441,15 +457,7 @@ fn signs_of_pairs<const M: usize>(
                 above ^= if products[T] > 0.0 { fields.spread[T] } else { 0 };
             }
         });
-        let (separated, all_above) = separating_fields::<M>(above);
-        if separated == 0 {
-            PlaneTest::ForceClosure
-        } else {
-            let bit = separated.trailing_zeros() as usize;
-            let [a, b] = tables.pairs[bit / (M - 2)];
-            let side = if all_above >> bit & 1 == 1 { 1.0 } else { -1.0 };
-            PlaneTest::Separated { pair: (a, b), side }
-        }
+        decision_from_fields::<M>(above)
     } else {
         let mut positive = 0u64;
         seq!(T in 0..56 {
