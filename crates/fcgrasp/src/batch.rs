@@ -71,6 +71,10 @@ where
 /// The results are the same either way.
 pub const SEQUENTIAL_GRASPS: usize = 32;
 
+/// A larger batch is split into tasks of this many grasps for rayon's pool (a few
+/// tens of microseconds each: small against a batch, large against a task's cost).
+const PARALLEL_CHUNK: usize = 256;
+
 /// Where the contacts of a batch are: `B` grasps of `fingers` contacts each, grasp
 /// after grasp (row-major `(B, k)` data).
 #[derive(Debug, Clone, Copy)]
@@ -173,7 +177,7 @@ impl Placements<'_> {
 }
 
 /// Appends the primitive wrenches of the contact at parameter `t` of `edge` (both valid).
-#[inline]
+#[inline(always)]
 fn push_on_edge(
     polygon: &Polygon,
     frame: &WrenchFrame,
@@ -255,24 +259,29 @@ where
         let mut wrenches = Vec::with_capacity(2 * fingers);
         return (0..grasps).map(|index| one(&mut wrenches, index)).collect();
     }
-    // The values straight into their places; a grasp that fails leaves `None` and
-    // its index, and the lowest such index is evaluated again for its error (so the
-    // error does not depend on which thread found one first).
+    // The values straight into their places, a chunk of grasps per task (rayon's
+    // per-item steps cost as much as a grasp's placement); a grasp that fails leaves
+    // `None` and its index, and the lowest such index is evaluated again for its
+    // error (so the error does not depend on which thread found one first).
     let first_bad = AtomicUsize::new(usize::MAX);
-    let mut values: Vec<Option<T>> = Vec::with_capacity(grasps);
-    (0..grasps)
-        .into_par_iter()
-        .map_init(
+    let mut values: Vec<Option<T>> = std::iter::repeat_with(|| None).take(grasps).collect();
+    values
+        .par_chunks_mut(PARALLEL_CHUNK)
+        .enumerate()
+        .for_each_init(
             || Vec::with_capacity(2 * fingers),
-            |wrenches, index| match one(wrenches, index) {
-                Ok(value) => Some(value),
-                Err(_) => {
-                    first_bad.fetch_min(index, Ordering::Relaxed);
-                    None
+            |wrenches, (chunk, slots)| {
+                for (offset, slot) in slots.iter_mut().enumerate() {
+                    let index = chunk * PARALLEL_CHUNK + offset;
+                    match one(wrenches, index) {
+                        Ok(value) => *slot = Some(value),
+                        Err(_) => {
+                            first_bad.fetch_min(index, Ordering::Relaxed);
+                        }
+                    }
                 }
             },
-        )
-        .collect_into_vec(&mut values);
+        );
     match first_bad.into_inner() {
         usize::MAX => Ok(values.into_iter().flatten().collect()),
         index => match one(&mut Vec::with_capacity(2 * fingers), index) {

@@ -328,7 +328,7 @@ impl Polygon {
     /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
     /// assert_eq!(square.locate(1.125), (0, 0.5));
     /// ```
-    #[inline]
+    #[inline(always)]
     pub fn locate(&self, s: f64) -> (usize, f64) {
         let n = self.n_edges();
         let s = if (0.0..1.0).contains(&s) {
