@@ -336,6 +336,10 @@ pub fn settings_over_defaults<T>(py: Python<'_>, given: Option<&Bound<'_, PyDict
 where
     T: Default + serde::Serialize + serde::de::DeserializeOwned + fcgrasp::record::Record,
 {
+    // Nothing given: the defaults themselves, without their round trip through a dict.
+    if given.is_none_or(|given| given.is_empty()) {
+        return Ok(T::default());
+    }
     let defaults = state(py, &T::default())?.cast_into::<PyDict>()?;
     let merged = defaults.copy()?;
     let fields = T::fields();
