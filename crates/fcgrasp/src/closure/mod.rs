@@ -54,17 +54,25 @@ pub fn is_force_closure(w: &[Vector3<f64>]) -> bool {
     matches!(plane_test(w), PlaneTest::ForceClosure)
 }
 
-/// The pair-plane test behind [`is_force_closure`], with its witness.
+/// The pair-plane test behind [`is_force_closure`], with its witness. Inlined: the
+/// sign test of a few wrenches is most calls' whole work.
+#[inline(always)]
 fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
-    let m = w.len();
-    if m < 4 {
+    if w.len() < 4 {
         return PlaneTest::Flat;
     }
-    if let Some(test) = signs::plane_test_by_signs(w) {
-        return test;
+    match signs::plane_test_by_signs(w) {
+        Some(test) => test,
+        None => plane_test_tolerant(w),
     }
+}
+
+/// [`plane_test`] where the sign test cannot decide: by pivots for many wrenches
+/// when they are clear, else by the tolerant pair loop.
+#[inline(never)]
+fn plane_test_tolerant(w: &[Vector3<f64>]) -> PlaneTest {
     with_norms(w, |norms| {
-        let by_pivots = (m > signs::SMALL_SET)
+        let by_pivots = (w.len() > signs::SMALL_SET)
             .then(|| pivot::plane_test_by_pivots(w, norms))
             .flatten();
         by_pivots.unwrap_or_else(|| plane_test_by_pairs_with(w, norms))
@@ -77,6 +85,7 @@ fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
 const SEPARATION_CERTIFICATE: f64 = 1e3 * EQUILIBRIUM_TOLERANCE;
 
 /// Equilibrium of wrenches that the pair-plane test found not force closure.
+#[inline(never)]
 fn equilibrium_after(w: &[Vector3<f64>], test: PlaneTest) -> bool {
     let scale = max_norm(w);
     if let PlaneTest::Separated { pair, side } = test {
@@ -97,6 +106,7 @@ fn equilibrium_after(w: &[Vector3<f64>], test: PlaneTest) -> bool {
 /// let pair = [Vector3::new(1.0, 0.0, 0.0), Vector3::new(-1.0, 0.0, 0.0)];
 /// assert_eq!(closure_and_equilibrium(&pair), (false, true));
 /// ```
+#[inline]
 pub fn closure_and_equilibrium(w: &[Vector3<f64>]) -> (bool, bool) {
     if w.is_empty() {
         return (false, false);

@@ -291,30 +291,34 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
 /// a 3D cross product, and no shuffling of vectors). They differ from
 /// [`triple_products`] by rounding only, within `1e-15 max|w|^3`: far inside the sign
 /// test's bound.
+///
+/// Laid out so that the work vectorises: the crosses `c_ij` by row `j` (contiguous in
+/// `i < j`), and for each `b < c` the products of the triples `a < b < c`, which
+/// are consecutive in rank, computed together over `a`.
 #[inline(always)]
 fn products_by_torques<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
-    let tables = &SUBSETS;
     let (mut x, mut y, mut z) = ([0.0f64; SMALL_SET], [0.0f64; SMALL_SET], [0.0f64; SMALL_SET]);
-    seq!(I in 0..8 {
-        if I < M {
-            (x[I], y[I], z[I]) = (w[I].x, w[I].y, w[I].z);
+    for (i, wrench) in w.iter().take(M).enumerate() {
+        (x[i], y[i], z[i]) = (wrench.x, wrench.y, wrench.z);
+    }
+    // crosses[j][i] = c_ij for i < j.
+    let mut crosses = [[0.0f64; SMALL_SET]; SMALL_SET];
+    for j in 1..M {
+        for i in 0..j {
+            crosses[j][i] = x[i] * y[j] - y[i] * x[j];
         }
-    });
-    let mut crosses = [0.0f64; PAIRS];
-    seq!(P in 0..28 {
-        if P < choose(M, 2) {
-            let [a, b] = tables.pairs[P];
-            crosses[P] = x[a] * y[b] - y[a] * x[b];
-        }
-    });
+    }
     let mut products = [0.0f64; TRIPLES];
-    seq!(T in 0..56 {
-        if T < choose(M, 3) {
-            let [a, b, c] = tables.triples[T];
-            products[T] = z[a] * crosses[pair_rank(b, c)] - z[b] * crosses[pair_rank(a, c)]
-                + z[c] * crosses[pair_rank(a, b)];
+    for c in 2..M {
+        for b in 1..c {
+            // The ranks of (a, b, c) for a < b run from choose(c, 3) + choose(b, 2).
+            let first = choose(c, 3) + choose(b, 2);
+            for a in 0..b {
+                products[first + a] =
+                    z[a] * crosses[c][b] - z[b] * crosses[c][a] + z[c] * crosses[b][a];
+            }
         }
-    });
+    }
     products
 }
 
@@ -344,13 +348,14 @@ fn decision_from_fields<const M: usize>(above: u64) -> PlaneTest {
 /// the sign. The first pair in colexicographic order (`(1, 2)` before `(0, 3)`) with
 /// every product on one side is the witness; the tolerant test may name another
 /// separating pair.
+#[inline(always)]
 pub(super) fn plane_test_by_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
     match w.len() {
-        4 => signs_of_pairs::<4>(w, products_by_torques::<4>).map(|signs| signs.test),
-        5 => signs_of_pairs::<5>(w, products_by_torques::<5>).map(|signs| signs.test),
-        6 => signs_of_pairs::<6>(w, products_by_torques::<6>).map(|signs| signs.test),
-        7 => signs_of_pairs::<7>(w, products_by_torques::<7>).map(|signs| signs.test),
-        8 => signs_of_pairs::<8>(w, products_by_torques::<8>).map(|signs| signs.test),
+        4 => signs_of_pairs::<4, true>(w).map(|signs| signs.test),
+        5 => signs_of_pairs::<5, true>(w).map(|signs| signs.test),
+        6 => signs_of_pairs::<6, true>(w).map(|signs| signs.test),
+        7 => signs_of_pairs::<7, true>(w).map(|signs| signs.test),
+        8 => signs_of_pairs::<8, true>(w).map(|signs| signs.test),
         _ => None,
     }
 }
@@ -383,7 +388,7 @@ fn epsilon_of<const M: usize, Bits: QuadBits>(
     w: &[Vector3<f64>],
     tolerant_facet: impl Fn(Vector3<f64>, f64, Vector3<f64>, Vector3<f64>, f64) -> bool,
 ) -> Option<f64> {
-    let signs = signs_of_pairs::<M>(w, triple_products::<M>)?;
+    let signs = signs_of_pairs::<M, false>(w)?;
     if signs.test != PlaneTest::ForceClosure {
         return Some(0.0);
     }
@@ -411,14 +416,13 @@ struct PairSigns {
     largest: f64,
 }
 
-/// [`plane_test_by_signs`] of exactly `M` wrenches, with their triple products as
-/// `products_of` computes them (for the decision alone: [`products_by_torques`];
-/// where the facets are sought from them too: [`triple_products`], as
+/// [`plane_test_by_signs`] of exactly `M` wrenches, with their triple products:
+/// [`products_by_torques`] when `BY_TORQUES` (for the decision alone), else
+/// [`triple_products`] (where the facets are sought from them too, as
 /// [`nearest_facet`] computes them).
 #[inline(always)]
-fn signs_of_pairs<const M: usize>(
+fn signs_of_pairs<const M: usize, const BY_TORQUES: bool>(
     w: &[Vector3<f64>],
-    products_of: impl Fn(&[Vector3<f64>]) -> [f64; TRIPLES],
 ) -> Option<PairSigns> {
     let tables = &SUBSETS;
     let mut largest2 = 0.0f64;
@@ -437,7 +441,11 @@ fn signs_of_pairs<const M: usize>(
     }
     // 2e-12 |w_a| |w_b| |w_c| <= 2e-12 max|w|^3.
     let bound = 2e-12 * (largest2 * largest);
-    let products = products_of(w);
+    let products = if BY_TORQUES {
+        products_by_torques::<M>(w)
+    } else {
+        triple_products::<M>(w)
+    };
     let mut clear = true;
     seq!(T in 0..56 {
         if T < choose(M, 3) {
