@@ -297,7 +297,11 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
 /// are consecutive in rank, computed together over `a`.
 #[inline(always)]
 fn products_by_torques<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
-    let (mut x, mut y, mut z) = ([0.0f64; SMALL_SET], [0.0f64; SMALL_SET], [0.0f64; SMALL_SET]);
+    let (mut x, mut y, mut z) = (
+        [0.0f64; SMALL_SET],
+        [0.0f64; SMALL_SET],
+        [0.0f64; SMALL_SET],
+    );
     for (i, wrench) in w.iter().take(M).enumerate() {
         (x[i], y[i], z[i]) = (wrench.x, wrench.y, wrench.z);
     }
@@ -421,9 +425,7 @@ struct PairSigns {
 /// [`triple_products`] (where the facets are sought from them too, as
 /// [`nearest_facet`] computes them).
 #[inline(always)]
-fn signs_of_pairs<const M: usize, const BY_TORQUES: bool>(
-    w: &[Vector3<f64>],
-) -> Option<PairSigns> {
+fn signs_of_pairs<const M: usize, const BY_TORQUES: bool>(w: &[Vector3<f64>]) -> Option<PairSigns> {
     let tables = &SUBSETS;
     let mut largest2 = 0.0f64;
     seq!(I in 0..8 {

@@ -343,7 +343,10 @@ impl Polygon {
         // search's branches are unpredictable). A NaN `s` counts none.
         let cumulative = &self.cumulative;
         let upper = if n <= 2 * DIRECT_PROJECTION_LIMIT {
-            cumulative[1..=n].iter().map(|&c| usize::from(c <= arc)).sum()
+            cumulative[1..=n]
+                .iter()
+                .map(|&c| usize::from(c <= arc))
+                .sum()
         } else {
             self.count_by_slices(s, arc)
         };

@@ -270,9 +270,9 @@ impl<'a> Evaluator<'a> {
         };
         if !located.is_empty() {
             let edges = &self.edges;
-            let shortfall = self.limits.shortfall_with(polygon, located, |edge| {
-                edges[edge].clears_margin
-            });
+            let shortfall = self
+                .limits
+                .shortfall_with(polygon, located, |edge| edges[edge].clears_margin);
             let penalty = self.penalty_for(shortfall);
             // Added only when there is one: `x + 0.0` is not `x` for x = -0.0.
             if penalty > 0.0 {
