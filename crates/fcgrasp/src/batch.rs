@@ -4,7 +4,7 @@ use crate::error::{Error, Result};
 use crate::geometry::Polygon;
 use crate::grasp::contact::{contacts_at_points_into, off_vertex, Contact};
 use crate::grasp::wrench::{
-    push_contact_wrenches, push_primitive_wrenches, push_wrenches_at_points, WrenchFrame,
+    cones_per_contact, push_primitive_wrenches, push_wrenches_at_points, ConeRow, WrenchFrame,
 };
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -110,12 +110,16 @@ impl Placements<'_> {
         self.len() == 0
     }
 
-    /// Appends the primitive wrenches of grasp `index` (contacts `index * fingers ..`)
-    /// to `out`, or names the first contact that is not valid.
-    fn push_wrenches(
+    /// The primitive wrenches of grasp `index` (contacts `index * fingers ..`) into
+    /// `out` (its contents replaced), or the first contact that is not valid.
+    /// `rows`, when given, holds every edge's [`ConeRow`] (else each contact's is
+    /// built for it).
+    #[allow(clippy::too_many_arguments)]
+    fn wrenches_of(
         &self,
         polygon: &Polygon,
         frame: &WrenchFrame,
+        rows: Option<&[ConeRow]>,
         index: usize,
         fingers: usize,
         mu: f64,
@@ -128,8 +132,13 @@ impl Placements<'_> {
             }
             other => other,
         };
+        // The contacts of `Contact::at_perimeter` and `Contact::on_edge` (the same
+        // point, normal and tangent), without building them; those say what is wrong
+        // with a contact that is not valid. Every slot is written.
+        let cones = cones_per_contact(mu);
         match *self {
             Placements::Points(points) => {
+                out.clear();
                 let grasp = &points[range];
                 if !push_wrenches_at_points(polygon, frame, grasp, mu, out) {
                     // Some point is not a contact: the contacts say which and why.
@@ -139,11 +148,11 @@ impl Placements<'_> {
                     push_primitive_wrenches(frame, &contacts, mu, out);
                 }
             }
-            // The contacts of `Contact::at_perimeter` and `Contact::on_edge` (the same
-            // point, normal and tangent), without building them; those say what is wrong
-            // with a contact that is not valid.
             Placements::Perimeter(s) => {
-                for (contact, &s) in s[range].iter().enumerate() {
+                out.resize(fingers * cones, Vector3::zeros());
+                for (contact, (&s, slots)) in
+                    s[range].iter().zip(out.chunks_exact_mut(cones)).enumerate()
+                {
                     let (edge, t) = polygon.locate(s);
                     if !(s.is_finite() && off_vertex(t)) {
                         let err = Contact::at_perimeter(polygon, s).err().unwrap_or_else(|| {
@@ -151,12 +160,15 @@ impl Placements<'_> {
                         });
                         return Err(contact_error(contact, format!("s = {s}"), err));
                     }
-                    push_on_edge(polygon, frame, edge, t, mu, out);
+                    write_contact(polygon, frame, rows, mu, edge, t, slots);
                 }
             }
             Placements::Edges { edges, t } => {
                 let n = polygon.n_edges();
-                for (contact, (&edge, &t)) in edges[range.clone()].iter().zip(&t[range]).enumerate()
+                out.resize(fingers * cones, Vector3::zeros());
+                let placed = edges[range.clone()].iter().zip(&t[range]);
+                for (contact, ((&edge, &t), slots)) in
+                    placed.zip(out.chunks_exact_mut(cones)).enumerate()
                 {
                     if !(edge < n && off_vertex(t)) {
                         let err = Contact::on_edge(polygon, edge, t).err().unwrap_or_else(|| {
@@ -168,7 +180,7 @@ impl Placements<'_> {
                             err,
                         ));
                     }
-                    push_on_edge(polygon, frame, edge, t, mu, out);
+                    write_contact(polygon, frame, rows, mu, edge, t, slots);
                 }
             }
         }
@@ -176,24 +188,22 @@ impl Placements<'_> {
     }
 }
 
-/// Appends the primitive wrenches of the contact at parameter `t` of `edge` (both valid).
+/// The primitive wrenches of the contact at parameter `t` of `edge` (both valid)
+/// into `slots`, from `rows` (every edge's [`ConeRow`]) when given.
 #[inline(always)]
-fn push_on_edge(
+fn write_contact(
     polygon: &Polygon,
     frame: &WrenchFrame,
+    rows: Option<&[ConeRow]>,
+    mu: f64,
     edge: usize,
     t: f64,
-    mu: f64,
-    out: &mut Vec<Vector3<f64>>,
+    slots: &mut [Vector3<f64>],
 ) {
-    push_contact_wrenches(
-        frame,
-        polygon.point_on_edge(edge, t),
-        polygon.inward_normal(edge),
-        polygon.edge_direction(edge),
-        mu,
-        out,
-    );
+    match rows {
+        Some(rows) => rows[edge].write_wrenches(frame, t, slots),
+        None => ConeRow::of(polygon, edge, mu).write_wrenches(frame, t, slots),
+    }
 }
 
 /// [`evaluate`] for contacts given in any of the [`Placements`]: perimeter
@@ -250,9 +260,14 @@ where
     check_split(placements.len(), fingers)?;
     let frame = WrenchFrame::of(polygon);
     let grasps = placements.len() / fingers;
+    // Every edge's cone, once, when the contacts placed by edge outnumber the edges.
+    let rows = match placements {
+        Placements::Points(_) => None,
+        _ => (placements.len() >= polygon.n_edges()).then(|| ConeRow::table(polygon, mu)),
+    };
     let one = |wrenches: &mut Vec<Vector3<f64>>, index: usize| -> Result<T> {
-        wrenches.clear();
-        placements.push_wrenches(polygon, &frame, index, fingers, mu, wrenches)?;
+        let rows = rows.as_deref();
+        placements.wrenches_of(polygon, &frame, rows, index, fingers, mu, wrenches)?;
         Ok(measure(wrenches))
     };
     if grasps < SEQUENTIAL_GRASPS {

@@ -111,6 +111,76 @@ pub(crate) fn push_contact_wrenches(
     });
 }
 
+/// What placing contacts on one edge needs, gathered once for many contacts: the
+/// edge's first vertex and step as [`Polygon::point_on_edge`] uses them, and the
+/// friction cone's edges as [`cone_edges`] builds them, so the wrenches written are
+/// bit for bit those of [`push_contact_wrenches`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ConeRow {
+    /// The edge's first vertex.
+    start: Point2<f64>,
+    /// From the first vertex to the second.
+    delta: Vector2<f64>,
+    /// The cone's edges, `forces[..cones]` (2 with friction, else 1).
+    forces: [Vector2<f64>; 2],
+}
+
+impl ConeRow {
+    /// The row of edge `edge` of `polygon` at friction `mu`.
+    #[inline]
+    pub(crate) fn of(polygon: &Polygon, edge: usize, mu: f64) -> ConeRow {
+        let (start, delta) = polygon.edge_start_and_delta(edge);
+        let mut forces = [Vector2::zeros(); 2];
+        let mut count = 0;
+        cone_edges(
+            polygon.inward_normal(edge),
+            polygon.edge_direction(edge),
+            mu,
+            |force| {
+                forces[count] = force;
+                count += 1;
+            },
+        );
+        ConeRow {
+            start,
+            delta,
+            forces,
+        }
+    }
+
+    /// The rows of every edge of `polygon` at friction `mu`.
+    pub(crate) fn table(polygon: &Polygon, mu: f64) -> Vec<ConeRow> {
+        (0..polygon.n_edges())
+            .map(|edge| ConeRow::of(polygon, edge, mu))
+            .collect()
+    }
+
+    /// Writes the primitive wrenches of the contact at parameter `t` into `slots`
+    /// (one per cone edge: 2 with friction, 1 without).
+    #[inline(always)]
+    pub(crate) fn write_wrenches(&self, frame: &WrenchFrame, t: f64, slots: &mut [Vector3<f64>]) {
+        let point = self.start + self.delta * t;
+        if let [plus, minus] = slots {
+            *plus = frame.wrench(point, self.forces[0]);
+            *minus = frame.wrench(point, self.forces[1]);
+        } else {
+            for (slot, &force) in slots.iter_mut().zip(&self.forces) {
+                *slot = frame.wrench(point, force);
+            }
+        }
+    }
+}
+
+/// Primitive wrenches per contact at friction `mu`: 2 (the cone's edges), or 1 (the
+/// normal) without friction.
+pub(crate) fn cones_per_contact(mu: f64) -> usize {
+    if mu > 0.0 {
+        2
+    } else {
+        1
+    }
+}
+
 /// Appends the primitive wrenches (as [`push_primitive_wrenches`]) of the contacts at
 /// `points`, without building [`Contact`]s: the batch path. Returns `false`, with
 /// `out` in an unspecified state, when some point is not a valid contact; then

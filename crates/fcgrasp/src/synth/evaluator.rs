@@ -7,8 +7,8 @@ use super::robust::robust_value;
 use crate::approach::{blocked_count, blocked_from_above_count};
 use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
-use crate::grasp::wrench::{cone_edges, WrenchFrame};
-use nalgebra::{Point2, Vector2, Vector3};
+use crate::grasp::wrench::{cones_per_contact, ConeRow, WrenchFrame};
+use nalgebra::Vector3;
 use std::time::{Duration, Instant};
 
 /// The contact for a gene: the boundary point at perimeter coordinate `s`, nudged off
@@ -76,16 +76,11 @@ fn lowest_parameter(polygon: &Polygon, edge: usize, edge_margin: f64) -> f64 {
 }
 
 /// What a gene's contact needs of its edge, gathered once per run so that it reads
-/// one row: the values the polygon's accessors give, and the friction cone's edges
-/// as [`cone_edges`] builds them (so the wrenches are those of the contacts).
+/// one row.
 #[derive(Debug, Clone, Copy)]
 struct EdgeRow {
-    /// The edge's first vertex.
-    start: Point2<f64>,
-    /// From the first vertex to the second.
-    delta: Vector2<f64>,
-    /// The cone's edges, `forces[..cone]`.
-    forces: [Vector2<f64>; 2],
+    /// The edge's frame and friction cone.
+    cone: ConeRow,
     /// The least parameter of a gene's contact ([`lowest_parameter`]).
     lowest: f64,
     /// Whether every contact of a gene on this edge clears the edge margin
@@ -136,23 +131,9 @@ impl<'a> Evaluator<'a> {
     pub(super) fn new(polygon: &'a Polygon, options: SolveSettings, limits: Limits) -> Self {
         let edges = (0..polygon.n_edges())
             .map(|edge| {
-                let (start, delta) = polygon.edge_start_and_delta(edge);
-                let mut forces = [Vector2::zeros(); 2];
-                let mut cone = 0;
-                cone_edges(
-                    polygon.inward_normal(edge),
-                    polygon.edge_direction(edge),
-                    options.mu,
-                    |force| {
-                        forces[cone] = force;
-                        cone += 1;
-                    },
-                );
                 let lowest = lowest_parameter(polygon, edge, limits.edge_margin);
                 EdgeRow {
-                    start,
-                    delta,
-                    forces,
+                    cone: ConeRow::of(polygon, edge, options.mu),
                     lowest,
                     clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
                 }
@@ -166,7 +147,7 @@ impl<'a> Evaluator<'a> {
             limits,
             limit_penalty: options.limit_penalty(),
             edges,
-            cone: if options.mu > 0.0 { 2 } else { 1 },
+            cone: cones_per_contact(options.mu),
         }
     }
 
@@ -207,17 +188,7 @@ impl<'a> Evaluator<'a> {
                 // As the result reports the contact (`contact_for_gene_within`).
                 *slot = (edge, t, polygon.perimeter_coordinate(edge, t));
             }
-            // As `Polygon::point_on_edge` and `push_contact_wrenches` (`WrenchFrame::wrench`
-            // of each cone edge).
-            let point = row.start + row.delta * t;
-            if let [plus, minus] = slots {
-                *plus = self.frame.wrench(point, row.forces[0]);
-                *minus = self.frame.wrench(point, row.forces[1]);
-            } else {
-                for (slot, &force) in slots.iter_mut().zip(&row.forces) {
-                    *slot = self.frame.wrench(point, force);
-                }
-            }
+            row.cone.write_wrenches(&self.frame, t, slots);
         }
         margin
     }
