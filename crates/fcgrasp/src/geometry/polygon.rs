@@ -531,6 +531,64 @@ mod tests {
         assert_eq!(p.point_at(0.125), Point2::new(1.0, 0.0));
     }
 
+    /// The edge of `s` by definition: the number of vertex arc lengths not above
+    /// `s * perimeter`, at most `n - 1`.
+    fn edge_by_count(p: &Polygon, s: f64) -> usize {
+        let arc = s * p.perimeter();
+        let n = p.n_edges();
+        p.cumulative[1..=n]
+            .iter()
+            .filter(|&&c| c <= arc)
+            .count()
+            .min(n - 1)
+    }
+
+    #[test]
+    fn locate_on_many_edges_counts_as_the_definition_does() {
+        use crate::test_support::Lcg;
+        // Star-shaped polygons of 40 to 3,000 edges of very uneven lengths (the
+        // slices then hold many vertices or none), so the table's count is used.
+        let mut lcg = Lcg::new(5);
+        let mut next = move || (lcg.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let mut tested = 0;
+        for &n in &[40usize, 333, 3000] {
+            let mut angles: Vec<f64> = (0..n).map(|_| next().powi(4)).collect();
+            angles.sort_by(f64::total_cmp);
+            angles.dedup();
+            let v: Vec<[f64; 2]> = angles
+                .iter()
+                .map(|&a| {
+                    let (r, a) = (1.0 + next(), a * std::f64::consts::TAU);
+                    [r * a.cos(), r * a.sin()]
+                })
+                .collect();
+            let Ok(p) = Polygon::new(&v) else { continue };
+            tested += 1;
+            let n = p.n_edges();
+            assert!(n > 2 * DIRECT_PROJECTION_LIMIT);
+            // Random coordinates, every vertex's own coordinate and its neighbours
+            // in floating point, and the ends.
+            let mut samples: Vec<f64> = (0..2000).map(|_| next()).collect();
+            for i in 0..n {
+                let s = p.cumulative[i] / p.perimeter();
+                samples.extend([s, s.next_down(), s.next_up()]);
+            }
+            samples.extend([0.0, 1.0f64.next_down(), 1.0, -1e-17, 5.5]);
+            for s in samples {
+                let (edge, t) = p.locate(s);
+                let wrapped = if (0.0..1.0).contains(&s) {
+                    s
+                } else {
+                    s.rem_euclid(1.0)
+                };
+                assert_eq!(edge, edge_by_count(&p, wrapped), "n = {n}, s = {s}");
+                assert!((0.0..=1.0).contains(&t));
+            }
+            assert_eq!(p.locate(f64::NAN).0, 0);
+        }
+        assert_eq!(tested, 3);
+    }
+
     #[test]
     fn centroid_of_tiny_and_huge_polygons_scales_with_them() {
         for scale in [1e-140, 1e-110, 1e90] {

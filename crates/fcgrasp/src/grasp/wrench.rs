@@ -244,6 +244,31 @@ mod tests {
     use crate::test_support::rectangle;
 
     #[test]
+    fn cone_rows_write_the_wrenches_of_the_contacts_bit_for_bit() {
+        let polygon = crate::test_support::u_shape();
+        let frame = WrenchFrame::of(&polygon);
+        for mu in [0.0, 1e-9, 0.3, 2.0] {
+            let rows = ConeRow::table(&polygon, mu);
+            for (edge, row) in rows.iter().enumerate() {
+                for t in [1e-6, 0.25, 0.5, 0.999] {
+                    let mut expected = Vec::new();
+                    push_contact_wrenches(
+                        &frame,
+                        polygon.point_on_edge(edge, t),
+                        polygon.inward_normal(edge),
+                        polygon.edge_direction(edge),
+                        mu,
+                        &mut expected,
+                    );
+                    let mut slots = vec![Vector3::zeros(); cones_per_contact(mu)];
+                    row.write_wrenches(&frame, t, &mut slots);
+                    assert_eq!(slots, expected, "mu {mu}, edge {edge}, t {t}");
+                }
+            }
+        }
+    }
+
+    #[test]
     fn opposite_midpoints_of_square_have_zero_torque() {
         let sq = rectangle(2.0, 2.0);
         let cs = contacts_at_points(&sq, &[[1.0, 0.0], [1.0, 2.0]]).unwrap();

@@ -386,6 +386,52 @@ mod tests {
     }
 
     #[test]
+    fn an_edge_that_clears_its_margin_clears_it_for_every_contact_on_it() {
+        // Margins from 1e-12 to nearly half the edge: wherever `clears_margin`
+        // holds, no parameter in [lowest, 1 - lowest] (as the clamp gives them) falls
+        // short, by the check `shortfall` makes.
+        let square = regular(4);
+        let length = square.edge_length(0);
+        let mut lcg = crate::test_support::Lcg::new(3);
+        let mut next = move || (lcg.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let mut cleared = 0;
+        for k in 0..400 {
+            let margin = length * 0.5 * 10f64.powf(-12.0 * next()) * (1.0 - 1e-6);
+            let limits = Limits {
+                min_spacing: 0.0,
+                edge_margin: margin,
+            };
+            let held = margin * (1.0 + 4.0 * LIMIT_SLACK) / length;
+            let lowest = if held < 0.5 { held.max(1e-6) } else { 1e-6 };
+            if !limits.clears_margin(length, lowest) {
+                continue;
+            }
+            cleared += 1;
+            let top = 1.0 - lowest;
+            let ts = [
+                lowest,
+                top,
+                lowest.next_up(),
+                top.next_down(),
+                0.5,
+                lowest + (top - lowest) * next(),
+            ];
+            for t in ts {
+                let t = t.clamp(lowest, top);
+                let short = limits.shortfall(&square, &[(0, t, square.perimeter_coordinate(0, t))]);
+                assert_eq!(short, 0.0, "case {k}: margin {margin}, t = {t}");
+            }
+        }
+        assert!(cleared > 300, "{cleared}");
+        // A margin the clamp cannot keep (above half the edge) is never cleared.
+        let wide = Limits {
+            min_spacing: 0.0,
+            edge_margin: 0.6 * length,
+        };
+        assert!(!wide.clears_margin(length, 1e-6));
+    }
+
+    #[test]
     fn shortfall_counts_each_contact_and_pair() {
         let square = regular(4);
         let l = square.edge_length(0);
