@@ -55,6 +55,14 @@ fn slice_starts(cumulative: &[f64]) -> Vec<u32> {
         .collect()
 }
 
+/// The parameter along an edge whose arc starts at `start` and runs `length` of the
+/// point at arc length `arc` (clamped to the edge): the formula of
+/// [`Polygon::locate`].
+#[inline(always)]
+pub(crate) fn parameter_on_arc(arc: f64, start: f64, length: f64) -> f64 {
+    ((arc - start) / length).clamp(0.0, 1.0)
+}
+
 impl Polygon {
     /// Validates `vertices` and builds the polygon.
     ///
@@ -313,8 +321,21 @@ impl Polygon {
     pub fn perimeter_coordinate(&self, i: usize, t: f64) -> f64 {
         let n = self.n_edges();
         let i = if i < n { i } else { i % n };
+        let (start, length) = self.edge_arc(i);
+        self.coordinate_on_arc(start, length, t)
+    }
+    /// Where edge `i` (`< n`) starts along the boundary, as an arc length from vertex
+    /// 0, and its length: the terms of [`Polygon::perimeter_coordinate`].
+    #[inline]
+    pub(crate) fn edge_arc(&self, i: usize) -> (f64, f64) {
         let start = self.cumulative[i];
-        let s = (start + t * (self.cumulative[i + 1] - start)) * self.inverse_perimeter;
+        (start, self.cumulative[i + 1] - start)
+    }
+    /// The perimeter coordinate at parameter `t` of an edge whose arc ([`Polygon::edge_arc`])
+    /// starts at `start` and runs `length`: the formula of [`Polygon::perimeter_coordinate`].
+    #[inline(always)]
+    pub(crate) fn coordinate_on_arc(&self, start: f64, length: f64, t: f64) -> f64 {
+        let s = (start + t * length) * self.inverse_perimeter;
         if (0.0..1.0).contains(&s) {
             s
         } else {
@@ -330,6 +351,15 @@ impl Polygon {
     /// ```
     #[inline(always)]
     pub fn locate(&self, s: f64) -> (usize, f64) {
+        let (edge, arc) = self.edge_at(s);
+        let (start, length) = self.edge_arc(edge);
+        (edge, parameter_on_arc(arc, start, length))
+    }
+    /// The edge of perimeter coordinate `s` (wrapped into `[0, 1)`) and the arc
+    /// length `s` stands for: the first half of [`Polygon::locate`], whose parameter
+    /// is [`parameter_on_arc`] of that arc on the edge's [`Polygon::edge_arc`].
+    #[inline(always)]
+    pub(crate) fn edge_at(&self, s: f64) -> (usize, f64) {
         let n = self.n_edges();
         let s = if (0.0..1.0).contains(&s) {
             s
@@ -341,19 +371,15 @@ impl Polygon {
         // sorted, so that is the number not exceeding `arc`: counted without branches
         // for a few edges, else from a table (`count_by_slices`, where a binary
         // search's branches are unpredictable). A NaN `s` counts none.
-        let cumulative = &self.cumulative;
         let upper = if n <= 2 * DIRECT_PROJECTION_LIMIT {
-            cumulative[1..=n]
+            self.cumulative[1..=n]
                 .iter()
                 .map(|&c| usize::from(c <= arc))
                 .sum()
         } else {
             self.count_by_slices(s, arc)
         };
-        let edge = upper.min(n - 1);
-        let len = self.cumulative[edge + 1] - self.cumulative[edge];
-        let t = ((arc - self.cumulative[edge]) / len).clamp(0.0, 1.0);
-        (edge, t)
+        (upper.min(n - 1), arc)
     }
     /// The number of vertex arc lengths `cumulative[1..=n]` not exceeding `arc`
     /// (`s * perimeter` for the coordinate `s` in `[0, 1]`), counted from the number

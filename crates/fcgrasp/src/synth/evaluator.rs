@@ -5,7 +5,7 @@ use super::objective::{approach_penalty, objective_value};
 use super::options::{Approach, Objective, SolveSettings};
 use super::robust::robust_value;
 use crate::approach::{blocked_count, blocked_from_above_count};
-use crate::geometry::Polygon;
+use crate::geometry::{parameter_on_arc, Polygon};
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
 use crate::grasp::wrench::{cones_per_contact, ConeRow, WrenchFrame};
 use nalgebra::Vector3;
@@ -83,6 +83,8 @@ struct EdgeRow {
     cone: ConeRow,
     /// The least parameter of a gene's contact ([`lowest_parameter`]).
     lowest: f64,
+    /// Where the edge starts along the boundary and its length ([`Polygon::edge_arc`]).
+    arc: (f64, f64),
     /// Whether every contact of a gene on this edge clears the edge margin
     /// ([`Limits::clears_margin`]), so the run need not check it.
     clears_margin: bool,
@@ -135,6 +137,7 @@ impl<'a> Evaluator<'a> {
                 EdgeRow {
                     cone: ConeRow::of(polygon, edge, options.mu),
                     lowest,
+                    arc: polygon.edge_arc(edge),
                     clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
                 }
             })
@@ -179,14 +182,16 @@ impl<'a> Evaluator<'a> {
             .zip(wrenches.chunks_exact_mut(self.cone))
             .enumerate()
         {
-            // As `locate_gene`, with the clamp from the table.
-            let (edge, t) = polygon.locate(s);
+            // As `locate_gene` (`Polygon::locate`), with the edge's arc and the clamp
+            // from the table.
+            let (edge, arc) = polygon.edge_at(s);
             let row = &self.edges[edge];
-            let t = t.clamp(row.lowest, 1.0 - row.lowest);
+            let (start, length) = row.arc;
+            let t = parameter_on_arc(arc, start, length).clamp(row.lowest, 1.0 - row.lowest);
             margin += (2.0 * t - 1.0).abs();
             if let Some(slot) = located.get_mut(i) {
                 // As the result reports the contact (`contact_for_gene_within`).
-                *slot = (edge, t, polygon.perimeter_coordinate(edge, t));
+                *slot = (edge, t, polygon.coordinate_on_arc(start, length, t));
             }
             row.cone.write_wrenches(&self.frame, t, slots);
         }
@@ -212,11 +217,15 @@ impl<'a> Evaluator<'a> {
     }
 
     /// [`Evaluator::fitness`] of `K` genes with at most [`SMALL_GRASP`] wrenches, on
-    /// buffers on the stack (the loops unrolled for `K`).
+    /// buffers on the stack (the loops unrolled for `K`), which `place` overwrites.
     #[inline(always)]
-    fn fitness_of<const K: usize>(&self, genes: &[f64; K], scratch: &mut Scratch) -> f64 {
-        let mut wrenches = [Vector3::zeros(); SMALL_GRASP];
-        let mut located = [(0, 0.0, 0.0); K];
+    fn fitness_of<const K: usize>(
+        &self,
+        genes: &[f64; K],
+        wrenches: &mut [Vector3<f64>; SMALL_GRASP],
+        located: &mut [(usize, f64, f64); K],
+        scratch: &mut Scratch,
+    ) -> f64 {
         let wrenches = &mut wrenches[..K * self.cone];
         let located = &mut located[..if self.limited() { K } else { 0 }];
         let margin = self.place(genes, wrenches, located);
@@ -277,8 +286,11 @@ impl<'a> Evaluator<'a> {
         scratch: &mut Scratch,
     ) {
         let (individuals, _) = population.as_chunks::<K>();
+        // One set of buffers for all: each individual writes every slot it reads.
+        let mut wrenches = [Vector3::zeros(); SMALL_GRASP];
+        let mut located = [(0, 0.0, 0.0); K];
         for (value, genes) in fitness.iter_mut().zip(individuals) {
-            *value = self.fitness_of(genes, scratch);
+            *value = self.fitness_of(genes, &mut wrenches, &mut located, scratch);
         }
     }
 
