@@ -81,6 +81,18 @@ const fn quad_rank(a: usize, b: usize, c: usize, d: usize) -> usize {
     choose(d, 4) + choose(c, 3) + choose(b, 2) + a
 }
 
+/// The colexicographic rank of the triple `{a, b, l}` for a pair `a < b` and another
+/// index `l`, sorted.
+const fn rank_with(a: usize, b: usize, l: usize) -> usize {
+    if l < a {
+        triple_rank(l, a, b)
+    } else if l < b {
+        triple_rank(a, l, b)
+    } else {
+        triple_rank(a, b, l)
+    }
+}
+
 /// Sorts `x` into the triple `a < b < c`: the sorted quadruple's rank, and whether
 /// the orientation of `(a, b, c, x)` is minus the sorted one's (moving `x` from last
 /// to its place takes one swap per larger member).
@@ -117,13 +129,7 @@ const SUBSETS: SubsetTables = {
             let mut l = 0;
             while l < n {
                 if l != a && l != b {
-                    let t = if l < a {
-                        triple_rank(l, a, b)
-                    } else if l < b {
-                        triple_rank(a, l, b)
-                    } else {
-                        triple_rank(a, b, l)
-                    };
+                    let t = rank_with(a, b, l);
                     tables.pair_triples[p] |= 1 << t;
                     // (a, b, l) -> (a, l, b) is one swap; (l, a, b) is a rotation.
                     if a < l && l < b {
@@ -214,13 +220,7 @@ const fn pair_fields(m: usize) -> PairFields {
             let (mut l, mut slot) = (0, 0);
             while l < m {
                 if l != a && l != b {
-                    let t = if l < a {
-                        triple_rank(l, a, b)
-                    } else if l < b {
-                        triple_rank(a, l, b)
-                    } else {
-                        triple_rank(a, b, l)
-                    };
+                    let t = rank_with(a, b, l);
                     fields.spread[t] |= 1 << (start + slot);
                     if a < l && l < b {
                         fields.flips |= 1 << (start + slot);
