@@ -12,6 +12,7 @@
 //! Tolerances are relative to the largest wrench norm, so every answer is
 //! invariant under the uniform scalings that the wrench frame already removes.
 
+mod fields;
 mod inradius;
 mod min_norm;
 mod pivot;

@@ -14,6 +14,7 @@
 // The unrolled loops shift by their index, 0 included.
 #![allow(clippy::identity_op)]
 
+use super::fields::{decision_from_fields, FIELDS, FIELD_SET};
 use super::plane::{facet_plane, PlaneTest};
 use nalgebra::Vector3;
 use seq_macro::seq;
@@ -24,7 +25,7 @@ pub(super) const SMALL_SET: usize = 8;
 /// The pairs, triples and quadruples of [`SMALL_SET`] wrenches.
 const PAIRS: usize = SMALL_SET * (SMALL_SET - 1) / 2;
 /// See [`PAIRS`].
-const TRIPLES: usize = PAIRS * (SMALL_SET - 2) / 3;
+pub(super) const TRIPLES: usize = PAIRS * (SMALL_SET - 2) / 3;
 /// See [`PAIRS`].
 const QUADS: usize = TRIPLES * (SMALL_SET - 3) / 4;
 // The unrolled loops below run to these literal counts, and the triple masks are u64.
@@ -33,14 +34,14 @@ const _: () = assert!(PAIRS == 28 && TRIPLES == 56 && QUADS == 70 && TRIPLES <= 
 /// Index tables of the pairs, triples and quadruples of `0..SMALL_SET`, each in
 /// colexicographic order, in which the subsets of `0..m` come first for every `m`,
 /// so one table serves every size.
-struct SubsetTables {
+pub(super) struct SubsetTables {
     /// The pairs `a < b`, by rank.
-    pairs: [[usize; 2]; PAIRS],
+    pub(super) pairs: [[usize; 2]; PAIRS],
     /// For each pair `a < b`, one bit per triple containing it (bit `t` for rank `t`).
-    pair_triples: [u64; PAIRS],
+    pub(super) pair_triples: [u64; PAIRS],
     /// For each pair `a < b`, the bits of [`SubsetTables::pair_triples`] whose triple
     /// `{a, b, l}`, sorted, has minus the triple product of `(a, b, l)`: `a < l < b`.
-    pair_flips: [u64; PAIRS],
+    pub(super) pair_flips: [u64; PAIRS],
     /// The triples `a < b < c`, by rank.
     triples: [[usize; 3]; TRIPLES],
     /// For each triple `a < b < c`, the rank of the pair `a < b`.
@@ -56,7 +57,7 @@ struct SubsetTables {
 }
 
 /// The binomial coefficient `C(n, k)`.
-const fn choose(n: usize, k: usize) -> usize {
+pub(super) const fn choose(n: usize, k: usize) -> usize {
     let mut result = 1;
     let mut i = 0;
     while i < k {
@@ -67,7 +68,7 @@ const fn choose(n: usize, k: usize) -> usize {
 }
 
 /// The colexicographic rank of the pair `a < b`.
-const fn pair_rank(a: usize, b: usize) -> usize {
+pub(super) const fn pair_rank(a: usize, b: usize) -> usize {
     choose(b, 2) + a
 }
 
@@ -83,7 +84,7 @@ const fn quad_rank(a: usize, b: usize, c: usize, d: usize) -> usize {
 
 /// The colexicographic rank of the triple `{a, b, l}` for a pair `a < b` and another
 /// index `l`, sorted.
-const fn rank_with(a: usize, b: usize, l: usize) -> usize {
+pub(super) const fn rank_with(a: usize, b: usize, l: usize) -> usize {
     if l < a {
         triple_rank(l, a, b)
     } else if l < b {
@@ -108,7 +109,7 @@ const fn insert_into_triple(a: usize, b: usize, c: usize, x: usize) -> (usize, b
 }
 
 /// The tables, built at compile time.
-const SUBSETS: SubsetTables = {
+pub(super) const SUBSETS: SubsetTables = {
     let n = SMALL_SET;
     let mut tables = SubsetTables {
         pairs: [[0; 2]; PAIRS],
@@ -181,89 +182,6 @@ const SUBSETS: SubsetTables = {
     tables
 };
 
-/// Up to this many wrenches (3 fingers with friction) the signs are laid out in
-/// [`PairFields`], which fit in a `u64`.
-const FIELD_SET: usize = 6;
-
-/// The signs of the triple products of `m <= FIELD_SET` wrenches laid out by pair:
-/// pair `a < b` of rank `p` owns the `m - 2` bits from `p (m - 2)`, one per other
-/// wrench `l` (in increasing order), set when `l` is above the pair's plane
-/// (`D(a, b, l) > 0`). The pair separates when its field is all clear or all set.
-struct PairFields {
-    /// For each triple, the bits whose sign is its product's sign (one in the field
-    /// of each of its three pairs).
-    spread: [u64; TRIPLES],
-    /// The bits whose sign is minus their triple's (`a < l < b`: `D(a, b, l)` is
-    /// `-D(a, l, b)`).
-    flips: u64,
-    /// The lowest bit of each pair's field.
-    lowest: u64,
-}
-
-/// The [`PairFields`] of `m` wrenches (empty for `m` outside `4..=FIELD_SET`).
-const fn pair_fields(m: usize) -> PairFields {
-    let mut fields = PairFields {
-        spread: [0; TRIPLES],
-        flips: 0,
-        lowest: 0,
-    };
-    if m < 4 || m > FIELD_SET {
-        return fields;
-    }
-    let width = m - 2;
-    let mut b = 1;
-    while b < m {
-        let mut a = 0;
-        while a < b {
-            let start = pair_rank(a, b) * width;
-            fields.lowest |= 1 << start;
-            let (mut l, mut slot) = (0, 0);
-            while l < m {
-                if l != a && l != b {
-                    let t = rank_with(a, b, l);
-                    fields.spread[t] |= 1 << (start + slot);
-                    if a < l && l < b {
-                        fields.flips |= 1 << (start + slot);
-                    }
-                    slot += 1;
-                }
-                l += 1;
-            }
-            a += 1;
-        }
-        b += 1;
-    }
-    fields
-}
-
-/// [`PairFields`] by number of wrenches.
-const FIELDS: [PairFields; FIELD_SET + 1] = [
-    pair_fields(0),
-    pair_fields(1),
-    pair_fields(2),
-    pair_fields(3),
-    pair_fields(4),
-    pair_fields(5),
-    pair_fields(6),
-];
-
-/// For `M <= FIELD_SET` wrenches whose sides are `above` (laid out as
-/// [`PairFields`]), the separating pairs, each marked at the lowest bit of its field,
-/// and those of them with every other wrench above.
-#[inline(always)]
-fn separating_fields<const M: usize>(above: u64) -> (u64, u64) {
-    let fields = &FIELDS[M];
-    let width = M - 2;
-    let used = fields.lowest.wrapping_mul((1 << width) - 1);
-    let (mut all_set, mut all_clear) = (above, !above & used);
-    for shift in 1..width {
-        all_set &= above >> shift;
-        all_clear &= !above >> shift;
-    }
-    let all_above = all_set & fields.lowest;
-    (all_above | (all_clear & fields.lowest), all_above)
-}
-
 /// The triple products `D(a, b, c)` of the first `M` wrenches, by triple rank.
 #[inline(always)]
 fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
@@ -324,22 +242,6 @@ fn products_by_torques<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
         }
     }
     products
-}
-
-/// The decision for `M <= FIELD_SET` wrenches whose sides are `above` (laid out as
-/// [`PairFields`]): force closure, or the first separating pair in colexicographic
-/// order and the side of the others.
-#[inline(always)]
-fn decision_from_fields<const M: usize>(above: u64) -> PlaneTest {
-    let (separated, all_above) = separating_fields::<M>(above);
-    if separated == 0 {
-        PlaneTest::ForceClosure
-    } else {
-        let bit = separated.trailing_zeros() as usize;
-        let [a, b] = SUBSETS.pairs[bit / (M - 2)];
-        let side = if all_above >> bit & 1 == 1 { 1.0 } else { -1.0 };
-        PlaneTest::Separated { pair: (a, b), side }
-    }
 }
 
 /// The pair-plane test (see [`super::is_force_closure`]) of 4 to [`SMALL_SET`] wrenches from
@@ -725,50 +627,6 @@ mod tests {
                 );
             }
         }
-    }
-
-    /// The fields of every sign pattern of the triples of `M` wrenches agree with
-    /// the pairs' masks of [`SUBSETS`]: the same separating pairs, the same sides.
-    fn fields_agree_with_the_pair_masks<const M: usize>() {
-        let tables = &SUBSETS;
-        let fields = &FIELDS[M];
-        let (triples, pairs, width) = (choose(M, 3), choose(M, 2), M - 2);
-        // Each field bit belongs to one triple.
-        let mut all = 0u64;
-        for spread in &fields.spread[..triples] {
-            assert_eq!(spread.count_ones(), 3);
-            assert_eq!(all & spread, 0);
-            all |= spread;
-        }
-        assert_eq!(all.count_ones() as usize, pairs * width);
-        for positive in 0u64..1 << triples {
-            let mut above = fields.flips;
-            for (t, spread) in fields.spread[..triples].iter().enumerate() {
-                if positive >> t & 1 == 1 {
-                    above ^= spread;
-                }
-            }
-            let (separated, all_above) = separating_fields::<M>(above);
-            for p in 0..pairs {
-                let mask = tables.pair_triples[p] & ((1 << triples) - 1);
-                let side = (positive ^ tables.pair_flips[p]) & mask;
-                let bit = p * width;
-                assert_eq!(
-                    separated >> bit & 1 == 1,
-                    side == 0 || side == mask,
-                    "M = {M}, signs {positive:b}, pair {p}"
-                );
-                assert_eq!(all_above >> bit & 1 == 1, side == mask);
-            }
-            assert_eq!(separated & !fields.lowest, 0);
-        }
-    }
-
-    #[test]
-    fn pair_fields_separate_as_the_pair_masks_do_for_every_sign_pattern() {
-        fields_agree_with_the_pair_masks::<4>();
-        fields_agree_with_the_pair_masks::<5>();
-        fields_agree_with_the_pair_masks::<6>();
     }
 
     #[test]
