@@ -10,7 +10,8 @@ machine's load hits both alike; the medians and the ratio are printed as markdow
 Measured: ``solve`` with the default settings on one thread (``threads=1``) on the
 regular decagon and on the decagon squashed to aspect 0.7, and with 8 fingers;
 ``nguyen_grasps`` on the regular 32-gon; ``solve_many`` of 200 random convex
-polygons with 1 and 2 threads. Each worker also checks that its results are those of
+polygons with 1 and 2 threads; the batched ``is_force_closure`` of 100,000 random
+3-finger grasps of the decagon given as perimeter coordinates ``s=`` (on every core). Each worker also checks that its results are those of
 the other (same fitness and contacts for the same seeds).
 
 Usage::
@@ -28,7 +29,7 @@ import subprocess
 import sys
 
 WORKER = r"""
-import json, sys, time
+import hashlib, json, sys, time
 import numpy as np
 import fcgrasp
 
@@ -48,18 +49,24 @@ def shapes(count):
 polygons = {"decagon": decagon(1.0), "decagon_0.7": decagon(0.7)}
 thirty_two = fcgrasp.Polygon(fcgrasp.shapes.regular_polygon(32))
 batch = shapes(200)
+grasps_s = np.random.default_rng(0).uniform(0, 1, size=(100_000, 3))
 for p in polygons.values():
     fcgrasp.solve(p, seed=0, threads=1)
+fcgrasp.is_force_closure(polygons["decagon"], s=grasps_s, mu=0.3)  # starts the thread pool
 print(json.dumps({"file": fcgrasp.__file__}), flush=True)
 for line in sys.stdin:
     task, seed = json.loads(line)
-    t0 = time.perf_counter()
+    t0, t1 = time.perf_counter(), None
     if task in polygons:
         r = fcgrasp.solve(polygons[task], seed=seed, threads=1)
         check = [r.fitness, r.contacts.tolist()]
     elif task == "fingers_8":
         r = fcgrasp.solve(polygons["decagon"], fingers=8, seed=seed, threads=1)
         check = [r.fitness, r.contacts.tolist()]
+    elif task == "batch_s":
+        verdicts = np.asarray(fcgrasp.is_force_closure(polygons["decagon"], s=grasps_s, mu=0.3))
+        t1 = time.perf_counter()  # the check below is not timed
+        check = [int(verdicts.sum()), hashlib.sha256(verdicts.tobytes()).hexdigest()]
     elif task == "nguyen_32":
         g = fcgrasp.nguyen_grasps(thirty_two)
         check = [len(g), sum(x.depth for x in g)]
@@ -67,7 +74,7 @@ for line in sys.stdin:
         threads = int(task.split("_")[-1])
         rs = fcgrasp.solve_many(batch, seed=seed, threads=threads)
         check = [sum(r.fitness for r in rs)]
-    print(json.dumps([time.perf_counter() - t0, check]), flush=True)
+    print(json.dumps([(t1 or time.perf_counter()) - t0, check]), flush=True)
 """
 
 TASKS = {
@@ -77,6 +84,7 @@ TASKS = {
     "nguyen_32": "`nguyen_grasps`, regular 32-gon",
     "solve_many_1": "`solve_many`, 200 random convex polygons, 1 thread",
     "solve_many_2": "`solve_many`, the same, 2 threads",
+    "batch_s": "batched `is_force_closure(s=...)`, 100,000 grasps of the decagon, every core",
 }
 
 
@@ -110,7 +118,8 @@ def main() -> int:
     print("| measure | before, median | after, median | after / before | same results |")
     print("|---|---:|---:|---:|---|")
     for task, label in TASKS.items():
-        repeat = args.repeat if task in ("decagon", "decagon_0.7") else max(3, args.repeat // 4)
+        quick = ("decagon", "decagon_0.7", "batch_s")
+        repeat = args.repeat if task in quick else max(3, args.repeat // 4)
         times: dict[str, list[float]] = {"before": [], "after": []}
         same = True
         for i in range(repeat):

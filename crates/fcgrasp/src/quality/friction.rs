@@ -5,7 +5,9 @@ use super::simplex;
 use crate::closure::{self, is_equilibrium};
 use crate::geometry::Polygon;
 use crate::grasp::contact::Contact;
-use crate::grasp::wrench::{cone_edges, normal_and_tangent_wrenches, WrenchFrame};
+use crate::grasp::wrench::{
+    cone_edges, cones_per_contact, normal_and_tangent_wrenches, WrenchFrame,
+};
 use nalgebra::{Vector2, Vector3};
 
 /// A grasp that needs more friction than this is reported as needing infinite friction.
@@ -184,7 +186,7 @@ fn equilibrium_forces(
 ) -> Vec<Vector2<f64>> {
     let mut w = Vec::with_capacity(2 * pairs.len());
     cone_wrenches(pairs, mu, &mut w);
-    let per_finger = if mu > 0.0 { 2 } else { 1 };
+    let per_finger = cones_per_contact(mu);
     let weights =
         pressing_weights(&w, per_finger).unwrap_or_else(|| closure::min_norm_point(&w).weights);
     contacts

@@ -217,7 +217,8 @@ impl<'a> Evaluator<'a> {
     }
 
     /// [`Evaluator::fitness`] of `K` genes with at most [`SMALL_GRASP`] wrenches, on
-    /// buffers on the stack (the loops unrolled for `K`), which `place` overwrites.
+    /// buffers on the stack sized for `K` (set up once per generation; `place` writes
+    /// every slot that is read).
     #[inline(always)]
     fn fitness_of<const K: usize>(
         &self,
