@@ -103,6 +103,9 @@ pub(super) struct Evaluator<'a> {
     limit_penalty: f64,
     /// Per edge, what a gene's contact on it needs.
     edges: Vec<EdgeRow>,
+    /// Whether every edge's [`EdgeRow::clears_margin`] holds (the run then checks
+    /// the spacing alone).
+    every_edge_clears_margin: bool,
     /// Forces per contact: 2, or 1 without friction.
     cone: usize,
 }
@@ -141,8 +144,9 @@ impl<'a> Evaluator<'a> {
                     clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
                 }
             })
-            .collect();
+            .collect::<Vec<EdgeRow>>();
         Evaluator {
+            every_edge_clears_margin: edges.iter().all(|row| row.clears_margin),
             polygon,
             frame: WrenchFrame::of(polygon),
             options,
@@ -251,9 +255,12 @@ impl<'a> Evaluator<'a> {
         };
         if !located.is_empty() {
             let edges = &self.edges;
-            let shortfall = self
-                .limits
-                .shortfall_with(polygon, located, |edge| edges[edge].clears_margin);
+            let shortfall = if self.every_edge_clears_margin {
+                self.limits.shortfall_with(polygon, located, |_| true)
+            } else {
+                self.limits
+                    .shortfall_with(polygon, located, |edge| edges[edge].clears_margin)
+            };
             let penalty = self.penalty_for(shortfall);
             // Added only when there is one: `x + 0.0` is not `x` for x = -0.0.
             if penalty > 0.0 {

@@ -255,16 +255,20 @@ impl Limits {
             let needed = self.min_spacing * (1.0 + LIMIT_SLACK);
             let perimeter = polygon.perimeter();
             let holes = polygon.n_holes() > 0;
-            for (i, a) in contacts.iter().enumerate() {
-                for b in &contacts[i + 1..] {
-                    let spacing = if holes {
-                        // Along the ring both lie on (apart on different rings).
-                        polygon.arc_between_points(a.0, a.2, b.0, b.2)
-                    } else {
-                        arc_between(a.2, b.2) * perimeter
-                    };
-                    if spacing < needed {
-                        total += 1.0 + (self.min_spacing - spacing).max(0.0) / self.min_spacing;
+            // Most grasps are spread out: one pass over the neighbours settles them.
+            if holes || !neighbours_clear(contacts, perimeter, needed) {
+                for (i, a) in contacts.iter().enumerate() {
+                    for b in &contacts[i + 1..] {
+                        let spacing = if holes {
+                            // Along the ring both lie on (apart on different rings).
+                            polygon.arc_between_points(a.0, a.2, b.0, b.2)
+                        } else {
+                            arc_between(a.2, b.2) * perimeter
+                        };
+                        if spacing < needed {
+                            total +=
+                                1.0 + (self.min_spacing - spacing).max(0.0) / self.min_spacing;
+                        }
                     }
                 }
             }
@@ -299,6 +303,37 @@ impl Limits {
     }
 }
 
+/// Whether the contacts' perimeter coordinates (the `s` of `(edge, t, s)`, on a
+/// polygon without holes) lie in `[0, 1)` and each step from one to the next, and the
+/// wrap-around step from the last back to the first, is at least `needed` once scaled
+/// by `perimeter` (`needed > 0`). Then every pair clears `needed` as
+/// [`Limits::shortfall`] measures it, so that its pair loop can be skipped:
+///
+/// * the steps are positive, so the coordinates are sorted, `s_0 < ... < s_{k-1}`;
+/// * for a pair `i < j`, its `d = s_j - s_i` (as computed; `|s_i - s_j|` is the same
+///   number) is at least the step `s_{i+1} - s_i` and at most `s_{k-1} - s_0 < 1`,
+///   because a rounded difference grows with its first operand and shrinks with its
+///   second;
+/// * so `d` and `1 - d` are at least the step and the wrap-around gap
+///   `1 - (s_{k-1} - s_0)`, and their smaller one times `perimeter` (a rounded product
+///   grows with its factor) at least `needed`.
+///
+/// Any NaN, or coordinates out of order, give `false` (the pair loop decides).
+///
+/// (Checked against the pair loop in the test `neighbours_that_clear_clear_every_pair`.)
+#[inline(always)]
+fn neighbours_clear(contacts: &[(usize, f64, f64)], perimeter: f64, needed: f64) -> bool {
+    let (Some(first), Some(last)) = (contacts.first(), contacts.last()) else {
+        return true;
+    };
+    let mut clear =
+        first.2 >= 0.0 && last.2 < 1.0 && (1.0 - (last.2 - first.2)) * perimeter >= needed;
+    for pair in contacts.windows(2) {
+        clear &= (pair[1].2 - pair[0].2) * perimeter >= needed;
+    }
+    clear
+}
+
 /// The shorter arc between perimeter coordinates `a` and `b`, as a fraction of the
 /// perimeter (0 to 1/2).
 ///
@@ -317,6 +352,7 @@ pub fn arc_between(a: f64, b: f64) -> f64 {
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+    use crate::synth::ga::operators;
     use crate::test_support::regular;
 
     fn rectangle() -> Polygon {
@@ -462,5 +498,69 @@ mod tests {
             edge_margin: 0.0,
         };
         assert_eq!(none.shortfall(&square, &[at(0, 1e-6), at(0, 1e-6)]), 0.0);
+    }
+
+    #[test]
+    fn neighbours_that_clear_clear_every_pair() {
+        // Where the one pass over the neighbours says every pair clears, the pair
+        // loop (the definition) finds no pair short; sets built on the limit, across
+        // the wrap-around, out of order, with repeats, 1 to 6 contacts.
+        let hexagon = regular(6);
+        let perimeter = hexagon.perimeter();
+        let mut lcg = crate::test_support::Lcg::new(17);
+        let mut next = move || (lcg.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
+        let (mut fast, mut total_sets) = (0, 0);
+        for case in 0..20_000 {
+            let spacing = perimeter * 10f64.powf(-6.0 * next()) / 7.0;
+            let limits = Limits {
+                min_spacing: spacing,
+                edge_margin: 0.0,
+            };
+            let needed = spacing * (1.0 + LIMIT_SLACK);
+            let k = 1 + case % 6;
+            let step = needed / perimeter;
+            let mut s: Vec<f64> = Vec::with_capacity(k);
+            let mut at = if case % 3 == 0 { 1.0 - step * next() * k as f64 } else { next() };
+            for _ in 0..k {
+                at = operators::wrap(at);
+                s.push(at);
+                // Steps of exactly the limit, an ulp either side, or wider.
+                let nudge = match (next() * 4.0) as u32 {
+                    0 => step,
+                    1 => step.next_up(),
+                    2 => step.next_down(),
+                    _ => step * (1.0 + 3.0 * next()),
+                };
+                at += nudge;
+            }
+            if case % 5 == 0 {
+                s.swap(0, k - 1);
+            }
+            if case % 7 == 0 && k > 1 {
+                s[1] = s[0];
+            }
+            let contacts: Vec<(usize, f64, f64)> = s.iter().map(|&x| (0, 0.5, x)).collect();
+            total_sets += 1;
+            if neighbours_clear(&contacts, perimeter, needed) {
+                fast += 1;
+                let mut pairs_short = 0.0;
+                for (i, &(_, _, a)) in contacts.iter().enumerate() {
+                    for &(_, _, b) in &contacts[i + 1..] {
+                        if arc_between(a, b) * perimeter < needed {
+                            pairs_short += 1.0;
+                        }
+                    }
+                }
+                assert_eq!(pairs_short, 0.0, "case {case}: {s:?}, spacing {spacing}");
+                assert_eq!(limits.shortfall(&hexagon, &contacts), 0.0, "case {case}");
+            }
+        }
+        // The pass settles most sets, and leaves some to the loop.
+        assert!(fast > total_sets / 4 && fast < total_sets, "{fast} of {total_sets}");
+        // NaN and coordinates out of [0, 1) are left to the pair loop.
+        for bad in [[0.1, f64::NAN], [-0.1, 0.3], [0.2, 1.0]] {
+            let contacts: Vec<_> = bad.iter().map(|&x| (0, 0.5, x)).collect();
+            assert!(!neighbours_clear(&contacts, perimeter, 1e-3));
+        }
     }
 }
