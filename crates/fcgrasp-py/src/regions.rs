@@ -274,10 +274,7 @@ pub fn analysis_resistance(
     wrench: &[f64],
     norm: &str,
 ) -> PyResult<f64> {
-    let frame = fcgrasp::WrenchFrame {
-        centroid: analysis.frame.centroid.into(),
-        rho: analysis.frame.rho,
-    };
+    let frame = fcgrasp::WrenchFrame::new(analysis.frame.centroid.into(), analysis.frame.rho);
     let a = &analysis.inner;
     quality::ForceNorm::parse(norm)
         .and_then(|norm| quality::grasp_resistance(&frame, &a.contacts, a.mu, wrench, norm))

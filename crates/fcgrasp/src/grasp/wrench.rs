@@ -12,31 +12,51 @@ pub struct WrenchFrame {
     pub centroid: Point2<f64>,
     /// Torque scale (the polygon's `rho`).
     pub rho: f64,
+    /// `1 / rho`, computed once: a torque is multiplied by it (a division costs
+    /// several multiplications' time on the GA's hot path).
+    inverse_rho: f64,
 }
 
 impl WrenchFrame {
-    /// The frame of a polygon.
-    pub fn of(polygon: &Polygon) -> Self {
+    /// The frame of torque origin `centroid` and scale `rho`.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::WrenchFrame;
+    /// use nalgebra::Point2;
+    /// let frame = WrenchFrame::new(Point2::new(1.0, 2.0), 4.0);
+    /// assert_eq!((frame.centroid, frame.rho), (Point2::new(1.0, 2.0), 4.0));
+    /// ```
+    pub fn new(centroid: Point2<f64>, rho: f64) -> Self {
         WrenchFrame {
-            centroid: polygon.centroid(),
-            rho: polygon.rho(),
+            centroid,
+            rho,
+            inverse_rho: 1.0 / rho,
         }
     }
 
-    /// Wrench `(f_x, f_y, cross(p - c, f) / rho)` of force `f` applied at `p`.
+    /// The frame of a polygon.
+    pub fn of(polygon: &Polygon) -> Self {
+        WrenchFrame::new(polygon.centroid(), polygon.rho())
+    }
+
+    /// Wrench `(f_x, f_y, cross(p - c, f) / rho)` of force `f` applied at `p` (the
+    /// torque is multiplied by `1 / rho`, which may differ from the quotient in the
+    /// last place).
     ///
     /// # Example
     /// ```
     /// use fcgrasp::WrenchFrame;
     /// use nalgebra::{Point2, Vector2};
-    /// let frame = WrenchFrame { centroid: Point2::origin(), rho: 2.0 };
+    /// let frame = WrenchFrame::new(Point2::origin(), 2.0);
     /// let w = frame.wrench(Point2::new(1.0, 0.0), Vector2::new(0.0, 1.0));
     /// assert_eq!((w.x, w.y, w.z), (0.0, 1.0, 0.5));
     /// ```
+    #[inline]
     pub fn wrench(&self, point: Point2<f64>, force: Vector2<f64>) -> Vector3<f64> {
         let r = point - self.centroid;
         // `+ 0.0` turns a negative zero torque into a positive one.
-        Vector3::new(force.x, force.y, r.perp(&force) / self.rho + 0.0)
+        Vector3::new(force.x, force.y, r.perp(&force) * self.inverse_rho + 0.0)
     }
 }
 
