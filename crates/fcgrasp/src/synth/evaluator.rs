@@ -121,6 +121,10 @@ pub(super) struct Scratch {
 /// Up to this many wrenches (4 fingers with friction) a grasp's are kept on the stack.
 const SMALL_GRASP: usize = 8;
 
+/// [`Evaluator::evaluate_each`] places the contacts of this many individuals before
+/// it takes their fitness.
+const PLACED_TOGETHER: usize = 8;
+
 /// Below this many new individuals a generation is evaluated on one thread.
 pub(super) const PARALLEL_EVALUATION_MIN: usize = 16;
 
@@ -220,23 +224,6 @@ impl<'a> Evaluator<'a> {
         self.value(genes, wrenches, located, margin, contacts)
     }
 
-    /// [`Evaluator::fitness`] of `K` genes with at most [`SMALL_GRASP`] wrenches, on
-    /// buffers on the stack sized for `K` (set up once per generation; `place` writes
-    /// every slot that is read).
-    #[inline(always)]
-    fn fitness_of<const K: usize>(
-        &self,
-        genes: &[f64; K],
-        wrenches: &mut [Vector3<f64>; SMALL_GRASP],
-        located: &mut [(usize, f64, f64); K],
-        scratch: &mut Scratch,
-    ) -> f64 {
-        let wrenches = &mut wrenches[..K * self.cone];
-        let located = &mut located[..if self.limited() { K } else { 0 }];
-        let margin = self.place(genes, wrenches, located);
-        self.value(genes, wrenches, located, margin, &mut scratch.contacts)
-    }
-
     /// The fitness of placed contacts: the objective, plus the penalties for the
     /// limits and for blocked fingers (`contacts`: a buffer for the approach check).
     #[inline(always)]
@@ -286,7 +273,11 @@ impl<'a> Evaluator<'a> {
         }
     }
 
-    /// [`Evaluator::evaluate_here`] of individuals of `K` genes.
+    /// [`Evaluator::evaluate_here`] of individuals of `K` genes, [`PLACED_TOGETHER`]
+    /// at a time: their contacts are placed first, then their fitness is taken, so
+    /// that the placements (short, independent chains of dependent operations,
+    /// a division among them) overlap in the processor instead of each waiting for
+    /// the sign test before it.
     fn evaluate_each<const K: usize>(
         &self,
         population: &[f64],
@@ -295,10 +286,40 @@ impl<'a> Evaluator<'a> {
     ) {
         let (individuals, _) = population.as_chunks::<K>();
         // One set of buffers for all: each individual writes every slot it reads.
-        let mut wrenches = [Vector3::zeros(); SMALL_GRASP];
-        let mut located = [(0, 0.0, 0.0); K];
-        for (value, genes) in fitness.iter_mut().zip(individuals) {
-            *value = self.fitness_of(genes, &mut wrenches, &mut located, scratch);
+        let mut wrenches = [[Vector3::zeros(); SMALL_GRASP]; PLACED_TOGETHER];
+        let mut located = [[(0, 0.0, 0.0); K]; PLACED_TOGETHER];
+        let mut margins = [0.0; PLACED_TOGETHER];
+        let cone = self.cone;
+        let limited = self.limited();
+        for (values, block) in fitness
+            .chunks_mut(PLACED_TOGETHER)
+            .zip(individuals.chunks(PLACED_TOGETHER))
+        {
+            for (((genes, wrenches), located), margin) in block
+                .iter()
+                .zip(&mut wrenches)
+                .zip(&mut located)
+                .zip(&mut margins)
+            {
+                let located = &mut located[..if limited { K } else { 0 }];
+                *margin = self.place(genes, &mut wrenches[..K * cone], located);
+            }
+            for ((((value, genes), wrenches), located), &margin) in values
+                .iter_mut()
+                .zip(block)
+                .zip(&wrenches)
+                .zip(&located)
+                .zip(&margins)
+            {
+                let located = &located[..if limited { K } else { 0 }];
+                *value = self.value(
+                    genes,
+                    &wrenches[..K * cone],
+                    located,
+                    margin,
+                    &mut scratch.contacts,
+                );
+            }
         }
     }
 

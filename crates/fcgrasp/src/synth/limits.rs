@@ -266,8 +266,7 @@ impl Limits {
                             arc_between(a.2, b.2) * perimeter
                         };
                         if spacing < needed {
-                            total +=
-                                1.0 + (self.min_spacing - spacing).max(0.0) / self.min_spacing;
+                            total += 1.0 + (self.min_spacing - spacing).max(0.0) / self.min_spacing;
                         }
                     }
                 }
@@ -520,7 +519,11 @@ mod tests {
             let k = 1 + case % 6;
             let step = needed / perimeter;
             let mut s: Vec<f64> = Vec::with_capacity(k);
-            let mut at = if case % 3 == 0 { 1.0 - step * next() * k as f64 } else { next() };
+            let mut at = if case % 3 == 0 {
+                1.0 - step * next() * k as f64
+            } else {
+                next()
+            };
             for _ in 0..k {
                 at = operators::wrap(at);
                 s.push(at);
@@ -556,7 +559,10 @@ mod tests {
             }
         }
         // The pass settles most sets, and leaves some to the loop.
-        assert!(fast > total_sets / 4 && fast < total_sets, "{fast} of {total_sets}");
+        assert!(
+            fast > total_sets / 4 && fast < total_sets,
+            "{fast} of {total_sets}"
+        );
         // NaN and coordinates out of [0, 1) are left to the pair loop.
         for bad in [[0.1, f64::NAN], [-0.1, 0.3], [0.2, 1.0]] {
             let contacts: Vec<_> = bad.iter().map(|&x| (0, 0.5, x)).collect();
