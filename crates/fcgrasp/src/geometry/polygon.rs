@@ -56,11 +56,13 @@ fn slice_starts(cumulative: &[f64]) -> Vec<u32> {
 }
 
 /// The parameter along an edge whose arc starts at `start` and runs `length` of the
-/// point at arc length `arc` (clamped to the edge): the formula of
+/// point at arc length `arc` (clamped to the edge), given `inverse_length = 1.0 /
+/// length`: `(arc - start) * inverse_length` (a product, not the quotient: where many
+/// points are placed on an edge, its inverse is computed once). The formula of
 /// [`Polygon::locate`].
 #[inline(always)]
-pub(crate) fn parameter_on_arc(arc: f64, start: f64, length: f64) -> f64 {
-    ((arc - start) / length).clamp(0.0, 1.0)
+pub(crate) fn parameter_on_arc(arc: f64, start: f64, inverse_length: f64) -> f64 {
+    ((arc - start) * inverse_length).clamp(0.0, 1.0)
 }
 
 impl Polygon {
@@ -353,11 +355,12 @@ impl Polygon {
     pub fn locate(&self, s: f64) -> (usize, f64) {
         let (edge, arc) = self.edge_at(s);
         let (start, length) = self.edge_arc(edge);
-        (edge, parameter_on_arc(arc, start, length))
+        (edge, parameter_on_arc(arc, start, 1.0 / length))
     }
     /// The edge of perimeter coordinate `s` (wrapped into `[0, 1)`) and the arc
     /// length `s` stands for: the first half of [`Polygon::locate`], whose parameter
-    /// is [`parameter_on_arc`] of that arc on the edge's [`Polygon::edge_arc`].
+    /// is [`parameter_on_arc`] of that arc on the edge's [`Polygon::edge_arc`] (with
+    /// `1 / length`).
     #[inline(always)]
     pub(crate) fn edge_at(&self, s: f64) -> (usize, f64) {
         let n = self.n_edges();

@@ -85,6 +85,8 @@ struct EdgeRow {
     lowest: f64,
     /// Where the edge starts along the boundary and its length ([`Polygon::edge_arc`]).
     arc: (f64, f64),
+    /// `1 / length`, for [`parameter_on_arc`].
+    inverse_length: f64,
     /// Whether every contact of a gene on this edge clears the edge margin
     /// ([`Limits::clears_margin`]), so the run need not check it.
     clears_margin: bool,
@@ -141,10 +143,12 @@ impl<'a> Evaluator<'a> {
         let edges = (0..polygon.n_edges())
             .map(|edge| {
                 let lowest = lowest_parameter(polygon, edge, limits.edge_margin);
+                let arc = polygon.edge_arc(edge);
                 EdgeRow {
+                    inverse_length: 1.0 / arc.1,
                     cone: ConeRow::of(polygon, edge, options.mu),
                     lowest,
-                    arc: polygon.edge_arc(edge),
+                    arc,
                     clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
                 }
             })
@@ -195,7 +199,8 @@ impl<'a> Evaluator<'a> {
             let (edge, arc) = polygon.edge_at(s);
             let row = &self.edges[edge];
             let (start, length) = row.arc;
-            let t = parameter_on_arc(arc, start, length).clamp(row.lowest, 1.0 - row.lowest);
+            let t = parameter_on_arc(arc, start, row.inverse_length)
+                .clamp(row.lowest, 1.0 - row.lowest);
             margin += (2.0 * t - 1.0).abs();
             if let Some(slot) = located.get_mut(i) {
                 // As the result reports the contact (`contact_for_gene_within`).
