@@ -168,13 +168,16 @@ pub struct GaOutcome {
 const FEW_ELITES: usize = 8;
 
 /// The indices of the `best.len()` lowest `scores` (ties by index), in that order,
-/// into `best`: one pass, keeping them sorted by insertion.
+/// into `best`: one pass, keeping them sorted by insertion. `scores` hold no NaN
+/// ([`score`] maps it to `+inf`).
 fn best_few(scores: &[f64], best: &mut [usize]) {
     let k = best.len();
     let better = |a: usize, b: usize| scores[a].total_cmp(&scores[b]).then(a.cmp(&b)).is_lt();
     let mut len = 0;
     for i in 0..scores.len() {
-        if len == k && !better(i, best[k - 1]) {
+        // A plain comparison first (scores hold no NaN; where it says greater, so
+        // does `total_cmp`): most individuals are worse than the last one kept.
+        if len == k && (scores[i] > scores[best[k - 1]] || !better(i, best[k - 1])) {
             continue;
         }
         let mut j = if len == k { k - 1 } else { len };
