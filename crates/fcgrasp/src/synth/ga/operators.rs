@@ -42,9 +42,9 @@ pub fn tournament(rng: &mut Pcg64Mcg, fitness: &[f64], size: usize) -> usize {
     let mut best = rng.random_range(0..n);
     for _ in 1..size.max(1) {
         let challenger = rng.random_range(0..n);
-        if fitness[challenger] < fitness[best] {
-            best = challenger;
-        }
+        // Either way about as often: a conditional move, not a branch.
+        best =
+            std::hint::select_unpredictable(fitness[challenger] < fitness[best], challenger, best);
     }
     best
 }
