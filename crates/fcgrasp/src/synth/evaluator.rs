@@ -280,9 +280,8 @@ impl<'a> Evaluator<'a> {
 
     /// [`Evaluator::evaluate_here`] of individuals of `K` genes, [`PLACED_TOGETHER`]
     /// at a time: their contacts are placed first, then their fitness is taken, so
-    /// that the placements (short, independent chains of dependent operations,
-    /// a division among them) overlap in the processor instead of each waiting for
-    /// the sign test before it.
+    /// that the placements (short, independent chains of dependent operations)
+    /// overlap in the processor instead of each waiting for the sign test before it.
     fn evaluate_each<const K: usize>(
         &self,
         population: &[f64],
