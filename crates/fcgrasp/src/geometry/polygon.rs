@@ -354,13 +354,22 @@ impl Polygon {
     #[inline(always)]
     pub fn locate(&self, s: f64) -> (usize, f64) {
         let (edge, arc) = self.edge_at(s);
-        let (start, length) = self.edge_arc(edge);
-        (edge, parameter_on_arc(arc, start, 1.0 / length))
+        let (start, _) = self.edge_arc(edge);
+        (
+            edge,
+            parameter_on_arc(arc, start, self.inverse_arc_length(edge)),
+        )
+    }
+    /// `1 / length` of edge `i`'s arc ([`Polygon::edge_arc`]): what
+    /// [`parameter_on_arc`] multiplies by, here and wherever it is kept per edge.
+    #[inline(always)]
+    pub(crate) fn inverse_arc_length(&self, i: usize) -> f64 {
+        1.0 / self.edge_arc(i).1
     }
     /// The edge of perimeter coordinate `s` (wrapped into `[0, 1)`) and the arc
     /// length `s` stands for: the first half of [`Polygon::locate`], whose parameter
     /// is [`parameter_on_arc`] of that arc on the edge's [`Polygon::edge_arc`] (with
-    /// `1 / length`).
+    /// [`Polygon::inverse_arc_length`]).
     #[inline(always)]
     pub(crate) fn edge_at(&self, s: f64) -> (usize, f64) {
         let n = self.n_edges();

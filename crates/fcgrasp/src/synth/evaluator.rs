@@ -85,7 +85,7 @@ struct EdgeRow {
     lowest: f64,
     /// Where the edge starts along the boundary and its length ([`Polygon::edge_arc`]).
     arc: (f64, f64),
-    /// `1 / length`, for [`parameter_on_arc`].
+    /// `1 / length` ([`Polygon::inverse_arc_length`]), for [`parameter_on_arc`].
     inverse_length: f64,
     /// Whether every contact of a gene on this edge clears the edge margin
     /// ([`Limits::clears_margin`]), so the run need not check it.
@@ -143,12 +143,11 @@ impl<'a> Evaluator<'a> {
         let edges = (0..polygon.n_edges())
             .map(|edge| {
                 let lowest = lowest_parameter(polygon, edge, limits.edge_margin);
-                let arc = polygon.edge_arc(edge);
                 EdgeRow {
-                    inverse_length: 1.0 / arc.1,
+                    inverse_length: polygon.inverse_arc_length(edge),
                     cone: ConeRow::of(polygon, edge, options.mu),
                     lowest,
-                    arc,
+                    arc: polygon.edge_arc(edge),
                     clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
                 }
             })
@@ -294,7 +293,8 @@ impl<'a> Evaluator<'a> {
         let mut located = [[(0, 0.0, 0.0); K]; PLACED_TOGETHER];
         let mut margins = [0.0; PLACED_TOGETHER];
         let cone = self.cone;
-        let limited = self.limited();
+        // The contacts' `(edge, t, s)` are kept only when the run checks a limit.
+        let kept = if self.limited() { K } else { 0 };
         for (values, block) in fitness
             .chunks_mut(PLACED_TOGETHER)
             .zip(individuals.chunks(PLACED_TOGETHER))
@@ -305,7 +305,7 @@ impl<'a> Evaluator<'a> {
                 .zip(&mut located)
                 .zip(&mut margins)
             {
-                let located = &mut located[..if limited { K } else { 0 }];
+                let located = &mut located[..kept];
                 *margin = self.place(genes, &mut wrenches[..K * cone], located);
             }
             for ((((value, genes), wrenches), located), &margin) in values
@@ -315,7 +315,7 @@ impl<'a> Evaluator<'a> {
                 .zip(&located)
                 .zip(&margins)
             {
-                let located = &located[..if limited { K } else { 0 }];
+                let located = &located[..kept];
                 *value = self.value(
                     genes,
                     &wrenches[..K * cone],
