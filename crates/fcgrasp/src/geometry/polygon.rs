@@ -65,11 +65,19 @@ pub(crate) fn parameter_on_arc(arc: f64, start: f64, inverse_length: f64) -> f64
     ((arc - start) * inverse_length).clamp(0.0, 1.0)
 }
 
+/// Polygons of at least this many vertices sweep their edges for touching pairs (the
+/// longest check, [`validate::crossings`]) on the calling thread while a worker of
+/// the rayon pool checks the rest and builds the polygon: below it, handing the work
+/// over costs about what it saves (measured in benches/README.md).
+const SWEEP_BESIDE_THE_BUILD: usize = 512;
+
 impl Polygon {
     /// Validates `vertices` and builds the polygon.
     ///
     /// A closing vertex equal to the first one is dropped. Collinear consecutive edges
-    /// are allowed.
+    /// are allowed. A polygon of 512 vertices or more is checked on two threads: the
+    /// edges are swept on the calling thread while a worker of the rayon pool builds
+    /// the rest (the same polygon, the same first fault).
     ///
     /// # Errors
     /// [`Error::InvalidPolygon`] naming the vertex or edges at fault for: a
@@ -86,19 +94,49 @@ impl Polygon {
     /// assert!(Polygon::new(&[[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]).is_err());
     /// ```
     pub fn new(vertices: &[[f64; 2]]) -> Result<Polygon> {
-        let validate::Valid {
-            points: pts,
+        let points = validate::vertex_points(vertices)?;
+        let built = || {
+            let frame = validate::frame(&points)?;
+            validate::at(
+                validate::Stage::Built,
+                Polygon::without_vertices(&points, &frame),
+            )
+        };
+        let (crossed, built) = if points.len() < SWEEP_BESIDE_THE_BUILD {
+            (validate::crossings(&points), built())
+        } else {
+            // The halves need nothing from each other: this thread sweeps (the longer
+            // half) while a worker of the pool checks the frame and builds the rest. A
+            // polygon built from vertices that fail the sweep is dropped.
+            let mut beside = None;
+            let crossed = rayon::in_place_scope(|scope| {
+                scope.spawn(|_| beside = Some(built()));
+                validate::crossings(&points)
+            });
+            (crossed, beside.unwrap_or_else(built))
+        };
+        let mut polygon = validate::first_fault(crossed, built)?;
+        polygon.vertices = points;
+        Ok(polygon)
+    }
+
+    /// Everything of the polygon of `pts` but the vertices themselves (left empty,
+    /// for [`Polygon::new`] to move in): its mass properties, edge frames and
+    /// perimeter coordinates, from points that passed [`validate::frame`] (finite
+    /// whether or not they pass [`validate::crossings`]).
+    fn without_vertices(pts: &[Point2<f64>], frame: &validate::Frame) -> Result<Polygon> {
+        let validate::Frame {
             lower: lo,
             diagonal,
             twice_area,
-        } = validate::simple_polygon(vertices)?;
+        } = *frame;
         let n = pts.len();
         let ccw = twice_area > 0.0;
         let signed_area = 0.5 * twice_area;
         // A power of two near the size: scaling by it is exact.
         let unit = 2f64.powi(diagonal.log2().round() as i32);
-        let (_, centroid) = area_centroid(&pts, lo, unit);
-        let rho = checked_rho(&pts, centroid)?;
+        let (_, centroid) = area_centroid(pts, lo, unit);
+        let rho = checked_rho(pts, centroid)?;
         let wrap = |i: usize| if i >= n { i - n } else { i };
         let convex = (0..n).all(|i| {
             let o = orient(&pts[i], &pts[wrap(i + 1)], &pts[wrap(i + 2)]);
@@ -108,11 +146,11 @@ impl Polygon {
                 o <= 0.0
             }
         });
-        let boundary = Boundary::new(&pts, ccw, centroid, rho);
+        let boundary = Boundary::new(pts, ccw, centroid, rho);
         let cumulative = boundary.cumulative_lengths();
         let inverse_perimeter = 1.0 / cumulative[n];
         Ok(Polygon {
-            vertices: pts,
+            vertices: Vec::new(),
             cumulative,
             signed_area,
             centroid,
@@ -527,6 +565,65 @@ pub(super) fn checked_rho(vertices: &[Point2<f64>], centroid: Point2<f64>) -> Re
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
+
+    /// A regular `n`-gon of radius 10 centred at the origin, its vertex 0 at (10, 0).
+    fn regular(n: usize) -> Vec<[f64; 2]> {
+        (0..n)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / n as f64;
+                [10.0 * a.cos(), 10.0 * a.sin()]
+            })
+            .collect()
+    }
+
+    /// Faults put into a small polygon (checked on one thread) and a large one (on
+    /// two): each time the first fault in the documented order is the one reported,
+    /// whichever half of the checks finds it; a large valid polygon equals the one
+    /// built on one thread.
+    #[test]
+    fn the_first_fault_is_reported_on_one_thread_and_on_two() {
+        let message = |v: &[[f64; 2]]| match Polygon::new(v) {
+            Err(Error::InvalidPolygon(m)) => m,
+            other => panic!(
+                "expected an invalid polygon, got {:?}",
+                other.map(|p| p.n_edges())
+            ),
+        };
+        for n in [40, 2 * SWEEP_BESIDE_THE_BUILD] {
+            let base = regular(n);
+            // Vertex 5 pulled across the polygon: edges 4, 5 cross far edges.
+            let mut crossing = base.clone();
+            crossing[5] = [-12.0, 0.5];
+            assert!(message(&crossing).contains("intersect"), "{n}");
+            // ... with a zero-length edge before it in the order: that is reported.
+            let mut with_zero = crossing.clone();
+            with_zero[n / 2 + 3] = with_zero[n / 2 + 2];
+            let m = message(&with_zero);
+            assert!(
+                m.contains(&format!("edge {} has zero length", n / 2 + 2)),
+                "{n}: {m}"
+            );
+            // ... with a repeated vertex (not consecutive): that is reported.
+            let mut with_repeat = crossing.clone();
+            with_repeat[n / 2 + 4] = with_repeat[n / 2];
+            let m = message(&with_repeat);
+            assert!(m.contains("are the same point"), "{n}: {m}");
+            // ... with an edge (nearly) zero against the extent: that is reported.
+            let mut with_short = crossing.clone();
+            with_short[n / 2 + 3] = [with_short[n / 2 + 2][0] + 1e-14, with_short[n / 2 + 2][1]];
+            let m = message(&with_short);
+            assert!(m.contains("(nearly) zero length"), "{n}: {m}");
+            // Valid: the same polygon as the one-thread build of the same checks.
+            let polygon = Polygon::new(&base).unwrap();
+            let one_thread = validate::simple_polygon(&base).unwrap();
+            assert_eq!(polygon.vertices, one_thread.points);
+            assert_eq!(polygon.signed_area, 0.5 * one_thread.twice_area);
+            let area = 0.5 * n as f64 * 100.0 * (std::f64::consts::TAU / n as f64).sin();
+            assert!((polygon.area() - area).abs() < 1e-9 * area, "{n}");
+            assert!(polygon.centroid().coords.norm() < 1e-12, "{n}");
+            assert_eq!(polygon.cumulative.len(), n + 1);
+        }
+    }
 
     #[test]
     fn unit_square_properties() {

@@ -92,11 +92,11 @@ pub(super) fn segments_touch(
     d: &Point2<f64>,
 ) -> bool {
     // Disjoint bounding boxes: no common point (exact; most neighbours of a sweep).
-    if a.x.max(b.x) < c.x.min(d.x)
-        || c.x.max(d.x) < a.x.min(b.x)
-        || a.y.max(b.y) < c.y.min(d.y)
-        || c.y.max(d.y) < a.y.min(b.y)
-    {
+    // The four comparisons without a branch each: which of them fails varies from
+    // one pair to the next, the outcome seldom.
+    let apart_x = (a.x.max(b.x) < c.x.min(d.x)) | (c.x.max(d.x) < a.x.min(b.x));
+    let apart_y = (a.y.max(b.y) < c.y.min(d.y)) | (c.y.max(d.y) < a.y.min(b.y));
+    if apart_x | apart_y {
         return false;
     }
     let d1 = orient(a, b, c);

@@ -22,17 +22,82 @@ pub(super) struct Valid {
     pub(super) twice_area: f64,
 }
 
+/// What [`frame`] finds out about the vertices: the size and area of [`Valid`].
+pub(super) struct Frame {
+    pub(super) lower: Point2<f64>,
+    pub(super) diagonal: f64,
+    pub(super) twice_area: f64,
+}
+
+/// The checks after the vertices are read, in the order their faults are reported.
+/// They fall into two halves that need nothing from each other, [`frame`] and
+/// [`crossings`], so that a large polygon runs them side by side; of their faults
+/// the one of the earlier stage is reported, which is the first fault in this
+/// order whichever half finds it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub(super) enum Stage {
+    /// No zero-length edge ([`frame`]).
+    ZeroLength,
+    /// No repeated vertex ([`crossings`]).
+    Repeated,
+    /// An extent of at least [`MIN_SIZE`], no edge (nearly) zero against it, not every
+    /// vertex collinear ([`frame`]).
+    Extent,
+    /// No edges that fold back, cross or touch ([`crossings`]).
+    Crossing,
+    /// An area that is not (nearly) zero ([`frame`]).
+    Area,
+    /// Whatever is built from the vertices once they pass (the polygon's own checks).
+    Built,
+}
+
+/// A result whose fault carries its [`Stage`].
+pub(super) type Staged<T> = std::result::Result<T, (Stage, Error)>;
+
+/// Tags `result`'s fault with `stage`.
+pub(super) fn at<T>(stage: Stage, result: Result<T>) -> Staged<T> {
+    result.map_err(|error| (stage, error))
+}
+
+/// `built` when both halves passed, else the fault of the earlier stage.
+pub(super) fn first_fault<T>(crossings: Staged<()>, built: Staged<T>) -> Result<T> {
+    match (crossings, built) {
+        (Ok(()), Ok(value)) => Ok(value),
+        (Err((_, error)), Ok(_)) | (Ok(()), Err((_, error))) => Err(error),
+        (Err((first, a)), Err((second, b))) => Err(if first < second { a } else { b }),
+    }
+}
+
 fn bad<T>(message: String) -> Result<T> {
     Err(Error::InvalidPolygon(message))
 }
 
 /// Checks that `vertices` describe a simple polygon with positive area, in this order
 /// (the first fault found is reported): finite coordinates, coordinates within
-/// [`MAX_COORDINATE`], at least 3 vertices once a closing duplicate is dropped, no
-/// zero-length edge, no repeated vertex, an extent of at least [`MIN_SIZE`], no
-/// edge (nearly) zero against that extent, not every vertex collinear, no edges that
-/// fold back, cross or touch, and an area that is not (nearly) zero.
+/// [`MAX_COORDINATE`], at least 3 vertices once a closing duplicate is dropped, then
+/// the stages of [`Stage`]: no zero-length edge, no repeated vertex, an extent of at
+/// least [`MIN_SIZE`], no edge (nearly) zero against that extent, not every vertex
+/// collinear, no edges that fold back, cross or touch, and an area that is not
+/// (nearly) zero.
 pub(super) fn simple_polygon(vertices: &[[f64; 2]]) -> Result<Valid> {
+    let points = vertex_points(vertices)?;
+    let crossed = crossings(&points);
+    let Frame {
+        lower,
+        diagonal,
+        twice_area,
+    } = first_fault(crossed, frame(&points))?;
+    Ok(Valid {
+        points,
+        lower,
+        diagonal,
+        twice_area,
+    })
+}
+
+/// The vertices as points, once every coordinate is finite and within
+/// [`MAX_COORDINATE`] and at least 3 are left without a closing duplicate.
+pub(super) fn vertex_points(vertices: &[[f64; 2]]) -> Result<Vec<Point2<f64>>> {
     check_finite(vertices)?;
     check_magnitude(vertices)?;
     let points = without_closing_vertex(vertices);
@@ -42,29 +107,44 @@ pub(super) fn simple_polygon(vertices: &[[f64; 2]]) -> Result<Valid> {
             "a polygon needs at least 3 distinct vertices, got {n}"
         ));
     }
-    check_zero_length_edges(&points)?;
-    check_repeated_vertices(&points)?;
-    let (lower, diagonal) = extent(&points)?;
-    check_short_edges(&points, diagonal)?;
-    let twice_area = twice_signed_area(&points);
-    let zero_area = || {
-        bad(format!(
-            "the polygon has zero area: its {n} vertices are (nearly) collinear"
-        ))
-    };
-    if all_collinear(&points) {
-        return zero_area();
+    Ok(points)
+}
+
+/// The stages about edge lengths, extent and area ([`Stage::ZeroLength`],
+/// [`Stage::Extent`], [`Stage::Area`]) of [`vertex_points`]' points. Points that pass
+/// have edges no shorter than the limit and an area, so whatever is computed from
+/// them is finite, whether or not [`crossings`] passes.
+pub(super) fn frame(points: &[Point2<f64>]) -> Staged<Frame> {
+    at(Stage::ZeroLength, check_zero_length_edges(points))?;
+    let (lower, diagonal) = at(Stage::Extent, extent(points))?;
+    at(Stage::Extent, check_short_edges(points, diagonal))?;
+    if all_collinear(points) {
+        return at(Stage::Extent, zero_area(points.len()));
     }
-    check_simple(&points)?;
+    let twice_area = twice_signed_area(points);
     if twice_area.abs() <= 1e-12 * diagonal * diagonal {
-        return zero_area();
+        return at(Stage::Area, zero_area(points.len()));
     }
-    Ok(Valid {
-        points,
+    Ok(Frame {
         lower,
         diagonal,
         twice_area,
     })
+}
+
+/// The stages about how edges meet ([`Stage::Repeated`], [`Stage::Crossing`]) of
+/// [`vertex_points`]' points: distinct vertices, then no edges that fold back, cross
+/// or touch (the sweep, which needs the vertices distinct).
+pub(super) fn crossings(points: &[Point2<f64>]) -> Staged<()> {
+    at(Stage::Repeated, check_repeated_vertices(points))?;
+    at(Stage::Crossing, check_simple(points))
+}
+
+/// The error of a polygon of `n` vertices that encloses no area.
+fn zero_area<T>(n: usize) -> Result<T> {
+    bad(format!(
+        "the polygon has zero area: its {n} vertices are (nearly) collinear"
+    ))
 }
 
 /// Every coordinate is a finite number.
