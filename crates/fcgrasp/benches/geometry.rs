@@ -1,4 +1,4 @@
-//! Benchmarks of polygon construction (validation, mass properties, edge frames) on regular polygons, combs and spirals of 1,000 to 10,000 vertices, and its growth with the number of edges (4 to 30,000).
+//! Benchmarks of polygon construction (validation, mass properties, edge frames) on regular polygons, combs and spirals of 1,000 to 10,000 vertices, on two threads and on one, and its growth with the number of edges (4 to 30,000).
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use fcgrasp::Polygon;
@@ -43,21 +43,33 @@ fn spiral(n: usize) -> Vec<[f64; 2]> {
 }
 
 fn benches(c: &mut Criterion) {
-    let mut group = c.benchmark_group("polygon_new");
-    for n in [1_000usize, 10_000] {
-        for (name, vertices) in [
-            ("regular", regular(n)),
-            ("comb", comb(n)),
-            ("spiral", spiral(n)),
-        ] {
-            assert!(Polygon::new(&vertices).is_ok(), "{name} {n} is simple");
-            group.throughput(Throughput::Elements(vertices.len() as u64));
-            group.bench_with_input(BenchmarkId::new(name, n), &vertices, |b, v| {
-                b.iter(|| Polygon::new(black_box(v)))
-            });
+    // From 512 vertices the sweep runs beside the build on a worker of the pool; in a
+    // pool of one thread the two halves run one after the other.
+    let one_thread = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a pool of one thread");
+    for (group_name, pool) in [
+        ("polygon_new", None),
+        ("polygon_new_one_thread", Some(&one_thread)),
+    ] {
+        let mut group = c.benchmark_group(group_name);
+        for n in [1_000usize, 10_000] {
+            for (name, vertices) in [
+                ("regular", regular(n)),
+                ("comb", comb(n)),
+                ("spiral", spiral(n)),
+            ] {
+                assert!(Polygon::new(&vertices).is_ok(), "{name} {n} is simple");
+                group.throughput(Throughput::Elements(vertices.len() as u64));
+                group.bench_with_input(BenchmarkId::new(name, n), &vertices, |b, v| match pool {
+                    None => b.iter(|| Polygon::new(black_box(v))),
+                    Some(pool) => pool.install(|| b.iter(|| Polygon::new(black_box(v)))),
+                });
+            }
         }
+        group.finish();
     }
-    group.finish();
     // How the cost grows with the number of edges (per vertex: the throughput).
     let mut growth = c.benchmark_group("polygon_new_growth");
     for n in [4usize, 10, 100, 1_000, 10_000] {

@@ -5,7 +5,8 @@ use super::project::{Boundary, BoundaryProjection, EdgeFrame, DIRECT_PROJECTION_
 use super::validate;
 use crate::error::{short, Error, Result};
 use nalgebra::{Point2, Vector2};
-use std::sync::OnceLock;
+use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
+use std::sync::{Arc, Condvar, Mutex, OnceLock, PoisonError};
 
 /// A simple polygon (no self-intersections), in the caller's vertex order.
 ///
@@ -69,15 +70,87 @@ pub(crate) fn parameter_on_arc(arc: f64, start: f64, inverse_length: f64) -> f64
 /// longest check, [`validate::crossings`]) on the calling thread while a worker of
 /// the rayon pool checks the rest and builds the polygon: below it, handing the work
 /// over costs about what it saves (measured in benches/README.md).
-const SWEEP_BESIDE_THE_BUILD: usize = 512;
+const SWEEP_BESIDE_THE_BUILD: usize = 1000;
+
+/// The build of [`sweep_beside_the_build`], handed to a worker of the pool: whoever
+/// claims it first (the worker when it starts, or the caller once its sweep is done)
+/// runs it.
+struct HandedBuild {
+    claimed: AtomicBool,
+    /// The worker's result (or its panic), once it has claimed and run the build:
+    /// `None` inside if the vertices were gone (they cannot be: the caller keeps them
+    /// while it waits), and the caller builds.
+    result: Mutex<Option<std::thread::Result<Option<validate::Staged<Polygon>>>>>,
+    finished: Condvar,
+}
+
+/// [`validate::crossings`] and [`Polygon::frame_and_build`] of `points`, side by side:
+/// the sweep on the calling thread, the build on a worker of the rayon pool when one
+/// starts it before the sweep is done, else on the calling thread after the sweep (a
+/// worker that has slept can take milliseconds to wake; the caller never waits for
+/// one that has not started). The vertices come back for the polygon to keep.
+fn sweep_beside_the_build(
+    points: Vec<Point2<f64>>,
+) -> (
+    Vec<Point2<f64>>,
+    validate::Staged<()>,
+    validate::Staged<Polygon>,
+) {
+    let points = Arc::new(points);
+    let handed = Arc::new(HandedBuild {
+        claimed: AtomicBool::new(false),
+        result: Mutex::new(None),
+        finished: Condvar::new(),
+    });
+    {
+        // The worker holds the vertices only while it builds, so that the caller can
+        // take them back unshared.
+        let (weak, handed) = (Arc::downgrade(&points), Arc::clone(&handed));
+        rayon::spawn(move || {
+            if handed.claimed.swap(true, AtomicOrdering::AcqRel) {
+                return;
+            }
+            let built = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                weak.upgrade()
+                    .map(|points| Polygon::frame_and_build(&points))
+            }));
+            *handed.result.lock().unwrap_or_else(PoisonError::into_inner) = Some(built);
+            handed.finished.notify_one();
+        });
+    }
+    let crossed = validate::crossings(&points);
+    let built = if handed.claimed.swap(true, AtomicOrdering::AcqRel) {
+        // A worker is building: wait for it.
+        let mut result = handed.result.lock().unwrap_or_else(PoisonError::into_inner);
+        let outcome = loop {
+            if let Some(outcome) = result.take() {
+                break outcome;
+            }
+            result = handed
+                .finished
+                .wait(result)
+                .unwrap_or_else(PoisonError::into_inner);
+        };
+        drop(result);
+        match outcome {
+            Ok(Some(built)) => built,
+            Ok(None) => Polygon::frame_and_build(&points),
+            Err(panic) => std::panic::resume_unwind(panic),
+        }
+    } else {
+        Polygon::frame_and_build(&points)
+    };
+    let points = Arc::try_unwrap(points).unwrap_or_else(|shared| shared.to_vec());
+    (points, crossed, built)
+}
 
 impl Polygon {
     /// Validates `vertices` and builds the polygon.
     ///
     /// A closing vertex equal to the first one is dropped. Collinear consecutive edges
-    /// are allowed. A polygon of 512 vertices or more is checked on two threads: the
-    /// edges are swept on the calling thread while a worker of the rayon pool builds
-    /// the rest (the same polygon, the same first fault).
+    /// are allowed. A polygon of 1,000 vertices or more sweeps its edges on the calling
+    /// thread while a worker of the rayon pool, if one starts in time, checks and
+    /// builds the rest (the same polygon, the same first fault).
     ///
     /// # Errors
     /// [`Error::InvalidPolygon`] naming the vertex or edges at fault for: a
@@ -95,29 +168,26 @@ impl Polygon {
     /// ```
     pub fn new(vertices: &[[f64; 2]]) -> Result<Polygon> {
         let points = validate::vertex_points(vertices)?;
-        let built = || {
-            let frame = validate::frame(&points)?;
-            validate::at(
-                validate::Stage::Built,
-                Polygon::without_vertices(&points, &frame),
-            )
-        };
-        let (crossed, built) = if points.len() < SWEEP_BESIDE_THE_BUILD {
-            (validate::crossings(&points), built())
+        let (points, crossed, built) = if points.len() < SWEEP_BESIDE_THE_BUILD {
+            let crossed = validate::crossings(&points);
+            let built = Polygon::frame_and_build(&points);
+            (points, crossed, built)
         } else {
-            // The halves need nothing from each other: this thread sweeps (the longer
-            // half) while a worker of the pool checks the frame and builds the rest. A
-            // polygon built from vertices that fail the sweep is dropped.
-            let mut beside = None;
-            let crossed = rayon::in_place_scope(|scope| {
-                scope.spawn(|_| beside = Some(built()));
-                validate::crossings(&points)
-            });
-            (crossed, beside.unwrap_or_else(built))
+            sweep_beside_the_build(points)
         };
         let mut polygon = validate::first_fault(crossed, built)?;
         polygon.vertices = points;
         Ok(polygon)
+    }
+
+    /// The half of the checks that is not the sweep ([`validate::frame`]), then
+    /// everything of the polygon but its vertices ([`Polygon::without_vertices`]).
+    fn frame_and_build(points: &[Point2<f64>]) -> validate::Staged<Polygon> {
+        let frame = validate::frame(points)?;
+        validate::at(
+            validate::Stage::Built,
+            Polygon::without_vertices(points, &frame),
+        )
     }
 
     /// Everything of the polygon of `pts` but the vertices themselves (left empty,
@@ -623,6 +693,65 @@ mod tests {
             assert!(polygon.centroid().coords.norm() < 1e-12, "{n}");
             assert_eq!(polygon.cumulative.len(), n + 1);
         }
+    }
+
+    /// Large polygons built inside a pool of one thread (the caller claims the build
+    /// back), from many pool tasks at once and from threads outside the pool: each the
+    /// polygon built on one thread, field by field, and the faults the same.
+    #[test]
+    fn large_polygons_are_the_same_from_any_thread() {
+        use rayon::prelude::*;
+        let n = 3 * SWEEP_BESIDE_THE_BUILD;
+        let base = regular(n);
+        let valid = validate::simple_polygon(&base).unwrap();
+        let same = |polygon: &Polygon| {
+            assert_eq!(polygon.vertices, valid.points);
+            assert_eq!(polygon.signed_area, 0.5 * valid.twice_area);
+            assert_eq!(polygon.cumulative.len(), n + 1);
+            assert!(polygon.is_convex() && polygon.is_ccw());
+        };
+        let reference = Polygon::new(&base).unwrap();
+        same(&reference);
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let inside = one.install(|| Polygon::new(&base)).unwrap();
+        same(&inside);
+        assert_eq!(
+            (inside.centroid(), inside.rho()),
+            (reference.centroid(), reference.rho())
+        );
+        let many: Vec<Polygon> = (0..24)
+            .into_par_iter()
+            .map(|_| Polygon::new(&base).unwrap())
+            .collect();
+        let outside: Vec<Polygon> = std::thread::scope(|scope| {
+            let handles: Vec<_> = (0..4)
+                .map(|_| scope.spawn(|| Polygon::new(&base).unwrap()))
+                .collect();
+            handles.into_iter().map(|h| h.join().unwrap()).collect()
+        });
+        for polygon in many.iter().chain(&outside) {
+            same(polygon);
+            assert_eq!(polygon.perimeter(), reference.perimeter());
+            assert_eq!(polygon.centroid(), reference.centroid());
+        }
+        let mut crossing = base.clone();
+        crossing[7] = [-12.0, 0.5];
+        let expected = match Polygon::new(&crossing) {
+            Err(Error::InvalidPolygon(m)) => m,
+            _ => panic!("the crossing polygon is invalid"),
+        };
+        assert!(expected.contains("intersect"), "{expected}");
+        let faults: Vec<String> = (0..8)
+            .into_par_iter()
+            .map(|_| match one.install(|| Polygon::new(&crossing)) {
+                Err(Error::InvalidPolygon(m)) => m,
+                _ => String::new(),
+            })
+            .collect();
+        assert!(faults.iter().all(|m| *m == expected), "{faults:?}");
     }
 
     #[test]
