@@ -51,15 +51,30 @@ pub fn signed_area(pts: &[Point2<f64>]) -> f64 {
 /// assert_eq!(area_centroid(&square, square[0], 1.0), (8.0, Point2::new(1.0, 1.0)));
 /// ```
 pub fn area_centroid(pts: &[Point2<f64>], origin: Point2<f64>, scale: f64) -> (f64, Point2<f64>) {
-    let n = pts.len();
+    // Dividing by a power of two is multiplying by its inverse, exactly (both are the
+    // same real number, rounded once); a product is several times cheaper.
+    let inverse = 1.0 / scale;
+    let power_of_two = scale.is_normal() && inverse.is_normal() && scale.to_bits() << 12 == 0;
+    let in_units = |p: &Point2<f64>| {
+        let d = p - origin;
+        if power_of_two {
+            d * inverse
+        } else {
+            d / scale
+        }
+    };
     let (mut a2, mut cx, mut cy) = (0.0, 0.0, 0.0);
-    for i in 0..n {
-        let p = (pts[i] - origin) / scale;
-        let q = (pts[(i + 1) % n] - origin) / scale;
+    let Some(first) = pts.first().map(in_units) else {
+        return (0.0, Point2::new(f64::NAN, f64::NAN));
+    };
+    // The edges in order, from vertex 0 to 1 to the one from the last vertex to 0.
+    let mut p = first;
+    for q in pts[1..].iter().map(in_units).chain(std::iter::once(first)) {
         let cross = p.perp(&q);
         a2 += cross;
         cx += (p.x + q.x) * cross;
         cy += (p.y + q.y) * cross;
+        p = q;
     }
     (
         a2,
@@ -125,6 +140,57 @@ mod tests {
 
     fn points(v: &[[f64; 2]]) -> Vec<Point2<f64>> {
         v.iter().map(|&[x, y]| Point2::new(x, y)).collect()
+    }
+
+    /// The definition: each point divided by the scale, the edges in order.
+    fn area_centroid_by_division(
+        pts: &[Point2<f64>],
+        origin: Point2<f64>,
+        scale: f64,
+    ) -> (f64, Point2<f64>) {
+        let n = pts.len();
+        let (mut a2, mut cx, mut cy) = (0.0, 0.0, 0.0);
+        for i in 0..n {
+            let p = (pts[i] - origin) / scale;
+            let q = (pts[(i + 1) % n] - origin) / scale;
+            let cross = p.perp(&q);
+            a2 += cross;
+            cx += (p.x + q.x) * cross;
+            cy += (p.y + q.y) * cross;
+        }
+        (
+            a2,
+            origin + Vector2::new(cx / (3.0 * a2), cy / (3.0 * a2)) * scale,
+        )
+    }
+
+    /// Random star polygons at scales from 1e-120 to 1e90, in units of a power of two
+    /// near their size and of other scales: the same bits as dividing each point.
+    #[test]
+    fn area_centroid_is_the_divided_sum_bit_for_bit() {
+        let mut rng = crate::test_support::Lcg::new(5);
+        for case in 0..400 {
+            let size = 10f64.powi(-120 + (case % 22) * 10);
+            let n = 3 + case as usize % 40;
+            let pts: Vec<Point2<f64>> = (0..n)
+                .map(|k| {
+                    let a = std::f64::consts::TAU * (k as f64 + 0.3 * rng.signed()) / n as f64;
+                    let r = size * (1.0 + 0.5 * rng.signed());
+                    Point2::new(3.0 * size + r * a.cos(), r * a.sin())
+                })
+                .collect();
+            let origin = pts[case as usize % n];
+            let unit = 2f64.powi(size.log2().round() as i32);
+            for scale in [unit, 0.75 * unit, size, 1.0] {
+                let (a2, c) = area_centroid(&pts, origin, scale);
+                let (b2, d) = area_centroid_by_division(&pts, origin, scale);
+                assert_eq!(a2.to_bits(), b2.to_bits(), "{case} {scale}");
+                assert_eq!(
+                    (c.x.to_bits(), c.y.to_bits()),
+                    (d.x.to_bits(), d.y.to_bits())
+                );
+            }
+        }
     }
 
     #[test]
