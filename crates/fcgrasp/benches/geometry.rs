@@ -43,8 +43,8 @@ fn spiral(n: usize) -> Vec<[f64; 2]> {
 }
 
 fn benches(c: &mut Criterion) {
-    // From 512 vertices the sweep runs beside the build on a worker of the pool; in a
-    // pool of one thread the two halves run one after the other.
+    // From 1,000 vertices the sweep runs beside the build on a helper thread; on a
+    // worker of a pool (here one of one thread) the two halves run one after the other.
     let one_thread = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()

@@ -67,13 +67,13 @@ pub(crate) fn parameter_on_arc(arc: f64, start: f64, inverse_length: f64) -> f64
 }
 
 /// Polygons of at least this many vertices sweep their edges for touching pairs (the
-/// longest check, [`validate::crossings`]) on the calling thread while a worker of
-/// the rayon pool checks the rest and builds the polygon: below it, handing the work
-/// over costs about what it saves (measured in benches/README.md).
+/// longest check, [`validate::crossings`]) on the calling thread while a helper
+/// thread checks the rest and builds the polygon ([`build_helper`]): below it, waking
+/// the helper costs about what it saves (measured in benches/README.md).
 const SWEEP_BESIDE_THE_BUILD: usize = 1000;
 
-/// The build of [`sweep_beside_the_build`], handed to a worker of the pool: whoever
-/// claims it first (the worker when it starts, or the caller once its sweep is done)
+/// The build of [`sweep_beside_the_build`], handed to the helper thread: whoever
+/// claims it first (the helper when it starts, or the caller once its sweep is done)
 /// runs it.
 struct HandedBuild {
     claimed: AtomicBool,
@@ -84,13 +84,39 @@ struct HandedBuild {
     finished: Condvar,
 }
 
+/// The thread that builds a large polygon beside its sweep: a pool of one thread of
+/// its own, so that the caller and it are two threads, no more (a worker of the
+/// global pool would wake its siblings, which then contend for the cores); none on a
+/// machine of one core, or when the calling thread is a worker of a rayon pool (a
+/// batch: its threads have polygons of their own to build).
+fn build_helper() -> Option<&'static rayon::ThreadPool> {
+    static HELPER: OnceLock<Option<rayon::ThreadPool>> = OnceLock::new();
+    if rayon::current_thread_index().is_some() {
+        return None;
+    }
+    HELPER
+        .get_or_init(|| {
+            let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+            if cores < 2 {
+                return None;
+            }
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(1)
+                .thread_name(|_| "fcgrasp-polygon-build".to_string())
+                .build()
+                .ok()
+        })
+        .as_ref()
+}
+
 /// [`validate::crossings`] and [`Polygon::frame_and_build`] of `points`, side by side:
-/// the sweep on the calling thread, the build on a worker of the rayon pool when one
-/// starts it before the sweep is done, else on the calling thread after the sweep (a
-/// worker that has slept can take milliseconds to wake; the caller never waits for
-/// one that has not started). The vertices come back for the polygon to keep.
+/// the sweep on the calling thread, the build on `helper`'s thread when it starts it
+/// before the sweep is done, else on the calling thread after the sweep (a thread
+/// that has slept can take milliseconds to wake; the caller never waits for one that
+/// has not started). The vertices come back for the polygon to keep.
 fn sweep_beside_the_build(
     points: Vec<Point2<f64>>,
+    helper: &rayon::ThreadPool,
 ) -> (
     Vec<Point2<f64>>,
     validate::Staged<()>,
@@ -106,7 +132,7 @@ fn sweep_beside_the_build(
         // The worker holds the vertices only while it builds, so that the caller can
         // take them back unshared.
         let (weak, handed) = (Arc::downgrade(&points), Arc::clone(&handed));
-        rayon::spawn(move || {
+        helper.spawn(move || {
             if handed.claimed.swap(true, AtomicOrdering::AcqRel) {
                 return;
             }
@@ -148,9 +174,10 @@ impl Polygon {
     /// Validates `vertices` and builds the polygon.
     ///
     /// A closing vertex equal to the first one is dropped. Collinear consecutive edges
-    /// are allowed. A polygon of 1,000 vertices or more sweeps its edges on the calling
-    /// thread while a worker of the rayon pool, if one starts in time, checks and
-    /// builds the rest (the same polygon, the same first fault).
+    /// are allowed. A polygon of 1,000 vertices or more, built outside a rayon pool on
+    /// a machine of several cores, sweeps its edges on the calling thread while a
+    /// helper thread, if it starts in time, checks and builds the rest (the same
+    /// polygon, the same first fault).
     ///
     /// # Errors
     /// [`Error::InvalidPolygon`] naming the vertex or edges at fault for: a
@@ -168,12 +195,18 @@ impl Polygon {
     /// ```
     pub fn new(vertices: &[[f64; 2]]) -> Result<Polygon> {
         let points = validate::vertex_points(vertices)?;
-        let (points, crossed, built) = if points.len() < SWEEP_BESIDE_THE_BUILD {
-            let crossed = validate::crossings(&points);
-            let built = Polygon::frame_and_build(&points);
-            (points, crossed, built)
+        let helper = if points.len() < SWEEP_BESIDE_THE_BUILD {
+            None
         } else {
-            sweep_beside_the_build(points)
+            build_helper()
+        };
+        let (points, crossed, built) = match helper {
+            Some(helper) => sweep_beside_the_build(points, helper),
+            None => {
+                let crossed = validate::crossings(&points);
+                let built = Polygon::frame_and_build(&points);
+                (points, crossed, built)
+            }
         };
         let mut polygon = validate::first_fault(crossed, built)?;
         polygon.vertices = points;
@@ -695,9 +728,10 @@ mod tests {
         }
     }
 
-    /// Large polygons built inside a pool of one thread (the caller claims the build
-    /// back), from many pool tasks at once and from threads outside the pool: each the
-    /// polygon built on one thread, field by field, and the faults the same.
+    /// Large polygons built inside a pool of one thread and from many pool tasks at
+    /// once (on the calling thread), and from several threads outside any pool at once
+    /// (sharing the helper, which each may claim back): each the polygon built on one
+    /// thread, field by field, and the faults the same.
     #[test]
     fn large_polygons_are_the_same_from_any_thread() {
         use rayon::prelude::*;
@@ -744,13 +778,19 @@ mod tests {
             _ => panic!("the crossing polygon is invalid"),
         };
         assert!(expected.contains("intersect"), "{expected}");
-        let faults: Vec<String> = (0..8)
-            .into_par_iter()
-            .map(|_| match one.install(|| Polygon::new(&crossing)) {
-                Err(Error::InvalidPolygon(m)) => m,
-                _ => String::new(),
-            })
-            .collect();
+        let fault = |v: &[[f64; 2]]| match Polygon::new(v) {
+            Err(Error::InvalidPolygon(m)) => m,
+            _ => String::new(),
+        };
+        let mut faults: Vec<String> = (0..8).into_par_iter().map(|_| fault(&crossing)).collect();
+        faults.push(one.install(|| fault(&crossing)));
+        faults.extend(std::thread::scope(|scope| {
+            let handles: Vec<_> = (0..4).map(|_| scope.spawn(|| fault(&crossing))).collect();
+            handles
+                .into_iter()
+                .map(|h| h.join().unwrap())
+                .collect::<Vec<String>>()
+        }));
         assert!(faults.iter().all(|m| *m == expected), "{faults:?}");
     }
 
