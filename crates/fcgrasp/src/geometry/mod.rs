@@ -1,5 +1,6 @@
 //! Planar geometry: validated simple polygons (with holes), projection onto their boundary and helpers on point lists.
 
+mod beside;
 pub mod points;
 mod polygon;
 mod project;

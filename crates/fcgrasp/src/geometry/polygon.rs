@@ -1,12 +1,12 @@
 //! The `Polygon` type: a validated simple polygon, its mass properties (area, centroid, rho) and perimeter coordinates.
 
+use super::beside;
 use super::points::{area_centroid, orient};
 use super::project::{Boundary, BoundaryProjection, EdgeFrame, DIRECT_PROJECTION_LIMIT};
 use super::validate;
 use crate::error::{short, Error, Result};
 use nalgebra::{Point2, Vector2};
-use std::sync::atomic::{AtomicBool, Ordering as AtomicOrdering};
-use std::sync::{Arc, Condvar, Mutex, OnceLock, PoisonError};
+use std::sync::OnceLock;
 
 /// A simple polygon (no self-intersections), in the caller's vertex order.
 ///
@@ -66,110 +66,6 @@ pub(crate) fn parameter_on_arc(arc: f64, start: f64, inverse_length: f64) -> f64
     ((arc - start) * inverse_length).clamp(0.0, 1.0)
 }
 
-/// Polygons of at least this many vertices sweep their edges for touching pairs (the
-/// longest check, [`validate::crossings`]) on the calling thread while a helper
-/// thread checks the rest and builds the polygon ([`build_helper`]): below it, waking
-/// the helper costs about what it saves (measured in benches/README.md).
-const SWEEP_BESIDE_THE_BUILD: usize = 1000;
-
-/// The build of [`sweep_beside_the_build`], handed to the helper thread: whoever
-/// claims it first (the helper when it starts, or the caller once its sweep is done)
-/// runs it.
-struct HandedBuild {
-    claimed: AtomicBool,
-    /// The worker's result (or its panic), once it has claimed and run the build:
-    /// `None` inside if the vertices were gone (they cannot be: the caller keeps them
-    /// while it waits), and the caller builds.
-    result: Mutex<Option<std::thread::Result<Option<validate::Staged<Polygon>>>>>,
-    finished: Condvar,
-}
-
-/// The thread that builds a large polygon beside its sweep: a pool of one thread of
-/// its own, so that the caller and it are two threads, no more (a worker of the
-/// global pool would wake its siblings, which then contend for the cores); none on a
-/// machine of one core, or when the calling thread is a worker of a rayon pool (a
-/// batch: its threads have polygons of their own to build).
-fn build_helper() -> Option<&'static rayon::ThreadPool> {
-    static HELPER: OnceLock<Option<rayon::ThreadPool>> = OnceLock::new();
-    if rayon::current_thread_index().is_some() {
-        return None;
-    }
-    HELPER
-        .get_or_init(|| {
-            let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-            if cores < 2 {
-                return None;
-            }
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(1)
-                .thread_name(|_| "fcgrasp-polygon-build".to_string())
-                .build()
-                .ok()
-        })
-        .as_ref()
-}
-
-/// [`validate::crossings`] and [`Polygon::frame_and_build`] of `points`, side by side:
-/// the sweep on the calling thread, the build on `helper`'s thread when it starts it
-/// before the sweep is done, else on the calling thread after the sweep (a thread
-/// that has slept can take milliseconds to wake; the caller never waits for one that
-/// has not started). The vertices come back for the polygon to keep.
-fn sweep_beside_the_build(
-    points: Vec<Point2<f64>>,
-    helper: &rayon::ThreadPool,
-) -> (
-    Vec<Point2<f64>>,
-    validate::Staged<()>,
-    validate::Staged<Polygon>,
-) {
-    let points = Arc::new(points);
-    let handed = Arc::new(HandedBuild {
-        claimed: AtomicBool::new(false),
-        result: Mutex::new(None),
-        finished: Condvar::new(),
-    });
-    {
-        // The worker holds the vertices only while it builds, so that the caller can
-        // take them back unshared.
-        let (weak, handed) = (Arc::downgrade(&points), Arc::clone(&handed));
-        helper.spawn(move || {
-            if handed.claimed.swap(true, AtomicOrdering::AcqRel) {
-                return;
-            }
-            let built = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                weak.upgrade()
-                    .map(|points| Polygon::frame_and_build(&points))
-            }));
-            *handed.result.lock().unwrap_or_else(PoisonError::into_inner) = Some(built);
-            handed.finished.notify_one();
-        });
-    }
-    let crossed = validate::crossings(&points);
-    let built = if handed.claimed.swap(true, AtomicOrdering::AcqRel) {
-        // A worker is building: wait for it.
-        let mut result = handed.result.lock().unwrap_or_else(PoisonError::into_inner);
-        let outcome = loop {
-            if let Some(outcome) = result.take() {
-                break outcome;
-            }
-            result = handed
-                .finished
-                .wait(result)
-                .unwrap_or_else(PoisonError::into_inner);
-        };
-        drop(result);
-        match outcome {
-            Ok(Some(built)) => built,
-            Ok(None) => Polygon::frame_and_build(&points),
-            Err(panic) => std::panic::resume_unwind(panic),
-        }
-    } else {
-        Polygon::frame_and_build(&points)
-    };
-    let points = Arc::try_unwrap(points).unwrap_or_else(|shared| shared.to_vec());
-    (points, crossed, built)
-}
-
 impl Polygon {
     /// Validates `vertices` and builds the polygon.
     ///
@@ -195,13 +91,13 @@ impl Polygon {
     /// ```
     pub fn new(vertices: &[[f64; 2]]) -> Result<Polygon> {
         let points = validate::vertex_points(vertices)?;
-        let helper = if points.len() < SWEEP_BESIDE_THE_BUILD {
+        let helper = if points.len() < beside::SWEEP_BESIDE_THE_BUILD {
             None
         } else {
-            build_helper()
+            beside::build_helper()
         };
         let (points, crossed, built) = match helper {
-            Some(helper) => sweep_beside_the_build(points, helper),
+            Some(helper) => beside::sweep_beside_the_build(points, helper),
             None => {
                 let crossed = validate::crossings(&points);
                 let built = Polygon::frame_and_build(&points);
@@ -215,7 +111,7 @@ impl Polygon {
 
     /// The half of the checks that is not the sweep ([`validate::frame`]), then
     /// everything of the polygon but its vertices ([`Polygon::without_vertices`]).
-    fn frame_and_build(points: &[Point2<f64>]) -> validate::Staged<Polygon> {
+    pub(super) fn frame_and_build(points: &[Point2<f64>]) -> validate::Staged<Polygon> {
         let frame = validate::frame(points)?;
         validate::at(
             validate::Stage::Built,
@@ -692,7 +588,7 @@ mod tests {
                 other.map(|p| p.n_edges())
             ),
         };
-        for n in [40, 2 * SWEEP_BESIDE_THE_BUILD] {
+        for n in [40, 2 * beside::SWEEP_BESIDE_THE_BUILD] {
             let base = regular(n);
             // Vertex 5 pulled across the polygon: edges 4, 5 cross far edges.
             let mut crossing = base.clone();
@@ -735,7 +631,7 @@ mod tests {
     #[test]
     fn large_polygons_are_the_same_from_any_thread() {
         use rayon::prelude::*;
-        let n = 3 * SWEEP_BESIDE_THE_BUILD;
+        let n = 3 * beside::SWEEP_BESIDE_THE_BUILD;
         let base = regular(n);
         let valid = validate::simple_polygon(&base).unwrap();
         let same = |polygon: &Polygon| {
