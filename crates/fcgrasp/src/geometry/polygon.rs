@@ -100,8 +100,13 @@ impl Polygon {
             Some(helper) => beside::sweep_beside_the_build(points, helper),
             None => {
                 let crossed = validate::crossings(&points);
+                if crossed.is_err() {
+                    // No build for vertices that fail the sweep: the frame alone
+                    // says whether a fault of its own comes first.
+                    validate::first_fault(crossed, validate::frame(&points).map(|_| ()))?;
+                }
                 let built = Polygon::frame_and_build(&points);
-                (points, crossed, built)
+                (points, Ok(()), built)
             }
         };
         let mut polygon = validate::first_fault(crossed, built)?;
@@ -121,8 +126,9 @@ impl Polygon {
 
     /// Everything of the polygon of `pts` but the vertices themselves (left empty,
     /// for [`Polygon::new`] to move in): its mass properties, edge frames and
-    /// perimeter coordinates, from points that passed [`validate::frame`] (finite
-    /// whether or not they pass [`validate::crossings`]).
+    /// perimeter coordinates, from points that passed [`validate::frame`] (without a
+    /// panic whether or not they pass [`validate::crossings`]; on points that fail it,
+    /// the result, or the error, is dropped for the crossing fault).
     fn without_vertices(pts: &[Point2<f64>], frame: &validate::Frame) -> Result<Polygon> {
         let validate::Frame {
             lower: lo,
@@ -607,6 +613,16 @@ mod tests {
             with_repeat[n / 2 + 4] = with_repeat[n / 2];
             let m = message(&with_repeat);
             assert!(m.contains("are the same point"), "{n}: {m}");
+            // ... and an edge (nearly) zero besides: the repeated vertex comes first
+            // (the sweep's half names the earlier fault).
+            let mut repeat_and_short = with_repeat.clone();
+            let [x, y] = repeat_and_short[n / 2 + 9];
+            repeat_and_short[n / 2 + 10] = [x + 1e-14, y];
+            let m = message(&repeat_and_short);
+            assert!(m.contains("are the same point"), "{n}: {m}");
+            let mut short_only = base.clone();
+            short_only[n / 2 + 10] = [x + 1e-14, y];
+            assert!(message(&short_only).contains("(nearly) zero length"), "{n}");
             // ... with an edge (nearly) zero against the extent: that is reported.
             let mut with_short = crossing.clone();
             with_short[n / 2 + 3] = [with_short[n / 2 + 2][0] + 1e-14, with_short[n / 2 + 2][1]];
@@ -627,7 +643,7 @@ mod tests {
     /// Large polygons built inside a pool of one thread and from many pool tasks at
     /// once (on the calling thread), and from several threads outside any pool at once
     /// (sharing the helper, which each may claim back): each the polygon built on one
-    /// thread, field by field, and the faults the same.
+    /// thread (its vertices, area, centroid, rho, perimeter), and the faults the same.
     #[test]
     fn large_polygons_are_the_same_from_any_thread() {
         use rayon::prelude::*;

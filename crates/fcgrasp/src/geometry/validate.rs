@@ -112,8 +112,9 @@ pub(super) fn vertex_points(vertices: &[[f64; 2]]) -> Result<Vec<Point2<f64>>> {
 
 /// The stages about edge lengths, extent and area ([`Stage::ZeroLength`],
 /// [`Stage::Extent`], [`Stage::Area`]) of [`vertex_points`]' points. Points that pass
-/// have edges no shorter than the limit and an area, so whatever is computed from
-/// them is finite, whether or not [`crossings`] passes.
+/// have edges no shorter than the limit and an area, so the polygon can be built
+/// from them without a panic whether or not [`crossings`] passes (on points that fail
+/// it, what the build gives is dropped for the crossing fault).
 pub(super) fn frame(points: &[Point2<f64>]) -> Staged<Frame> {
     at(Stage::ZeroLength, check_zero_length_edges(points))?;
     let (lower, diagonal) = at(Stage::Extent, extent(points))?;
