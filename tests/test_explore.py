@@ -110,9 +110,17 @@ def test_load_a_vertices_file_and_a_photo(server, tmp_path):
     assert abs(np.ptp(v[:, 0]) - 50) < 2 and abs(np.ptp(v[:, 1]) - 30) < 2
 
 
+def _default_sigint() -> None:
+    # A shell that starts the tests in the background without job control ignores
+    # SIGINT for them, and an ignored signal stays ignored in a child: give the
+    # command the disposition a terminal gives it.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_ctrl_c_stops_the_command_cleanly():
     proc = subprocess.Popen([sys.executable, "-m", "fcgrasp", "explore", "square", "--no-browser"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_default_sigint)
     try:
         line = proc.stdout.readline()
         assert "http://127.0.0.1:" in line
