@@ -6,12 +6,16 @@ use nalgebra::{Point2, Vector2, Vector3};
 use std::ops::{Add, Mul, Sub};
 
 /// The frame that turns forces into wrenches: the torque origin `c` and scale `rho`.
+///
+/// Its fields are read through [`WrenchFrame::centroid`] and [`WrenchFrame::rho`]:
+/// the frame keeps `1 / rho` beside `rho`, so a frame is only ever made whole, by
+/// [`WrenchFrame::new`] or [`WrenchFrame::of`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WrenchFrame {
     /// Torque reference point (the polygon's area centroid).
-    pub centroid: Point2<f64>,
+    centroid: Point2<f64>,
     /// Torque scale (the polygon's `rho`).
-    pub rho: f64,
+    rho: f64,
     /// `1 / rho`, computed once: a torque is multiplied by it (a division costs
     /// several multiplications' time on the GA's hot path).
     inverse_rho: f64,
@@ -25,7 +29,7 @@ impl WrenchFrame {
     /// use fcgrasp::WrenchFrame;
     /// use nalgebra::Point2;
     /// let frame = WrenchFrame::new(Point2::new(1.0, 2.0), 4.0);
-    /// assert_eq!((frame.centroid, frame.rho), (Point2::new(1.0, 2.0), 4.0));
+    /// assert_eq!((frame.centroid(), frame.rho()), (Point2::new(1.0, 2.0), 4.0));
     /// ```
     pub fn new(centroid: Point2<f64>, rho: f64) -> Self {
         WrenchFrame {
@@ -33,6 +37,30 @@ impl WrenchFrame {
             rho,
             inverse_rho: 1.0 / rho,
         }
+    }
+
+    /// The torque reference point (a polygon's area centroid).
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{Polygon, WrenchFrame};
+    /// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+    /// assert_eq!(WrenchFrame::of(&square).centroid(), square.centroid());
+    /// ```
+    pub fn centroid(&self) -> Point2<f64> {
+        self.centroid
+    }
+
+    /// The torque scale (a polygon's `rho`).
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{Polygon, WrenchFrame};
+    /// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+    /// assert_eq!(WrenchFrame::of(&square).rho(), square.rho());
+    /// ```
+    pub fn rho(&self) -> f64 {
+        self.rho
     }
 
     /// The frame of a polygon.

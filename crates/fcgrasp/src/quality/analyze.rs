@@ -137,7 +137,7 @@ pub fn analyze(
     let (required_friction, forces) = required_friction(polygon, contacts);
     let points: Vec<Point2<f64>> = contacts.iter().map(|c| c.point).collect();
     let focus = forces.as_ref().and_then(|f| focus(&points, f));
-    let focus_offset = focus.map_or(f64::NAN, |f| (f - frame.centroid).norm() / frame.rho);
+    let focus_offset = focus.map_or(f64::NAN, |f| (f - frame.centroid()).norm() / frame.rho());
     let margins: Vec<f64> = contacts.iter().map(|c| (2.0 * c.t - 1.0).abs()).collect();
     let approachable = approach::approachable(polygon, contacts, &options.finger);
     let grasping_margin = margins.iter().sum::<f64>() / margins.len() as f64;
@@ -149,9 +149,9 @@ pub fn analyze(
         Some(f) if contacts.len() == 3 => q2_force_arrangement(f),
         _ => f64::NAN,
     };
-    let eta = options.finger_extension.unwrap_or(frame.rho);
+    let eta = options.finger_extension.unwrap_or(frame.rho());
     let q3 = focus.map_or(f64::NAN, |f| {
-        let deviation = (frame.centroid - f).norm();
+        let deviation = (frame.centroid() - f).norm();
         if mu > 0.0 {
             deviation / (eta * mu / 2.0)
         } else if deviation == 0.0 {

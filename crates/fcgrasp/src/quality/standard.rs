@@ -202,7 +202,7 @@ pub fn contact_centroid_offset(frame: &WrenchFrame, contacts: &[Contact]) -> f64
     let mean = contacts.iter().fold(Vector3::zeros(), |s, c| {
         s + Vector3::new(c.point.x, c.point.y, 0.0)
     }) / k;
-    (Point2::new(mean.x, mean.y) - frame.centroid).norm() / frame.rho
+    (Point2::new(mean.x, mean.y) - frame.centroid()).norm() / frame.rho()
 }
 
 /// Checks an external wrench: 3 finite numbers.
