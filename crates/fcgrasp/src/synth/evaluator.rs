@@ -277,11 +277,42 @@ impl<'a> Evaluator<'a> {
         }
     }
 
-    /// [`Evaluator::evaluate_here`] of individuals of `K` genes, [`PLACED_TOGETHER`]
-    /// at a time: their contacts are placed first, then their fitness is taken, so
-    /// that the placements (short, independent chains of dependent operations)
-    /// overlap in the processor instead of each waiting for the sign test before it.
-    fn evaluate_each<const K: usize>(
+    /// [`Evaluator::place`] of one individual of `K` genes with `C` wrenches a
+    /// contact, into fixed slots: the same wrenches, margins and `(edge, t, s)`
+    /// (kept when `keep`), with every length known where it is compiled.
+    #[inline(always)]
+    fn place_fixed<const K: usize, const C: usize>(
+        &self,
+        genes: &[f64; K],
+        wrenches: &mut [Vector3<f64>; SMALL_GRASP],
+        located: &mut [(usize, f64, f64); K],
+        keep: bool,
+    ) -> f64 {
+        let polygon = self.polygon;
+        let mut margin = 0.0;
+        for i in 0..K {
+            // As `place`.
+            let (edge, arc) = polygon.edge_at(genes[i]);
+            let row = &self.edges[edge];
+            let (start, length) = row.arc;
+            let t = parameter_on_arc(arc, start, row.inverse_length)
+                .clamp(row.lowest, 1.0 - row.lowest);
+            margin += (2.0 * t - 1.0).abs();
+            if keep {
+                located[i] = (edge, t, polygon.coordinate_on_arc(start, length, t));
+            }
+            row.cone
+                .write_wrenches(&self.frame, t, &mut wrenches[i * C..(i + 1) * C]);
+        }
+        margin
+    }
+
+    /// [`Evaluator::evaluate_here`] of individuals of `K` genes with `C` wrenches a
+    /// contact (`K C <= SMALL_GRASP`), [`PLACED_TOGETHER`] at a time: their contacts
+    /// are placed first, then their fitness is taken, so that the placements (short,
+    /// independent chains of dependent operations) overlap in the processor instead
+    /// of each waiting for the sign test before it.
+    fn evaluate_each<const K: usize, const C: usize>(
         &self,
         population: &[f64],
         fitness: &mut [f64],
@@ -292,9 +323,9 @@ impl<'a> Evaluator<'a> {
         let mut wrenches = [[Vector3::zeros(); SMALL_GRASP]; PLACED_TOGETHER];
         let mut located = [[(0, 0.0, 0.0); K]; PLACED_TOGETHER];
         let mut margins = [0.0; PLACED_TOGETHER];
-        let cone = self.cone;
         // The contacts' `(edge, t, s)` are kept only when the run checks a limit.
-        let kept = if self.limited() { K } else { 0 };
+        let keep = self.limited();
+        let kept = if keep { K } else { 0 };
         for (values, block) in fitness
             .chunks_mut(PLACED_TOGETHER)
             .zip(individuals.chunks(PLACED_TOGETHER))
@@ -305,8 +336,7 @@ impl<'a> Evaluator<'a> {
                 .zip(&mut located)
                 .zip(&mut margins)
             {
-                let located = &mut located[..kept];
-                *margin = self.place(genes, &mut wrenches[..K * cone], located);
+                *margin = self.place_fixed::<K, C>(genes, wrenches, located, keep);
             }
             for ((((value, genes), wrenches), located), &margin) in values
                 .iter_mut()
@@ -315,11 +345,10 @@ impl<'a> Evaluator<'a> {
                 .zip(&located)
                 .zip(&margins)
             {
-                let located = &located[..kept];
                 *value = self.value(
                     genes,
-                    &wrenches[..K * cone],
-                    located,
+                    &wrenches[..K * C],
+                    &located[..kept],
                     margin,
                     &mut scratch.contacts,
                 );
@@ -334,13 +363,14 @@ impl<'a> Evaluator<'a> {
         fitness: &mut [f64],
         scratch: &mut Scratch,
     ) {
-        let genes = self.options.fingers;
-        let small = genes * self.cone <= SMALL_GRASP;
-        match genes {
-            2 if small => self.evaluate_each::<2>(population, fitness, scratch),
-            3 if small => self.evaluate_each::<3>(population, fitness, scratch),
-            4 if small => self.evaluate_each::<4>(population, fitness, scratch),
-            _ => {
+        match (self.options.fingers, self.cone) {
+            (2, 2) => self.evaluate_each::<2, 2>(population, fitness, scratch),
+            (3, 2) => self.evaluate_each::<3, 2>(population, fitness, scratch),
+            (4, 2) => self.evaluate_each::<4, 2>(population, fitness, scratch),
+            (2, 1) => self.evaluate_each::<2, 1>(population, fitness, scratch),
+            (3, 1) => self.evaluate_each::<3, 1>(population, fitness, scratch),
+            (4, 1) => self.evaluate_each::<4, 1>(population, fitness, scratch),
+            (genes, _) => {
                 for (value, individual) in fitness.iter_mut().zip(population.chunks(genes)) {
                     *value = self.fitness(individual, scratch);
                 }
