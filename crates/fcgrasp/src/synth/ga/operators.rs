@@ -74,6 +74,7 @@ pub fn blend(rng: &mut Pcg64Mcg, a: &[f64], b: &[f64], child_a: &mut [f64], chil
 ///
 /// `knots` are the perimeter coordinates of the vertices followed by 1
 /// (`[0, s_1, ..., s_{n-1}, 1]`), or empty.
+#[inline(always)]
 pub fn mutate(
     rng: &mut Pcg64Mcg,
     genes: &mut [f64],
