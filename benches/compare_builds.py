@@ -14,9 +14,15 @@ polygons with 1 and 2 threads; the batched ``is_force_closure`` of 100,000 rando
 3-finger grasps of the decagon given as perimeter coordinates ``s=`` (on every core). Each worker also checks that its results are those of
 the other (same fitness and contacts for the same seeds).
 
+With ``--cpu N`` both workers run on CPU ``N`` only and the tasks that use more
+than one core are left out. On a VM whose virtual CPUs run at different speeds from
+minute to minute, a worker on each CPU can make one build look up to 1.6x slower
+than the other; pinned to one CPU, the same builds' ratios agree within a point or
+two from run to run.
+
 Usage::
 
-    python3 benches/compare_builds.py --before /tmp/fcgrasp-before [--repeat 21]
+    python3 benches/compare_builds.py --before /tmp/fcgrasp-before [--repeat 21] [--cpu 0]
 """
 
 from __future__ import annotations
@@ -88,12 +94,22 @@ TASKS = {
 }
 
 
-def start(path: str | None) -> subprocess.Popen:
+#: The tasks that use more than one core (left out under ``--cpu``).
+MULTI_CORE = {"nguyen_32", "solve_many_2", "batch_s"}
+
+
+def start(path: str | None, cpu: int | None) -> subprocess.Popen:
     env = dict(os.environ)
     if path is not None:
         env["PYTHONPATH"] = path + os.pathsep + env.get("PYTHONPATH", "")
+    pin = None if cpu is None else (lambda: os.sched_setaffinity(0, {cpu}))
     worker = subprocess.Popen(
-        [sys.executable, "-c", WORKER], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True, env=env
+        [sys.executable, "-c", WORKER],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        text=True,
+        env=env,
+        preexec_fn=pin,
     )
     assert worker.stdout is not None
     print(f"* {'before' if path else 'after'}: `{json.loads(worker.stdout.readline())['file']}`")
@@ -112,12 +128,19 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--before", required=True, help="directory holding the other build's fcgrasp package")
     p.add_argument("--repeat", type=int, default=21, help="seeds per solve timing (default 21; 5 for the slow tasks)")
+    p.add_argument("--cpu", type=int, help="run both workers on this CPU only (the one-core tasks alone)")
     args = p.parse_args()
-    workers = {"before": start(args.before), "after": start(None)}
+    if args.cpu is not None and args.cpu not in os.sched_getaffinity(0):
+        p.error(f"--cpu: CPU {args.cpu} is not one this process may use ({sorted(os.sched_getaffinity(0))})")
+    workers = {"before": start(args.before, args.cpu), "after": start(None, args.cpu)}
+    if args.cpu is not None:
+        print(f"* both workers on CPU {args.cpu}; left out: {', '.join(sorted(MULTI_CORE))}")
     print()
     print("| measure | before, median | after, median | after / before | same results |")
     print("|---|---:|---:|---:|---|")
     for task, label in TASKS.items():
+        if args.cpu is not None and task in MULTI_CORE:
+            continue
         quick = ("decagon", "decagon_0.7", "batch_s")
         repeat = args.repeat if task in quick else max(3, args.repeat // 4)
         times: dict[str, list[float]] = {"before": [], "after": []}
