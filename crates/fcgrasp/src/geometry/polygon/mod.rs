@@ -455,7 +455,15 @@ impl Polygon {
         }
         upper
     }
-    /// The boundary point at perimeter coordinate `s`.
+    /// The boundary point at perimeter coordinate `s` (wrapped into `[0, 1)`).
+    ///
+    /// # Example
+    /// ```
+    /// use nalgebra::Point2;
+    /// let square = fcgrasp::Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    /// assert_eq!(square.point_at(0.375), Point2::new(1.0, 0.5));
+    /// assert_eq!(square.point_at(1.125), Point2::new(0.5, 0.0));
+    /// ```
     pub fn point_at(&self, s: f64) -> Point2<f64> {
         let (edge, t) = self.locate(s);
         self.point_on_edge(edge, t)
