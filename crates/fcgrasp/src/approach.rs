@@ -196,6 +196,18 @@ fn overhangs_a_corner(polygon: &Polygon, contact: &Contact, half: f64) -> bool {
 }
 
 /// [`is_approachable`] for each contact.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{approach::{approachable, Finger}, Contact, Polygon};
+/// // The U of `is_approachable`: the slot x in [1, 2] is 2 deep.
+/// let u = Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap();
+/// let wall = Contact::on_edge(&u, 3, 0.5).unwrap(); // (2, 2): faces the wall x = 1
+/// let bottom = Contact::on_edge(&u, 4, 0.5).unwrap(); // (1.5, 1): open upwards
+/// let base = Contact::on_edge(&u, 0, 0.5).unwrap(); // (1.5, 0): open downwards
+/// let reach = approachable(&u, &[wall, bottom, base], &Finger::default());
+/// assert_eq!(reach, vec![false, true, true]);
+/// ```
 pub fn approachable(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> Vec<bool> {
     contacts
         .iter()
@@ -204,6 +216,20 @@ pub fn approachable(polygon: &Polygon, contacts: &[Contact], finger: &Finger) ->
 }
 
 /// How many of `contacts` the finger cannot reach.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{approach::{blocked_count, Finger}, Contact, Polygon};
+/// let u = Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap();
+/// let wall = Contact::on_edge(&u, 3, 0.5).unwrap(); // (2, 2): faces the wall x = 1
+/// let bottom = Contact::on_edge(&u, 4, 0.5).unwrap(); // (1.5, 1): slot bottom, 1 wide
+/// let base = Contact::on_edge(&u, 0, 0.5).unwrap(); // (1.5, 0): open downwards
+/// let contacts = [wall, bottom, base];
+/// // A line finger is stopped only by the facing wall.
+/// assert_eq!(blocked_count(&u, &contacts, &Finger::default()), 1);
+/// // A finger 1.5 wide does not fit in the slot either; the base (3 long) holds it.
+/// assert_eq!(blocked_count(&u, &contacts, &Finger { length: None, width: 1.5 }), 2);
+/// ```
 pub fn blocked_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> usize {
     contacts
         .iter()
@@ -240,6 +266,22 @@ pub fn is_reachable_from_above(polygon: &Polygon, contact: &Contact, finger: &Fi
 }
 
 /// [`is_reachable_from_above`] for each contact.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{approach::{reachable_from_above, Finger}, Contact, Polygon};
+/// let outer = [[0.0, 0.0], [6.0, 0.0], [6.0, 6.0], [0.0, 6.0]];
+/// let bore = vec![[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]]; // 2 across
+/// let part = Polygon::with_holes(&outer, &[bore]).unwrap();
+/// let inside = Contact::on_edge(&part, 4, 0.5).unwrap(); // (3, 2), on the bore
+/// let outside = Contact::on_edge(&part, 0, 0.5).unwrap(); // (3, 0), open below
+/// let contacts = [inside, outside];
+/// let finger = |width| Finger { length: None, width };
+/// // A tip of radius 0.75 centred at (3, 2.75) is 1 from the bore's sides.
+/// assert_eq!(reachable_from_above(&part, &contacts, &finger(1.5)), vec![true, true]);
+/// // Radius 1.25, centred at (3, 3.25): the sides (1 away) cut into it.
+/// assert_eq!(reachable_from_above(&part, &contacts, &finger(2.5)), vec![false, true]);
+/// ```
 pub fn reachable_from_above(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> Vec<bool> {
     contacts
         .iter()
@@ -248,6 +290,22 @@ pub fn reachable_from_above(polygon: &Polygon, contacts: &[Contact], finger: &Fi
 }
 
 /// How many of `contacts` a finger lowered from above cannot reach.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{approach::{blocked_from_above_count, Finger}, Contact, Polygon};
+/// let outer = [[0.0, 0.0], [6.0, 0.0], [6.0, 6.0], [0.0, 6.0]];
+/// let bore = vec![[2.0, 2.0], [4.0, 2.0], [4.0, 4.0], [2.0, 4.0]]; // 2 across
+/// let part = Polygon::with_holes(&outer, &[bore]).unwrap();
+/// let inside = Contact::on_edge(&part, 4, 0.5).unwrap(); // (3, 2), on the bore
+/// let outside = Contact::on_edge(&part, 0, 0.5).unwrap(); // (3, 0), open below
+/// let contacts = [inside, outside];
+/// let finger = |width| Finger { length: None, width };
+/// // Only the bore's contact, and only for a finger wider than the bore.
+/// assert_eq!(blocked_from_above_count(&part, &contacts, &finger(2.5)), 1);
+/// assert_eq!(blocked_from_above_count(&part, &contacts, &finger(1.5)), 0);
+/// assert_eq!(blocked_from_above_count(&part, &contacts, &finger(0.0)), 0);
+/// ```
 pub fn blocked_from_above_count(polygon: &Polygon, contacts: &[Contact], finger: &Finger) -> usize {
     contacts
         .iter()

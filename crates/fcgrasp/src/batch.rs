@@ -97,6 +97,15 @@ pub enum Placements<'a> {
 
 impl Placements<'_> {
     /// The number of contacts.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::batch::Placements;
+    /// assert_eq!(Placements::Points(&[[0.5, 0.0], [0.5, 1.0]]).len(), 2);
+    /// assert_eq!(Placements::Perimeter(&[0.1, 0.4, 0.6, 0.9]).len(), 4);
+    /// let edges = Placements::Edges { edges: &[0, 1, 2], t: &[0.5, 0.5, 0.5] };
+    /// assert_eq!(edges.len(), 3);
+    /// ```
     pub fn len(&self) -> usize {
         match self {
             Placements::Points(points) => points.len(),
@@ -106,6 +115,14 @@ impl Placements<'_> {
     }
 
     /// Whether there are no contacts.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::batch::Placements;
+    /// assert!(Placements::Perimeter(&[]).is_empty());
+    /// assert!(Placements::Edges { edges: &[], t: &[] }.is_empty());
+    /// assert!(!Placements::Points(&[[0.5, 0.0]]).is_empty());
+    /// ```
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

@@ -155,6 +155,15 @@ pub trait Column {
 }
 
 /// A column of one `kind`, required.
+///
+/// # Example
+/// ```
+/// use fcgrasp::record::{field, Kind};
+/// let mu = field("mu", Kind::Float, "Friction coefficient.", f64::NAN);
+/// assert_eq!((mu.name, mu.kind, mu.doc), ("mu", Kind::Float, "Friction coefficient."));
+/// assert!(!mu.optional && !mu.missing_as_rows && mu.nested.is_none());
+/// assert!(mu.null_means.is_nan());
+/// ```
 pub fn field(name: &'static str, kind: Kind, doc: &'static str, null_means: f64) -> Field {
     Field {
         name,

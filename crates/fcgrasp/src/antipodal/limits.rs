@@ -45,6 +45,16 @@ fn norm(a: Pt) -> f64 {
 
 impl Map {
     /// `d` at `t`.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::antipodal::limits::Map;
+    /// // The unit square's bottom edge 0, (0, 0) -> (1, 0), and top edge 2, (1, 1) -> (0, 1):
+    /// // a = (t_i, 0), b = (1 - t_j, 1), so d = b - a = (1 - t_i - t_j, 1).
+    /// let map = Map { c0: [1.0, 1.0], u: [-1.0, 0.0], v: [-1.0, 0.0] };
+    /// assert_eq!(map.d([0.0, 0.0]), [1.0, 1.0]);
+    /// assert_eq!(map.d([0.25, 0.5]), [0.25, 1.0]);
+    /// ```
     pub fn d(&self, t: Pt) -> Pt {
         [
             self.c0[0] + t[0] * self.u[0] + t[1] * self.v[0],
@@ -101,6 +111,21 @@ impl Bound {
 
 /// The region `ring` (convex, in `(t_i, t_j)`) within the opening limits: `None`
 /// when the limits do not cut it, else its parts (possibly none).
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::{limits::{limit, Map}, plane::area};
+/// // The unit square's bottom and top edges: d = (1 - t_i - t_j, 1), so over the whole
+/// // square of parameters the opening |d| runs from 1 to sqrt(2).
+/// let map = Map { c0: [1.0, 1.0], u: [-1.0, 0.0], v: [-1.0, 0.0] };
+/// let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// assert!(limit(&square, &map, 0.0, 2.0).is_none()); // no cut
+/// assert_eq!(limit(&square, &map, 0.0, 0.5), Some(vec![])); // nothing left
+/// // |d| <= sqrt(1.25) keeps |1 - t_i - t_j| <= 0.5: the square less two corners of 1/8.
+/// let parts = limit(&square, &map, 0.0, 1.25f64.sqrt()).unwrap();
+/// assert_eq!(parts.len(), 1);
+/// assert!((area(&parts[0]) - 0.75).abs() < 1e-9);
+/// ```
 pub fn limit(ring: &[Pt], map: &Map, min: f64, max: f64) -> Option<Vec<Vec<Pt>>> {
     let ds: Vec<Pt> = ring.iter().map(|&t| map.d(t)).collect();
     let n = ds.len();

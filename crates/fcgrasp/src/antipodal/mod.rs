@@ -93,6 +93,13 @@ pub enum Direction {
 
 impl Direction {
     /// `"close"` or `"open"`.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::antipodal::Direction;
+    /// assert_eq!(Direction::Close.name(), "close");
+    /// assert_eq!(Direction::Open.name(), "open");
+    /// ```
     pub fn name(self) -> &'static str {
         match self {
             Direction::Close => "close",
@@ -106,6 +113,16 @@ impl AntipodalSettings {
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] naming `direction` unless it is "close", "open" or "both".
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{antipodal::{AntipodalSettings, Direction}, Error};
+    /// assert_eq!(AntipodalSettings::default().directions().unwrap(), [Direction::Close]);
+    /// let both = AntipodalSettings { direction: "both".to_string(), ..Default::default() };
+    /// assert_eq!(both.directions().unwrap(), [Direction::Close, Direction::Open]);
+    /// let bad = AntipodalSettings { direction: "sideways".to_string(), ..Default::default() };
+    /// assert!(matches!(bad.directions(), Err(Error::InvalidArgument { name: "direction", .. })));
+    /// ```
     pub fn directions(&self) -> Result<Vec<Direction>> {
         match self.direction.as_str() {
             "close" => Ok(vec![Direction::Close]),
@@ -122,6 +139,16 @@ impl AntipodalSettings {
     ///
     /// # Errors
     /// [`Error::InvalidArgument`] naming `approach` unless it is "normal" or "none".
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{antipodal::AntipodalSettings, Error};
+    /// assert!(AntipodalSettings::default().checks_reach().unwrap()); // "normal"
+    /// let none = AntipodalSettings { approach: "none".to_string(), ..Default::default() };
+    /// assert!(!none.checks_reach().unwrap());
+    /// let bad = AntipodalSettings { approach: "above".to_string(), ..Default::default() };
+    /// assert!(matches!(bad.checks_reach(), Err(Error::InvalidArgument { name: "approach", .. })));
+    /// ```
     pub fn checks_reach(&self) -> Result<bool> {
         match self.approach.as_str() {
             "normal" => Ok(true),

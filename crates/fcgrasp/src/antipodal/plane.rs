@@ -5,6 +5,15 @@
 pub type Pt = [f64; 2];
 
 /// Twice the signed area of a closed ring (counter-clockwise positive).
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::twice_area;
+/// let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// assert_eq!(twice_area(&square), 2.0);
+/// let clockwise = [[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]];
+/// assert_eq!(twice_area(&clockwise), -2.0);
+/// ```
 pub fn twice_area(ring: &[Pt]) -> f64 {
     let n = ring.len();
     (0..n)
@@ -16,12 +25,29 @@ pub fn twice_area(ring: &[Pt]) -> f64 {
 }
 
 /// Area of a closed ring (absolute).
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::area;
+/// // A right triangle with legs 2 and 1, either way round.
+/// assert_eq!(area(&[[0.0, 0.0], [2.0, 0.0], [0.0, 1.0]]), 1.0);
+/// assert_eq!(area(&[[0.0, 0.0], [0.0, 1.0], [2.0, 0.0]]), 1.0);
+/// ```
 pub fn area(ring: &[Pt]) -> f64 {
     0.5 * twice_area(ring).abs()
 }
 
 /// Keeps the part of the convex `ring` where `a x + b y + c >= 0`
 /// (Sutherland–Hodgman, one half-plane), writing it to `out`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::clip_into;
+/// let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// let mut half = Vec::new();
+/// clip_into(&square, -1.0, 0.0, 0.5, &mut half); // x <= 0.5
+/// assert_eq!(half, [[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [0.0, 1.0]]);
+/// ```
 pub fn clip_into(ring: &[Pt], a: f64, b: f64, c: f64, out: &mut Vec<Pt>) {
     out.clear();
     let n = ring.len();
@@ -41,12 +67,33 @@ pub fn clip_into(ring: &[Pt], a: f64, b: f64, c: f64, out: &mut Vec<Pt>) {
 }
 
 /// [`clip_into`] in place, through `scratch`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::{area, clip};
+/// let mut ring = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// let mut scratch = Vec::new();
+/// clip(&mut ring, -1.0, -1.0, 1.5, &mut scratch); // x + y <= 1.5 cuts off the corner (1, 1)
+/// assert_eq!(ring, [[0.0, 0.0], [1.0, 0.0], [1.0, 0.5], [0.5, 1.0], [0.0, 1.0]]);
+/// assert_eq!(area(&ring), 0.875);
+/// ```
 pub fn clip(ring: &mut Vec<Pt>, a: f64, b: f64, c: f64, scratch: &mut Vec<Pt>) {
     clip_into(ring, a, b, c, scratch);
     std::mem::swap(ring, scratch);
 }
 
 /// Drops consecutive points closer than `tolerance` (and a last point equal to the first).
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::dedup;
+/// let mut ring = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1e-12], [0.0, 1.0], [0.0, 0.0]];
+/// let mut exact = ring.clone();
+/// dedup(&mut exact, 0.0); // only the closing copy of the first point goes
+/// assert_eq!(exact, [[0.0, 0.0], [1.0, 0.0], [1.0, 1e-12], [0.0, 1.0]]);
+/// dedup(&mut ring, 1e-9); // and the point 1e-12 from its predecessor
+/// assert_eq!(ring, [[0.0, 0.0], [1.0, 0.0], [0.0, 1.0]]);
+/// ```
 pub fn dedup(ring: &mut Vec<Pt>, tolerance: f64) {
     ring.dedup_by(|q, p| (q[0] - p[0]).abs() <= tolerance && (q[1] - p[1]).abs() <= tolerance);
     while ring.len() > 1 {
@@ -61,6 +108,15 @@ pub fn dedup(ring: &mut Vec<Pt>, tolerance: f64) {
 
 /// The chord of `ring` on the line `f(p) = a x + b y + c = 0`: the first and last
 /// point where the boundary meets it, along the line's direction `(-b, a)`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::chord;
+/// let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// // The line y = 0.25, run along (-b, a) = (-1, 0): from x = 1 to x = 0.
+/// assert_eq!(chord(&square, 0.0, 1.0, -0.25), Some(([1.0, 0.25], [0.0, 0.25])));
+/// assert_eq!(chord(&square, 0.0, 1.0, -2.0), None); // y = 2 misses the square
+/// ```
 pub fn chord(ring: &[Pt], a: f64, b: f64, c: f64) -> Option<(Pt, Pt)> {
     let n = ring.len();
     let dir = [-b, a];
@@ -92,6 +148,15 @@ pub fn chord(ring: &[Pt], a: f64, b: f64, c: f64) -> Option<(Pt, Pt)> {
 }
 
 /// Distance from `p` to the segment `a b`, with the axes scaled by `scale`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::segment_distance;
+/// let (a, b) = ([0.0, 0.0], [1.0, 0.0]);
+/// assert_eq!(segment_distance([0.5, 1.0], a, b, [1.0, 1.0]), 1.0);
+/// assert_eq!(segment_distance([0.5, 1.0], a, b, [1.0, 2.0]), 2.0); // y counts double
+/// assert_eq!(segment_distance([4.0, 4.0], a, b, [1.0, 1.0]), 5.0); // to the end (1, 0)
+/// ```
 pub fn segment_distance(p: Pt, a: Pt, b: Pt, scale: Pt) -> f64 {
     let (px, py) = (p[0] * scale[0], p[1] * scale[1]);
     let (ax, ay) = (a[0] * scale[0], a[1] * scale[1]);
@@ -108,6 +173,15 @@ pub fn segment_distance(p: Pt, a: Pt, b: Pt, scale: Pt) -> f64 {
 }
 
 /// Distance from `p` (inside `ring`) to the ring's border, axes scaled by `scale`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::border_distance;
+/// let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+/// assert_eq!(border_distance(&square, [0.25, 0.5], [1.0, 1.0]), 0.25); // to x = 0
+/// // x stretched 4 times: the sides x = 0 and x = 1 are 1 and 3 away, y = 0 and y = 1 0.5.
+/// assert_eq!(border_distance(&square, [0.25, 0.5], [4.0, 1.0]), 0.5);
+/// ```
 pub fn border_distance(ring: &[Pt], p: Pt, scale: Pt) -> f64 {
     let n = ring.len();
     (0..n)
@@ -116,6 +190,15 @@ pub fn border_distance(ring: &[Pt], p: Pt, scale: Pt) -> f64 {
 }
 
 /// Whether the closed `ring` is convex (counter-clockwise or clockwise).
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::is_convex;
+/// assert!(is_convex(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]));
+/// assert!(is_convex(&[[0.0, 0.0], [0.0, 1.0], [1.0, 1.0], [1.0, 0.0]])); // clockwise
+/// // A square with a notch cut from the top down to its centre.
+/// assert!(!is_convex(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [1.0, 1.0], [0.0, 2.0]]));
+/// ```
 pub fn is_convex(ring: &[Pt]) -> bool {
     let n = ring.len();
     let (mut pos, mut neg) = (false, false);
@@ -132,6 +215,17 @@ pub fn is_convex(ring: &[Pt]) -> bool {
 /// the segment), and that distance; the middle of the ties. Exact for a convex
 /// ring (the distance is the least of the distances to the edges' lines, each
 /// linear along the segment); a golden-section search otherwise.
+///
+/// # Example
+/// ```
+/// use fcgrasp::antipodal::plane::widest_on_segment;
+/// // A 4 x 1 rectangle and its mid-line y = 0.5: the distance to the border is
+/// // min(x, 4 - x, 0.5), 0.5 for every x in [0.5, 3.5], whose middle is x = 2.
+/// let rect = [[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [0.0, 1.0]];
+/// let (p, margin) = widest_on_segment(&rect, [0.0, 0.5], [4.0, 0.5], [1.0, 1.0]);
+/// assert!((p[0] - 2.0).abs() < 1e-12 && (p[1] - 0.5).abs() < 1e-12);
+/// assert!((margin - 0.5).abs() < 1e-12);
+/// ```
 pub fn widest_on_segment(ring: &[Pt], p: Pt, q: Pt, scale: Pt) -> (Pt, f64) {
     if is_convex(ring) && ring.len() <= 64 {
         return widest_in_convex(ring, p, q, scale);

@@ -145,6 +145,21 @@ fn obstacles(polygon: &Polygon, own: &[usize]) -> Vec<(Pt, Pt)> {
 
 /// Whether every grasp of the convex `piece` (in `(t_i, t_j)` of edges `i`, `j`)
 /// is reachable by jaws `jaw_width` wide closing (`close`) or opening on it.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{antipodal::reach::reachable, Polygon};
+/// // A U: prongs x in [0, 1] and [2, 3] above y = 1, the slot between them.
+/// let u = Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap();
+/// // Squeezing the outer walls x = 3 (edge 1) and x = 0 (edge 7) at heights 1.2 to 1.8:
+/// // each jaw comes in from outside, where nothing is in its way.
+/// let outer = [[0.4, 0.4], [0.6, 0.4], [0.6, 0.6], [0.4, 0.6]];
+/// assert!(reachable(&u, [1, 7], true, &outer, 0.0));
+/// // Squeezing the right prong, x = 3 (edge 1) and x = 2 (edge 3), near y = 2: the jaw
+/// // at x = 2 comes in from the left, and the left prong's wall x = 1 is in its way.
+/// let prong = [[0.6, 0.4], [0.7, 0.4], [0.7, 0.6], [0.6, 0.6]];
+/// assert!(!reachable(&u, [1, 3], true, &prong, 0.0));
+/// ```
 pub fn reachable(
     polygon: &Polygon,
     edges: [usize; 2],
@@ -233,6 +248,22 @@ pub fn reachable(
 /// the piece (the ray from the contact away from the other one); for opening jaws,
 /// some edge but the two contact edges crosses the segment `ab` of every grasp.
 /// `false` means only "not certified".
+///
+/// # Example
+/// ```
+/// use fcgrasp::{antipodal::reach::blocked, Polygon};
+/// // A U: prongs x in [0, 1] and [2, 3] above y = 1, the slot between them.
+/// let u = Polygon::new(&[[0., 0.], [3., 0.], [3., 3.], [2., 3.], [2., 1.], [1., 1.], [1., 3.], [0., 3.]]).unwrap();
+/// // Squeezing the right prong, x = 3 (edge 1) and x = 2 (edge 3), near y = 2: the path
+/// // of the jaw at x = 2, leftwards, crosses the left prong's wall x = 1 (edge 5).
+/// let prong = [[0.6, 0.4], [0.7, 0.4], [0.7, 0.6], [0.6, 0.6]];
+/// assert!(blocked(&u, [1, 3], true, &prong));
+/// // Squeezing the outer walls x = 3 and x = 0 (edges 1 and 7) near y = 1.5: clear.
+/// let outer = [[0.4, 0.4], [0.6, 0.4], [0.6, 0.6], [0.4, 0.6]];
+/// assert!(!blocked(&u, [1, 7], true, &outer));
+/// // Opening on them instead, from between: the segment ab crosses the slot's walls.
+/// assert!(blocked(&u, [1, 7], false, &outer));
+/// ```
 pub fn blocked(polygon: &Polygon, edges: [usize; 2], close: bool, piece: &[Pt]) -> bool {
     if piece.is_empty() {
         return false;

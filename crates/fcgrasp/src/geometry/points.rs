@@ -3,6 +3,16 @@
 use nalgebra::{Point2, Vector2};
 
 /// The exact orientation of `a, b, c` (positive counter-clockwise, 0 when collinear).
+///
+/// # Example
+/// ```
+/// use fcgrasp::geometry::points::orient;
+/// use nalgebra::Point2;
+/// let (a, b, c) = (Point2::new(0.0, 0.0), Point2::new(1.0, 0.0), Point2::new(0.0, 1.0));
+/// assert!(orient(&a, &b, &c) > 0.0); // a left turn
+/// assert!(orient(&a, &c, &b) < 0.0); // a right turn
+/// assert_eq!(orient(&a, &Point2::new(1.0, 1.0), &Point2::new(3.0, 3.0)), 0.0);
+/// ```
 pub fn orient(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
     robust::orient2d(
         robust::Coord { x: a.x, y: a.y },
@@ -13,6 +23,17 @@ pub fn orient(a: &Point2<f64>, b: &Point2<f64>, c: &Point2<f64>) -> f64 {
 
 /// Twice the signed area of the polygon `pts` (at least 3 points; positive
 /// counter-clockwise), as a fan of triangles from `pts[0]`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::geometry::points::twice_signed_area;
+/// use nalgebra::Point2;
+/// // The right triangle with legs 2 and 1 has area 1.
+/// let ccw = [Point2::new(0.0, 0.0), Point2::new(2.0, 0.0), Point2::new(0.0, 1.0)];
+/// assert_eq!(twice_signed_area(&ccw), 2.0);
+/// let cw = [ccw[0], ccw[2], ccw[1]];
+/// assert_eq!(twice_signed_area(&cw), -2.0);
+/// ```
 pub fn twice_signed_area(pts: &[Point2<f64>]) -> f64 {
     let n = pts.len();
     let o = pts[0];
@@ -83,6 +104,17 @@ pub fn area_centroid(pts: &[Point2<f64>], origin: Point2<f64>, scale: f64) -> (f
 }
 
 /// Keeps the part of a convex polygon where `c . x + d >= 0`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::geometry::points::clip_half_plane;
+/// use nalgebra::{Point2, Vector2};
+/// let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]].map(|[x, y]| Point2::new(x, y));
+/// // -x + 0.5 >= 0: the left half, cut where the bottom and top edges cross x = 0.5.
+/// let left = clip_half_plane(&square, Vector2::new(-1.0, 0.0), 0.5);
+/// let left: Vec<[f64; 2]> = left.iter().map(|p| [p.x, p.y]).collect();
+/// assert_eq!(left, [[0.0, 0.0], [0.5, 0.0], [0.5, 1.0], [0.0, 1.0]]);
+/// ```
 pub fn clip_half_plane(poly: &[Point2<f64>], c: Vector2<f64>, d: f64) -> Vec<Point2<f64>> {
     let n = poly.len();
     let mut out = Vec::with_capacity(n + 1);
@@ -102,6 +134,17 @@ pub fn clip_half_plane(poly: &[Point2<f64>], c: Vector2<f64>, d: f64) -> Vec<Poi
 
 /// Convex hull (counter-clockwise, monotone chain, starting at the lowest-x point)
 /// of a few points; collinear points are dropped.
+///
+/// # Example
+/// ```
+/// use fcgrasp::geometry::points::convex_hull;
+/// use nalgebra::Point2;
+/// // The unit square's corners (one twice), its centre and the midpoint of its bottom side.
+/// let pts = [[0.5, 0.5], [1.0, 1.0], [0.0, 0.0], [0.5, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]];
+/// let hull = convex_hull(pts.iter().map(|&[x, y]| Point2::new(x, y)).collect());
+/// let hull: Vec<[f64; 2]> = hull.iter().map(|p| [p.x, p.y]).collect();
+/// assert_eq!(hull, [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]);
+/// ```
 pub fn convex_hull(mut pts: Vec<Point2<f64>>) -> Vec<Point2<f64>> {
     pts.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     pts.dedup();

@@ -215,6 +215,18 @@ pub fn contacts_at_points(polygon: &Polygon, points: &[[f64; 2]]) -> Result<Vec<
 ///
 /// # Errors
 /// As [`contacts_at_points`].
+///
+/// # Example
+/// ```
+/// use fcgrasp::{grasp::{contacts_at_points, contacts_at_points_into}, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// let mut out = contacts_at_points(&square, &[[0.0, 0.5]]).unwrap();
+/// contacts_at_points_into(&square, &[[0.5, 0.0], [1.0, 0.25]], &mut out).unwrap();
+/// assert_eq!(out.len(), 2); // the earlier contact is gone
+/// assert_eq!((out[0].edge, out[1].edge, out[1].t), (0, 1, 0.25));
+/// let err = contacts_at_points_into(&square, &[[0.5, 0.0], [0.5, 0.5]], &mut out).unwrap_err();
+/// assert!(err.to_string().contains("contact 1 at (0.5, 0.5)"));
+/// ```
 pub fn contacts_at_points_into(
     polygon: &Polygon,
     points: &[[f64; 2]],

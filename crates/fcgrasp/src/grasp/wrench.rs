@@ -64,6 +64,17 @@ impl WrenchFrame {
     }
 
     /// The frame of a polygon.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::{Polygon, WrenchFrame};
+    /// use nalgebra::Point2;
+    /// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+    /// let frame = WrenchFrame::of(&square);
+    /// // The centre (1, 1), and its distance sqrt 2 to the corners.
+    /// assert!((frame.centroid() - Point2::new(1.0, 1.0)).norm() < 1e-12);
+    /// assert!((frame.rho() - 2f64.sqrt()).abs() < 1e-12);
+    /// ```
     pub fn of(polygon: &Polygon) -> Self {
         WrenchFrame::new(polygon.centroid(), polygon.rho())
     }
@@ -132,6 +143,26 @@ pub fn primitive_wrenches(polygon: &Polygon, contacts: &[Contact], mu: f64) -> V
 }
 
 /// Appends the primitive wrenches to `out` (allocation-free form of [`primitive_wrenches`]).
+///
+/// # Example
+/// ```
+/// use fcgrasp::{grasp::{contacts_at_points, push_primitive_wrenches}, Polygon, WrenchFrame};
+/// use nalgebra::Vector3;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+/// let frame = WrenchFrame::of(&square);
+/// let contacts = contacts_at_points(&square, &[[1.0, 0.0], [1.0, 2.0]]).unwrap();
+/// let mut w = vec![Vector3::new(9.0, 9.0, 9.0)]; // kept: the wrenches are appended
+/// push_primitive_wrenches(&frame, &contacts, 0.0, &mut w);
+/// assert_eq!((w.len(), w[0]), (3, Vector3::new(9.0, 9.0, 9.0)));
+/// // Without friction the inward normals, (0, 1) and (0, -1), through the centre: no torque.
+/// assert!((w[1] - Vector3::new(0.0, 1.0, 0.0)).norm() < 1e-12);
+/// assert!((w[2] - Vector3::new(0.0, -1.0, 0.0)).norm() < 1e-12);
+/// // With friction two per contact; the first, force (0.5, 1) at (1, 0), lever (0, -1)
+/// // from the centre: torque 0.5 / rho, rho = sqrt 2.
+/// push_primitive_wrenches(&frame, &contacts, 0.5, &mut w);
+/// assert_eq!(w.len(), 7);
+/// assert!((w[3] - Vector3::new(0.5, 1.0, 0.5 / 2f64.sqrt())).norm() < 1e-12);
+/// ```
 pub fn push_primitive_wrenches(
     frame: &WrenchFrame,
     contacts: &[Contact],
@@ -269,6 +300,23 @@ pub fn push_wrenches_at_points(
 
 /// The wrenches of each contact's unit normal and unit tangent forces, `(N_i, T_i)`:
 /// any admissible force `a n + b tau` has wrench `a N_i + b T_i`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{grasp::{contacts_at_points, wrench::normal_and_tangent_wrenches}, Polygon, WrenchFrame};
+/// use nalgebra::Vector3;
+/// let square = Polygon::new(&[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+/// let frame = WrenchFrame::of(&square);
+/// // On the right side, lever (1, 0) from the centre (1, 1): normal (-1, 0), tangent (0, 1).
+/// let contacts = contacts_at_points(&square, &[[2.0, 1.0]]).unwrap();
+/// let (n, t) = normal_and_tangent_wrenches(&frame, &contacts)[0];
+/// assert!((n - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-12);
+/// assert!((t - Vector3::new(0.0, 1.0, 1.0 / 2f64.sqrt())).norm() < 1e-12);
+/// // The force 2 n + 0.5 tau has wrench 2 N + 0.5 T.
+/// let c = &contacts[0];
+/// let w = frame.wrench(c.point, c.normal * 2.0 + c.tangent * 0.5);
+/// assert!((w - (n * 2.0 + t * 0.5)).norm() < 1e-12);
+/// ```
 pub fn normal_and_tangent_wrenches(
     frame: &WrenchFrame,
     contacts: &[Contact],

@@ -66,6 +66,17 @@ pub use sector::{Sector, SECTOR_TOLERANCE};
 ///
 /// # Errors
 /// [`Error::InvalidArgument`] naming `edges`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::{nguyen::check_edges, Error, Polygon};
+/// let square = Polygon::new(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+/// assert_eq!(check_edges(&square, &[0, 2, 1, 3]).unwrap(), [0, 2, 1, 3]);
+/// for bad in [&[0, 1, 2][..], &[0, 1, 2, 4], &[0, 1, 1, 2]] {
+///     let err = check_edges(&square, bad).unwrap_err();
+///     assert!(matches!(err, Error::InvalidArgument { name: "edges", .. }), "{bad:?}");
+/// }
+/// ```
 pub fn check_edges(polygon: &Polygon, edges: &[usize]) -> Result<[usize; 4]> {
     let n = polygon.n_edges();
     if edges.len() != 4 {
@@ -98,6 +109,18 @@ pub fn check_edges(polygon: &Polygon, edges: &[usize]) -> Result<[usize; 4]> {
 }
 
 /// The three ways to pair four edges, as orders `[e1, e2, e3, e4]`.
+///
+/// # Example
+/// ```
+/// use fcgrasp::nguyen::pairings;
+/// let orders = pairings([10, 11, 12, 13]);
+/// // Edge 10 with each of the others in turn, against the remaining two.
+/// assert_eq!(orders, [[10, 11, 12, 13], [10, 12, 11, 13], [10, 13, 11, 12]]);
+/// for mut order in orders {
+///     order.sort();
+///     assert_eq!(order, [10, 11, 12, 13]);
+/// }
+/// ```
 pub fn pairings(edges: [usize; 4]) -> [[usize; 4]; 3] {
     let [a, b, c, d] = edges;
     [[a, b, c, d], [a, c, b, d], [a, d, b, c]]

@@ -96,6 +96,16 @@ pub struct Control<'a> {
 
 impl<'a> Control<'a> {
     /// The default control with the cancellation flag `cancel`.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::synth::{Control, Evaluation};
+    /// use std::sync::atomic::AtomicBool;
+    /// let stop = AtomicBool::new(false);
+    /// let control = Control::cancellable(&stop);
+    /// assert!(control.cancel.is_some_and(|flag| std::ptr::eq(flag, &stop)));
+    /// assert_eq!(control.evaluation, Evaluation::Parallel);
+    /// ```
     pub fn cancellable(cancel: &'a AtomicBool) -> Self {
         Control {
             cancel: Some(cancel),
@@ -104,6 +114,18 @@ impl<'a> Control<'a> {
     }
 
     /// This control with `evaluation`.
+    ///
+    /// # Example
+    /// ```
+    /// use fcgrasp::synth::{Control, Evaluation};
+    /// use std::sync::atomic::AtomicBool;
+    /// let stop = AtomicBool::new(false);
+    /// let control = Control::cancellable(&stop).with_evaluation(Evaluation::Sequential);
+    /// assert_eq!(control.evaluation, Evaluation::Sequential);
+    /// // The flag is kept.
+    /// assert!(control.cancel.is_some_and(|flag| std::ptr::eq(flag, &stop)));
+    /// assert!(Control::default().with_evaluation(Evaluation::Sequential).cancel.is_none());
+    /// ```
     pub fn with_evaluation(self, evaluation: Evaluation) -> Self {
         Control { evaluation, ..self }
     }

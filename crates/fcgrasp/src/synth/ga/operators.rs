@@ -18,6 +18,17 @@ pub fn circular_difference(a: f64, b: f64) -> f64 {
 
 /// Wraps a coordinate into `[0, 1)` (cheaply for the values the operators produce,
 /// which are within one period).
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::ga::operators::wrap;
+/// assert_eq!(wrap(0.5), 0.5);
+/// assert_eq!(wrap(1.25), 0.25);
+/// assert_eq!(wrap(-0.25), 0.75);
+/// assert_eq!(wrap(3.5), 0.5);
+/// assert_eq!(wrap(1.0), 0.0);
+/// assert_eq!(wrap(-1e-20), 0.0); // not 1.0, which is outside [0, 1)
+/// ```
 pub fn wrap(s: f64) -> f64 {
     let w = if (0.0..1.0).contains(&s) {
         s
@@ -37,6 +48,22 @@ pub fn wrap(s: f64) -> f64 {
 }
 
 /// Index of the best (lowest fitness) of `size` individuals drawn with replacement.
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::ga::operators::tournament;
+/// use rand::SeedableRng;
+/// let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(2);
+/// let fitness = [3.0, 1.0, 2.0, 5.0];
+/// for _ in 0..100 {
+///     // From the same generator state: the best of four draws is never worse than
+///     // the first of them alone.
+///     let first = tournament(&mut rng.clone(), &fitness, 1);
+///     let winner = tournament(&mut rng, &fitness, 4);
+///     assert!(fitness[winner] <= fitness[first]);
+/// }
+/// assert_eq!(tournament(&mut rng, &[4.0], 3), 0);
+/// ```
 pub fn tournament(rng: &mut Pcg64Mcg, fitness: &[f64], size: usize) -> usize {
     let n = fitness.len();
     let mut best = rng.random_range(0..n);
@@ -52,6 +79,26 @@ pub fn tournament(rng: &mut Pcg64Mcg, fitness: &[f64], size: usize) -> usize {
 /// Blend crossover on the circle: each child gene lies on the shorter arc through the
 /// parents' genes, extended by a quarter of the arc at both ends (BLX-0.25), so that
 /// the children of parents on either side of `s = 0` stay near them.
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::ga::operators::{blend, circular_difference};
+/// use rand::SeedableRng;
+/// let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(1);
+/// // Gene 0: the shorter arc from 0.9 to 0.1 crosses 0; gene 1 runs from 0.2 to 0.4.
+/// let (a, b) = ([0.9, 0.2], [0.1, 0.4]);
+/// let (mut c, mut d) = ([0.0; 2], [0.0; 2]);
+/// for _ in 0..1000 {
+///     blend(&mut rng, &a, &b, &mut c, &mut d);
+///     for child in [c, d] {
+///         assert!(child.iter().all(|g| (0.0..1.0).contains(g)));
+///         // Both arcs are 0.2 long, extended by 0.05 at both ends: within 0.15 of
+///         // their middles, 0 and 0.3.
+///         assert!(circular_difference(0.0, child[0]).abs() <= 0.15 + 1e-12);
+///         assert!((child[1] - 0.3).abs() <= 0.15 + 1e-12);
+///     }
+/// }
+/// ```
 pub fn blend(rng: &mut Pcg64Mcg, a: &[f64], b: &[f64], child_a: &mut [f64], child_b: &mut [f64]) {
     for i in 0..a.len() {
         let d = circular_difference(a[i], b[i]);
@@ -74,6 +121,23 @@ pub fn blend(rng: &mut Pcg64Mcg, a: &[f64], b: &[f64], child_a: &mut [f64], chil
 ///
 /// `knots` are the perimeter coordinates of the vertices followed by 1
 /// (`[0, s_1, ..., s_{n-1}, 1]`), or empty.
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::ga::operators::mutate;
+/// use rand::SeedableRng;
+/// let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(3);
+/// let knots = [0.0, 0.25, 0.5, 0.75, 1.0]; // a square
+/// let mut genes = [0.0, 0.125, 0.999_999];
+/// for _ in 0..1000 {
+///     mutate(&mut rng, &mut genes, 1.0, 0.1, 11, &knots);
+///     assert!(genes.iter().all(|g| (0.0..1.0).contains(g)));
+/// }
+/// // At rate 0 no gene moves.
+/// let before = genes;
+/// mutate(&mut rng, &mut genes, 0.0, 0.1, 11, &knots);
+/// assert_eq!(genes, before);
+/// ```
 #[inline(always)]
 pub fn mutate(
     rng: &mut Pcg64Mcg,
@@ -153,6 +217,21 @@ pub fn edge_jump(rng: &mut Pcg64Mcg, s: f64, knots: &[f64]) -> f64 {
 }
 
 /// A sample of the triangular distribution on `[-sqrt 6, sqrt 6]` (mean 0, variance 1).
+///
+/// # Example
+/// ```
+/// use fcgrasp::synth::ga::operators::unit_triangular;
+/// use rand::SeedableRng;
+/// let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(4);
+/// let samples: Vec<f64> = (0..10_000).map(|_| unit_triangular(&mut rng)).collect();
+/// assert!(samples.iter().all(|x| x.abs() <= 6f64.sqrt()));
+/// // Mean 0 and variance 1, to within several standard errors (about 0.01 each).
+/// let n = samples.len() as f64;
+/// let mean = samples.iter().sum::<f64>() / n;
+/// let variance = samples.iter().map(|x| x * x).sum::<f64>() / n;
+/// assert!(mean.abs() < 0.05);
+/// assert!((variance - 1.0).abs() < 0.1);
+/// ```
 pub fn unit_triangular(rng: &mut Pcg64Mcg) -> f64 {
     let (u1, u2): (f64, f64) = (rng.random(), rng.random());
     (u1 - u2) * 6f64.sqrt()
