@@ -149,7 +149,23 @@ class ImageOutline:
     @property
     def extent(self) -> tuple[float, float, float, float]:
         """``(0, w, 0, h)``: pass to ``imshow(image, extent=...)`` to draw the image
-        under the polygon in the same coordinates."""
+        under the polygon in the same coordinates.
+
+        Examples
+        --------
+        A 60 x 40 picture with a bright block in rows 5-24 and columns 10-49: y is up
+        from the bottom edge, so the block's rows lie at ``40 - 25 = 15`` to
+        ``40 - 5 = 35``, inside the extent:
+
+        >>> import numpy as np, fcgrasp
+        >>> picture = np.zeros((40, 60), dtype=np.uint8)
+        >>> picture[5:25, 10:50] = 200
+        >>> found = fcgrasp.image_outline(picture)
+        >>> found.extent
+        (0.0, 60.0, 0.0, 40.0)
+        >>> found.vertices.min(axis=0).tolist(), found.vertices.max(axis=0).tolist()
+        ([10.0, 15.0], [50.0, 35.0])
+        """
         h, w = self.image.shape
         return (0.0, float(w), 0.0, float(h))
 

@@ -236,11 +236,40 @@ class ResultRecord:
         return sorted(set(object.__dir__(self)) | set(self._fields))
 
     def keys(self) -> list[str]:
-        """The field names, in the JSON's order."""
+        """The field names, in the JSON's order.
+
+        Examples
+        --------
+        >>> import fcgrasp
+        >>> from fcgrasp.io import ResultRecord
+        >>> r = fcgrasp.solve(fcgrasp.shapes.get("square"), seed=1, generations=5)
+        >>> ResultRecord(r.to_dict()).keys() == list(r.to_dict())
+        True
+
+        A bare record gets the fields every result has (``forces``, ``n_fingers``,
+        ``focus``) after its own:
+
+        >>> ResultRecord({"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "contacts": [[0.5, 0], [0.5, 1]],
+        ...               "mu": 0.3}).keys()
+        ['vertices', 'contacts', 'mu', 'forces', 'n_fingers', 'focus']
+        """
         return list(self._fields)
 
     def to_dict(self) -> dict[str, Any]:
-        """The JSON object as read (a fresh copy)."""
+        """The JSON object as read (a fresh copy).
+
+        Examples
+        --------
+        >>> from fcgrasp.io import ResultRecord
+        >>> data = {"vertices": [[0, 0], [1, 0], [1, 1], [0, 1]], "contacts": [[0.5, 0], [0.5, 1]], "mu": 0.3}
+        >>> rec = ResultRecord(data)
+        >>> rec.to_dict() == data, "n_fingers" in rec.to_dict(), "n_fingers" in rec.keys()
+        (True, False, True)
+        >>> copy = rec.to_dict()
+        >>> copy["mu"] = 9.0
+        >>> rec.to_dict()["mu"], rec.mu
+        (0.3, 0.3)
+        """
         return json.loads(json.dumps(self._data))
 
     def __repr__(self) -> str:

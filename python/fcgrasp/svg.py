@@ -49,30 +49,113 @@ class Panel:
 
     def polygon(self, points: Any, *, fill: str = "none", stroke: str = OBJECT_STROKE, width: float = 1.5,
                 opacity: float = 1.0, dash: bool = False, label: str = "") -> None:
-        """A closed polygon."""
+        """A closed polygon.
+
+        Examples
+        --------
+        >>> from fcgrasp.svg import Figure, Panel
+        >>> panel = Panel()
+        >>> panel.polygon([[0, 0], [1, 0], [1, 1], [0, 1]], fill="#dfe7f2", label="square")
+        >>> kind, item = panel.items[0]
+        >>> kind, item["points"].shape, item["label"]
+        ('polygon', (4, 2), 'square')
+        >>> text = Figure([panel]).to_svg()
+        >>> text.count("<polygon"), "<title>square</title>" in text
+        (1, True)
+        """
         self.items.append(("polygon", dict(points=_points(points), fill=fill, stroke=stroke, width=width,
                                            opacity=opacity, dash=dash, label=label)))
 
     def line(self, points: Any, *, stroke: str = OBJECT_STROKE, width: float = 1.2, dash: bool = False,
              label: str = "") -> None:
-        """An open polyline."""
+        """An open polyline.
+
+        Examples
+        --------
+        >>> from fcgrasp.svg import Figure, Panel
+        >>> panel = Panel()
+        >>> panel.line([[0, 0], [1, 1], [2, 0]], dash=True)
+        >>> panel.items[0][0], panel.items[0][1]["points"].shape
+        ('line', (3, 2))
+        >>> text = Figure([panel]).to_svg()
+        >>> text.count("<polyline"), text.count('stroke-dasharray="4 3"'), "marker-end" in text
+        (1, 1, False)
+        """
         self.items.append(("line", dict(points=_points(points), stroke=stroke, width=width, dash=dash, label=label)))
 
     def arrow(self, start: Any, end: Any, *, stroke: str = FORCE, width: float = 1.8, label: str = "") -> None:
-        """A segment with an arrow head at ``end``."""
+        """A segment with an arrow head at ``end``.
+
+        Examples
+        --------
+        >>> from fcgrasp.svg import Figure, Panel
+        >>> panel = Panel()
+        >>> panel.arrow([0, 0], [1, 0])
+        >>> panel.arrow([0, 0], [0, 1])
+        >>> panel.items[0][1]["points"].tolist()
+        [[0.0, 0.0], [1.0, 0.0]]
+        >>> Figure([panel]).to_svg().count('marker-end="url(#fcgrasp-head)"')
+        2
+        """
         self.items.append(("arrow", dict(points=_points([start, end]), stroke=stroke, width=width, label=label)))
 
     def marker(self, point: Any, shape: str = "dot", *, color: str = CONTACT, size: float = 4.0,
                label: str = "") -> None:
-        """A marker of ``size`` pixels: ``"dot"``, ``"plus"`` or ``"cross"``."""
+        """A marker of ``size`` pixels: ``"dot"``, ``"plus"`` or ``"cross"``.
+
+        Examples
+        --------
+        A dot is an SVG circle, a plus or a cross a path (one more path in the SVG is
+        the arrow head's, defined once per figure):
+
+        >>> from fcgrasp.svg import Figure, Panel
+        >>> panel = Panel()
+        >>> panel.marker([0, 0])
+        >>> panel.marker([1, 1], "plus", size=6)
+        >>> panel.marker([1, 0], "cross")
+        >>> [item["shape"] for _, item in panel.items]
+        ['dot', 'plus', 'cross']
+        >>> text = Figure([panel]).to_svg()
+        >>> text.count("<circle"), text.count("<path")
+        (1, 3)
+        """
         self.items.append(("marker", dict(points=_points([point]), shape=shape, color=color, size=size, label=label)))
 
     def text(self, point: Any, text: str, *, color: str = CONTACT, size: float = 10.0) -> None:
-        """A label centred on ``point``."""
+        """A label centred on ``point``.
+
+        Examples
+        --------
+        >>> from fcgrasp.svg import Figure, Panel
+        >>> panel = Panel()
+        >>> panel.text([0.5, 0.5], "A & B")
+        >>> text = Figure([panel]).to_svg()
+        >>> "A &amp; B</text>" in text, text.count('text-anchor="middle"')
+        (True, 1)
+        """
         self.items.append(("text", dict(points=_points([point]), text=text, color=color, size=size)))
 
     def bounds(self) -> tuple[float, float, float, float]:
-        """The data rectangle shown: ``view``, or the primitives' box with a margin."""
+        """The data rectangle shown: ``view``, or the primitives' box with a margin.
+
+        Examples
+        --------
+        The unit square with the margin of an ``equal`` panel, 6% of its span; a
+        chart (``equal=False``) has none; ``view`` wins:
+
+        >>> from fcgrasp.svg import Panel
+        >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+        >>> panel = Panel()
+        >>> panel.polygon(square)
+        >>> tuple(round(v, 6) for v in panel.bounds())
+        (-0.06, -0.06, 1.06, 1.06)
+        >>> chart = Panel(equal=False)
+        >>> chart.polygon(square)
+        >>> chart.bounds()
+        (0.0, 0.0, 1.0, 1.0)
+        >>> Panel(view=(0, 0, 2, 1)).bounds()
+        (0, 0, 2, 1)
+        """
         if self.view is not None:
             return self.view
         pts = [item["points"] for _, item in self.items]
@@ -86,7 +169,19 @@ class Panel:
         return (float(lo[0] - pad), float(lo[1] - pad), float(hi[0] + pad), float(hi[1] + pad))
 
     def transform(self) -> Callable[[np.ndarray], np.ndarray]:
-        """Data coordinates to pixels of this panel (y down), centred."""
+        """Data coordinates to pixels of this panel (y down), centred.
+
+        Examples
+        --------
+        A 100 x 100 panel showing the unit square keeps 4 pixels each side, so the
+        scale is 92 pixels per unit and y is flipped:
+
+        >>> import numpy as np
+        >>> from fcgrasp.svg import Panel
+        >>> to_px = Panel(width=100, height=100, view=(0, 0, 1, 1)).transform()
+        >>> to_px(np.array([[0, 0], [1, 1], [0.5, 0.5]])).tolist()
+        [[4.0, 96.0], [96.0, 4.0], [50.0, 50.0]]
+        """
         x0, y0, x1, y1 = self.bounds()
         w, h = max(x1 - x0, 1e-300), max(y1 - y0, 1e-300)
         inner_w, inner_h = self.width - 8.0, self.height - 8.0 - (16.0 if self.title else 0.0)
@@ -114,7 +209,22 @@ class Figure:
     caption: str = ""
 
     def to_svg(self) -> str:
-        """The figure as a standalone SVG document (a string)."""
+        """The figure as a standalone SVG document (a string).
+
+        Examples
+        --------
+        Panels side by side: the widths add up, the height is the tallest panel's
+        plus 18 pixels for the caption:
+
+        >>> from fcgrasp.svg import Figure, Panel
+        >>> text = Figure([Panel(width=100, height=80), Panel(width=50, height=60)], caption="two").to_svg()
+        >>> text.startswith('<svg xmlns="http://www.w3.org/2000/svg" width="150" height="98" ')
+        True
+        >>> text.endswith("</svg>")
+        True
+        >>> text.count('<g transform="translate('), ">two</text>" in text
+        (2, True)
+        """
         width = sum(p.width for p in self.panels)
         height = max((p.height for p in self.panels), default=0.0) + (18.0 if self.caption else 0.0)
         out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0f}" height="{height:.0f}" '
@@ -135,7 +245,22 @@ class Figure:
         return "\n".join(out)
 
     def to_png(self, dpi: int = 100) -> Optional[bytes]:
-        """The figure drawn by matplotlib as PNG bytes; None without matplotlib."""
+        """The figure drawn by matplotlib as PNG bytes; None without matplotlib.
+
+        Examples
+        --------
+        At ``dpi=100`` a 200 x 100 panel is a 200 x 100 pixel image (the width and
+        height in the PNG header, bytes 16-24):
+
+        >>> from fcgrasp.svg import Figure, Panel
+        >>> panel = Panel(width=200, height=100)
+        >>> panel.polygon([[0, 0], [2, 0], [2, 1], [0, 1]])
+        >>> data = Figure([panel]).to_png(dpi=100)
+        >>> data[:8] == bytes([137, 80, 78, 71, 13, 10, 26, 10])  # the PNG signature
+        True
+        >>> int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")
+        (200, 100)
+        """
         try:
             import matplotlib
 
@@ -259,7 +384,18 @@ def _rgb(color: str) -> tuple[float, float, float]:
 
 def draw_polygon(panel: Panel, vertices: Any, holes: Any = ()) -> None:
     """The object: filled polygon with its outline, and its holes (filled with the
-    background) with theirs."""
+    background) with theirs.
+
+    Examples
+    --------
+    >>> from fcgrasp.svg import Figure, Panel, draw_polygon
+    >>> panel = Panel()
+    >>> draw_polygon(panel, [[0, 0], [4, 0], [4, 4], [0, 4]], holes=[[[1, 1], [1, 3], [3, 3], [3, 1]]])
+    >>> [(kind, item["label"], item["fill"]) for kind, item in panel.items]
+    [('polygon', 'object', '#dfe7f2'), ('polygon', 'hole 0', '#ffffff')]
+    >>> Figure([panel]).to_svg().count("<polygon")
+    2
+    """
     panel.polygon(vertices, fill=OBJECT_FILL, stroke=OBJECT_STROKE, label="object")
     for k, hole in enumerate(holes):
         panel.polygon(hole, fill="#ffffff", stroke=OBJECT_STROKE, label=f"hole {k}")
@@ -277,7 +413,24 @@ def _cone_edges(normal: np.ndarray, mu: float) -> list[np.ndarray]:
 def draw_grasp(panel: Panel, result: Any, *, numbers: bool = True) -> None:
     """Contacts (numbered from 1), friction cones (``0.25 rho`` long), equilibrium
     forces (arrows, the largest ``0.4 rho``), centroid (+) and focus (x), from the
-    attributes ``contacts normals mu forces centroid focus rho`` that are present."""
+    attributes ``contacts normals mu forces centroid focus rho`` that are present.
+
+    Examples
+    --------
+    Two fingers pinching a square across: per contact a cone, a force arrow (the
+    two forces are equal and opposite, so neither is zero), a dot and its number;
+    then the centroid. Two opposite forces have no focus, so no cross:
+
+    >>> import collections, fcgrasp
+    >>> from fcgrasp.svg import Panel, draw_grasp
+    >>> a = fcgrasp.analyze([[0, 0], [1, 0], [1, 1], [0, 1]], [[0.5, 0], [0.5, 1]], mu=0.3)
+    >>> panel = Panel()
+    >>> draw_grasp(panel, a)
+    >>> sorted(collections.Counter(kind for kind, _ in panel.items).items())
+    [('arrow', 2), ('line', 2), ('marker', 3), ('text', 2)]
+    >>> [item["shape"] for kind, item in panel.items if kind == "marker"]
+    ['dot', 'dot', 'plus']
+    """
     contacts = _attr_array(result, "contacts")
     if contacts is None:
         return
@@ -310,7 +463,24 @@ def draw_grasp(panel: Panel, result: Any, *, numbers: bool = True) -> None:
 def draw_nguyen(panel: Panel, g: Any) -> None:
     """Nguyen's construction: the parallelograms, ``P12 P34``, the sector ``C`` and
     the back-projections onto the contacts, with each contact's edge as a short
-    segment (the result does not carry the polygon)."""
+    segment (the result does not carry the polygon).
+
+    Examples
+    --------
+    On the square's four edges: the two parallelograms; a line for each of the 4
+    contact edges, for ``P12 P34``, for the 2 rays of ``C`` and for the 4
+    back-projections (11); and dots at ``P12``, ``P34`` and the 4 contacts (6):
+
+    >>> import collections, fcgrasp
+    >>> from fcgrasp.svg import Figure, Panel, draw_nguyen
+    >>> g = fcgrasp.nguyen_grasp([[0, 0], [1, 0], [1, 1], [0, 1]], [0, 1, 2, 3])
+    >>> panel = Panel()
+    >>> draw_nguyen(panel, g)
+    >>> sorted(collections.Counter(kind for kind, _ in panel.items).items())
+    [('line', 11), ('marker', 6), ('polygon', 2)]
+    >>> Figure([panel]).to_svg().count("<circle")
+    6
+    """
     for name, color in (("parallelogram12", BEST), ("parallelogram34", FOCUS)):
         para = getattr(g, name, None)
         if para is not None:
@@ -344,7 +514,29 @@ def draw_nguyen(panel: Panel, g: Any) -> None:
 
 def draw_convergence(panel: Panel, history: Any) -> None:
     """The GA's best (solid) and mean (dashed) fitness per generation, log scale
-    from 1e-4 up (values below drawn at 1e-4)."""
+    from 1e-4 up (values below drawn at 1e-4).
+
+    Examples
+    --------
+    Three generations with fitness up to 2: the frame, a grid line at each of the
+    decades 1e-3 to 1e0 inside the chart's range (1e-4 to about 2.5), and the
+    mean and best curves:
+
+    >>> from fcgrasp.svg import Panel, draw_convergence
+    >>> panel = Panel()
+    >>> draw_convergence(panel, [[1.0, 2.0], [0.1, 1.0], [0.01, 0.5]])
+    >>> [kind for kind, _ in panel.items]
+    ['polygon', 'line', 'line', 'line', 'line', 'line', 'line']
+    >>> panel.items[-1][1]["label"], panel.equal
+    ('best fitness: 0.01 after 2 generations', False)
+
+    An empty history draws nothing:
+
+    >>> empty = Panel()
+    >>> draw_convergence(empty, [])
+    >>> empty.items
+    []
+    """
     h = np.asarray(history, dtype=float)
     if h.ndim != 2 or len(h) == 0:
         return
@@ -370,7 +562,25 @@ def draw_generic(panel: Panel, obj: Any) -> None:
     ``regions`` (a sequence of (m, 2) boundary pieces, drawn thick), and its grasp
     (``contacts``, ``normals``, ``mu``, ``forces``, ``centroid``, ``focus``) or, for
     a sequence of grasps (``contacts`` of shape (B, k, 2)), each grasp's contacts
-    joined by a line."""
+    joined by a line.
+
+    Examples
+    --------
+    Any object with those attributes: the polygon, one region (a line), and two
+    grasps of two contacts (a line and two dots each):
+
+    >>> import collections
+    >>> from types import SimpleNamespace
+    >>> from fcgrasp.svg import Figure, Panel, draw_generic
+    >>> grasps = SimpleNamespace(vertices=[[0, 0], [1, 0], [1, 1], [0, 1]], regions=[[[0.25, 0], [0.75, 0]]],
+    ...                          contacts=[[[0.5, 0], [0.5, 1]], [[0, 0.5], [1, 0.5]]])
+    >>> panel = Panel()
+    >>> draw_generic(panel, grasps)
+    >>> sorted(collections.Counter(kind for kind, _ in panel.items).items())
+    [('line', 3), ('marker', 4), ('polygon', 1)]
+    >>> Figure([panel]).to_svg().count("<circle")
+    4
+    """
     vertices = _attr_array(obj, "vertices")
     if vertices is not None:
         draw_polygon(panel, vertices)
@@ -465,7 +675,22 @@ _FIGURES: dict[type, Callable[[Any], Figure]] = {}
 
 
 def figure(obj: Any) -> Figure:
-    """The :class:`Figure` of a polygon or result (see :func:`register`)."""
+    """The :class:`Figure` of a polygon or result (see :func:`register`).
+
+    Examples
+    --------
+    A polygon is one panel titled with its edges and area; a solve result adds
+    the convergence chart beside the grasp:
+
+    >>> import fcgrasp
+    >>> square = fcgrasp.Polygon([[0, 0], [1, 0], [1, 1], [0, 1]])
+    >>> f = fcgrasp.svg.figure(square)
+    >>> len(f.panels), f.panels[0].title
+    (1, '4 edges, area 1')
+    >>> r = fcgrasp.solve(square, seed=1, generations=5)
+    >>> [p.title for p in fcgrasp.svg.figure(r).panels][1]
+    'convergence (best, mean; log)'
+    """
     for cls in type(obj).__mro__:
         if cls in _FIGURES:
             return _FIGURES[cls](obj)

@@ -129,7 +129,20 @@ class GraspResult:
         return tuple(self._solution._alternatives())
 
     def to_dict(self) -> dict[str, Any]:
-        """A JSON-serialisable dict of every column (non-finite numbers become None)."""
+        """A JSON-serialisable dict of every column (non-finite numbers become None).
+
+        Examples
+        --------
+        >>> import fcgrasp, json
+        >>> r = fcgrasp.solve(fcgrasp.shapes.get("square"), seed=1, generations=5)
+        >>> d = r.to_dict()
+        >>> list(d) == [f.name for f in fcgrasp.synth.RESULT_COLUMNS]
+        True
+        >>> d["objective"], d["seed"], d["settings"]["generations"], len(d["history"]), len(d["contacts"])
+        ('paper', 1, 5, 6, 3)
+        >>> json.loads(json.dumps(d, allow_nan=False)) == d
+        True
+        """
         d = self._solution.to_dict()
         settings = d.pop("settings")
         d["objective"] = settings["objective"]

@@ -52,7 +52,23 @@ class Part:
         self.name, self.vertices, self.image, self.size = name, np.asarray(vertices, dtype=float), image, size
 
     def to_dict(self) -> dict[str, Any]:
-        """The part as the page reads it."""
+        """The part as the page reads it.
+
+        Examples
+        --------
+        >>> from fcgrasp.explore import Part
+        >>> d = Part("square", [[0, 0], [1, 0], [1, 1], [0, 1]]).to_dict()
+        >>> sorted(d)
+        ['image', 'image_size', 'name', 'vertices']
+        >>> d["name"], d["vertices"], d["image"], d["image_size"]
+        ('square', [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]], None, None)
+
+        A photo's part carries its image and its size ``[w, h]`` as a list:
+
+        >>> photo = Part("photo.png", [[0, 0], [60, 0], [0, 40]], "data:image/png;base64,", (60, 40))
+        >>> photo.to_dict()["image_size"]
+        [60, 40]
+        """
         return {"name": self.name, "vertices": self.vertices.tolist(), "image": self.image,
                 "image_size": list(self.size) if self.size else None}
 
@@ -131,7 +147,26 @@ def _points(body: dict[str, Any], name: str, lo: int, hi: int) -> np.ndarray:
 def analyze_request(body: dict[str, Any]) -> dict[str, Any]:
     """``{"vertices", "contacts", "mu"}`` -> the analysis (``GraspAnalysis.to_dict()``)
     with the grasp's independent contact regions under ``"regions"`` (their ``radius``
-    and their ``ends``, (k, 2, 2); no ends when the grasp is not force closure)."""
+    and their ``ends``, (k, 2, 2); no ends when the grasp is not force closure).
+
+    Examples
+    --------
+    Two fingers pinching a unit square across, with ``mu = 0.3``: force closure, and
+    each finger may slide up to ``0.15`` (the line between them then tilts by
+    ``2 * 0.15 / 1 = mu``, the edge of the friction cones):
+
+    >>> from fcgrasp.explore import analyze_request
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> out = analyze_request({"vertices": square, "contacts": [[0.5, 0], [0.5, 1]], "mu": 0.3})
+    >>> out["force_closure"], round(out["regions"]["radius"], 4), len(out["regions"]["ends"])
+    (True, 0.15, 2)
+
+    Without friction two fingers never close, so there are no regions:
+
+    >>> out = analyze_request({"vertices": square, "contacts": [[0.5, 0], [0.5, 1]], "mu": 0.0})
+    >>> out["force_closure"], out["regions"]
+    (False, {'radius': 0.0, 'ends': None})
+    """
     from ..quality import analyze
     from ..regions import contact_regions
 
@@ -149,7 +184,29 @@ def analyze_request(body: dict[str, Any]) -> dict[str, Any]:
 
 
 def solve_request(body: dict[str, Any]) -> dict[str, Any]:
-    """``{"vertices", "fingers", "mu", "objective", "seed"}`` -> the GA's result and its convergence picture."""
+    """``{"vertices", "fingers", "mu", "objective", "seed"}`` -> the GA's result and its convergence picture.
+
+    Examples
+    --------
+    >>> from fcgrasp.explore import RequestError, solve_request
+    >>> square = [[0, 0], [1, 0], [1, 1], [0, 1]]
+    >>> out = solve_request({"vertices": square, "fingers": 3, "seed": 1, "generations": 5})
+    >>> sorted(out)
+    ['convergence_svg', 'result']
+    >>> len(out["result"]["contacts"]), out["result"]["seed"], len(out["result"]["history"])
+    (3, 1, 6)
+    >>> chart = out["convergence_svg"]
+    >>> chart.startswith("<svg"), chart.count("<polygon")  # one polygon: the chart's frame
+    (True, 1)
+
+    A setting out of range is refused with the status and message the page shows:
+
+    >>> try:
+    ...     solve_request({"vertices": square, "fingers": 0})
+    ... except RequestError as err:
+    ...     print(err.status, err)
+    422 `fingers` must lie in [1, 16], got 0
+    """
     from .. import svg
     from ..synth import solve
 
@@ -178,7 +235,23 @@ class ExploreServer(ThreadingHTTPServer):
 
     @property
     def url(self) -> str:
-        """The page's address."""
+        """The page's address.
+
+        Examples
+        --------
+        >>> import json, threading, urllib.request
+        >>> from fcgrasp.explore import ExploreServer, Part
+        >>> server = ExploreServer(Part("square", [[0, 0], [1, 0], [1, 1], [0, 1]]))
+        >>> server.server_address[1] > 0, server.url == f"http://127.0.0.1:{server.server_address[1]}/"
+        (True, True)
+        >>> thread = threading.Thread(target=server.serve_forever, daemon=True)
+        >>> thread.start()
+        >>> opener = urllib.request.build_opener(urllib.request.ProxyHandler({}))  # loopback: no proxy
+        >>> with opener.open(server.url + "api/part", timeout=10) as answer:
+        ...     json.loads(answer.read())["name"]
+        'square'
+        >>> server.shutdown(); thread.join(); server.server_close()
+        """
         return f"http://127.0.0.1:{self.server_address[1]}/"
 
 
@@ -289,7 +362,19 @@ def make_server(spec: Optional[str] = None, port: int = 0, **image_options: Any)
 
 
 def serve(spec: Optional[str] = None, port: int = 0, open_browser: bool = True, **image_options: Any) -> int:
-    """Run the explorer until Ctrl-C (what ``fcgrasp explore`` does); returns 0."""
+    """Run the explorer until Ctrl-C (what ``fcgrasp explore`` does); returns 0.
+
+    It blocks until Ctrl-C, so the example is not run here (``ExploreServer.url``
+    shows a server answering, and ``tests/test_explore.py`` stops one by Ctrl-C):
+
+    Examples
+    --------
+    >>> from fcgrasp.explore import serve
+    >>> serve("square", port=8765, open_browser=False)  # doctest: +SKIP
+    fcgrasp explore: square at http://127.0.0.1:8765/ (Ctrl-C stops)
+    fcgrasp explore: stopped
+    0
+    """
     server = make_server(spec, port, **image_options)
     print(f"fcgrasp explore: {server.part.name} at {server.url} (Ctrl-C stops)", flush=True)
     if open_browser:
