@@ -17,8 +17,8 @@ the other (same fitness and contacts for the same seeds).
 With ``--cpu N`` both workers run on CPU ``N`` only and the tasks that use more
 than one core are left out. On a VM whose virtual CPUs run at different speeds from
 minute to minute, a worker on each CPU can make one build look up to 1.6x slower
-than the other; pinned to one CPU, the same builds' ratios agree within a point or
-two from run to run.
+than the other; pinned to one CPU, the same builds' ratios agree within about a point
+from run to run.
 
 Usage::
 

@@ -364,11 +364,11 @@ def make_server(spec: Optional[str] = None, port: int = 0, **image_options: Any)
 def serve(spec: Optional[str] = None, port: int = 0, open_browser: bool = True, **image_options: Any) -> int:
     """Run the explorer until Ctrl-C (what ``fcgrasp explore`` does); returns 0.
 
-    It blocks until Ctrl-C, so the example is not run here (``ExploreServer.url``
-    shows a server answering, and ``tests/test_explore.py`` stops one by Ctrl-C):
-
     Examples
     --------
+    It blocks until Ctrl-C, so this example is not run (``ExploreServer.url``
+    shows a server answering, and ``tests/test_explore.py`` stops one by Ctrl-C):
+
     >>> from fcgrasp.explore import serve
     >>> serve("square", port=8765, open_browser=False)  # doctest: +SKIP
     fcgrasp explore: square at http://127.0.0.1:8765/ (Ctrl-C stops)

@@ -318,6 +318,8 @@ impl<'a> Evaluator<'a> {
         fitness: &mut [f64],
         scratch: &mut Scratch,
     ) {
+        // Checked where each case is compiled: its wrenches fit the fixed slots.
+        const { assert!(K * C <= SMALL_GRASP) };
         let (individuals, _) = population.as_chunks::<K>();
         // One set of buffers for all: each individual writes every slot it reads.
         let mut wrenches = [[Vector3::zeros(); SMALL_GRASP]; PLACED_TOGETHER];
