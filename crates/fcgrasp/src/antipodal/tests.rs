@@ -1,6 +1,7 @@
 #![allow(clippy::unwrap_used)]
 use super::*;
 use crate::closure::is_force_closure;
+use crate::grasp::{primitive_wrenches, Contact};
 use crate::test_support::{rectangle, u_shape};
 
 fn run(polygon: &Polygon, settings: AntipodalSettings) -> AntipodalGrasps {
