@@ -186,28 +186,40 @@ impl<'a> Evaluator<'a> {
         wrenches: &mut [Vector3<f64>],
         located: &mut [(usize, f64, f64)],
     ) -> f64 {
-        let polygon = self.polygon;
         let mut margin = 0.0;
         for (i, (&s, slots)) in genes
             .iter()
             .zip(wrenches.chunks_exact_mut(self.cone))
             .enumerate()
         {
-            // As `locate_gene` (`Polygon::locate`), with the edge's arc and the clamp
-            // from the table.
-            let (edge, arc) = polygon.edge_at(s);
-            let row = &self.edges[edge];
-            let (start, length) = row.arc;
-            let t = parameter_on_arc(arc, start, row.inverse_length)
-                .clamp(row.lowest, 1.0 - row.lowest);
-            margin += (2.0 * t - 1.0).abs();
-            if let Some(slot) = located.get_mut(i) {
-                // As the result reports the contact (`contact_for_gene_within`).
-                *slot = (edge, t, polygon.coordinate_on_arc(start, length, t));
-            }
-            row.cone.write_wrenches(&self.frame, t, slots);
+            margin += self.place_gene(s, slots, located.get_mut(i));
         }
         margin
+    }
+
+    /// Places the contact of gene `s`: its wrenches into `slots`, its `(edge, t, s)`
+    /// into `located` when given; returns its offset from the edge's midpoint,
+    /// `|2t - 1|`. As `locate_gene` (`Polygon::locate`), with the edge's arc and the
+    /// clamp from the table.
+    #[inline(always)]
+    fn place_gene(
+        &self,
+        s: f64,
+        slots: &mut [Vector3<f64>],
+        located: Option<&mut (usize, f64, f64)>,
+    ) -> f64 {
+        let polygon = self.polygon;
+        let (edge, arc) = polygon.edge_at(s);
+        let row = &self.edges[edge];
+        let (start, length) = row.arc;
+        let t =
+            parameter_on_arc(arc, start, row.inverse_length).clamp(row.lowest, 1.0 - row.lowest);
+        if let Some(slot) = located {
+            // As the result reports the contact (`contact_for_gene_within`).
+            *slot = (edge, t, polygon.coordinate_on_arc(start, length, t));
+        }
+        row.cone.write_wrenches(&self.frame, t, slots);
+        (2.0 * t - 1.0).abs()
     }
 
     /// Whether a run checks the spacing or the edge margin.
@@ -288,21 +300,10 @@ impl<'a> Evaluator<'a> {
         located: &mut [(usize, f64, f64); K],
         keep: bool,
     ) -> f64 {
-        let polygon = self.polygon;
         let mut margin = 0.0;
         for i in 0..K {
-            // As `place`.
-            let (edge, arc) = polygon.edge_at(genes[i]);
-            let row = &self.edges[edge];
-            let (start, length) = row.arc;
-            let t = parameter_on_arc(arc, start, row.inverse_length)
-                .clamp(row.lowest, 1.0 - row.lowest);
-            margin += (2.0 * t - 1.0).abs();
-            if keep {
-                located[i] = (edge, t, polygon.coordinate_on_arc(start, length, t));
-            }
-            row.cone
-                .write_wrenches(&self.frame, t, &mut wrenches[i * C..(i + 1) * C]);
+            let slot = if keep { Some(&mut located[i]) } else { None };
+            margin += self.place_gene(genes[i], &mut wrenches[i * C..(i + 1) * C], slot);
         }
         margin
     }
