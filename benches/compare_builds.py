@@ -58,8 +58,12 @@ batch = shapes(200)
 grasps_s = np.random.default_rng(0).uniform(0, 1, size=(100_000, 3))
 for p in polygons.values():
     fcgrasp.solve(p, seed=0, threads=1)
-fcgrasp.is_force_closure(polygons["decagon"], s=grasps_s, mu=0.3)  # starts the thread pool
-print(json.dumps({"file": fcgrasp.__file__}), flush=True)
+try:
+    fcgrasp.is_force_closure(polygons["decagon"], s=grasps_s, mu=0.3)  # starts the thread pool
+    has_s = True
+except TypeError:  # a build from before batches by s=
+    has_s = False
+print(json.dumps({"file": fcgrasp.__file__, "has_s": has_s}), flush=True)
 for line in sys.stdin:
     task, seed = json.loads(line)
     t0, t1 = time.perf_counter(), None
@@ -112,7 +116,9 @@ def start(path: str | None, cpu: int | None) -> subprocess.Popen:
         preexec_fn=pin,
     )
     assert worker.stdout is not None
-    print(f"* {'before' if path else 'after'}: `{json.loads(worker.stdout.readline())['file']}`")
+    hello = json.loads(worker.stdout.readline())
+    print(f"* {'before' if path else 'after'}: `{hello['file']}`")
+    worker.has_s = hello["has_s"]  # type: ignore[attr-defined]
     return worker
 
 
@@ -133,13 +139,17 @@ def main() -> int:
     if args.cpu is not None and args.cpu not in os.sched_getaffinity(0):
         p.error(f"--cpu: CPU {args.cpu} is not one this process may use ({sorted(os.sched_getaffinity(0))})")
     workers = {"before": start(args.before, args.cpu), "after": start(None, args.cpu)}
+    left_out = set(MULTI_CORE) if args.cpu is not None else set()
     if args.cpu is not None:
         print(f"* both workers on CPU {args.cpu}; left out: {', '.join(sorted(MULTI_CORE))}")
+    if not all(w.has_s for w in workers.values()):  # type: ignore[attr-defined]
+        left_out.add("batch_s")
+        print("* one build has no batches by `s=`: left out: batch_s")
     print()
     print("| measure | before, median | after, median | after / before | same results |")
     print("|---|---:|---:|---:|---|")
     for task, label in TASKS.items():
-        if args.cpu is not None and task in MULTI_CORE:
+        if task in left_out:
             continue
         quick = ("decagon", "decagon_0.7", "batch_s")
         repeat = args.repeat if task in quick else max(3, args.repeat // 4)

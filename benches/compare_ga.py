@@ -7,17 +7,19 @@ Measures, with the paper's objective (3 fingers, mu = 0.3, population 100,
 1. ``fcgrasp.solve`` on regular 4-, 10-, 100- and 1000-gons: median wall time of one
    Python call over many seeds (target: <= 2 ms on the 10-gon).
 2. The same GA and fitness written with NumPy (operators vectorised over the
-   population) and SciPy (``ConvexHull`` for force closure, ``linprog`` for
-   equilibrium, per individual), on the 10-gon and the 4-gon, and the ratio
-   (target: fcgrasp >= 100x faster). Both do the same work: 100 + 100 * 98 fitness
-   evaluations (the 2 elites are not re-evaluated), same fitness.
+   population), with three fitness evaluations: SciPy per individual (``ConvexHull``
+   for force closure, ``linprog`` for equilibrium), a pair-normal sign test per
+   individual, and the same sign test vectorised over the population; on the 10-gon
+   and the 4-gon, and the ratios (target: fcgrasp >= 100x faster than the SciPy
+   one). All do the same work: 100 + 100 * 98 fitness evaluations (the 2 elites are
+   not re-evaluated), same fitness. The sign test is checked against SciPy first.
 3. ``fcgrasp.solve_many`` on 1,000 random convex polygons with 1 and 2 threads
    (target: >= 1.8x on 2 threads).
 4. Growth of the solve time with fingers (2 to 16), population, generations and
    edges (4 to 10,000).
 5. The two decagons (regular, and squashed to aspect 0.7) on one thread
-   (``threads=1``): ``solve`` against the NumPy GA on the same polygon (targets:
-   <= 1.2 ms median, >= 200x), and ``nguyen_grasps`` on the regular 32-gon (target:
+   (``threads=1``): ``solve`` against the three NumPy GAs on the same polygon
+   (targets: <= 1.2 ms median, >= 200x the vectorised one), and ``nguyen_grasps`` on the regular 32-gon (target:
    <= 0.5 s).
 
 Output is markdown. The machine may be shared: the load average is printed before
@@ -192,6 +194,90 @@ class PaperFitness:
         return fitness, fc
 
 
+def sign_test(w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Force closure and equilibrium of P grasps at once, from their (P, 3, m) wrench matrices.
+
+    Written from the definitions (docs/conventions.md §3), not from fcgrasp's code. A
+    grasp is not force closure iff some non-zero ``c`` has ``c . w >= 0`` for every
+    wrench (a closed half-space through the origin holds them all). When the wrenches
+    span R^3 that cone of ``c`` is pointed, so it has an extreme ray, and an extreme
+    ray is orthogonal to two independent wrenches: it is ``± w_i x w_j`` for a pair.
+    So the test tries the m (m - 1) / 2 pair normals. Equilibrium (Gordan): the origin
+    is in conv(W) iff no ``c`` has ``c . w > 0`` for every wrench; the sum of the
+    pair normals that hold every wrench is such a ``c`` whenever one exists (it is
+    inside the cone when the cone has an interior). Tolerances are relative to the
+    largest wrench norm, ``1e-12``, as in the conventions.
+
+    Returns ``(force_closure, equilibrium, planar)``: ``planar`` marks grasps whose
+    wrenches lie within the tolerance of one plane through the origin, where the
+    equilibrium above is not decided (the caller asks an LP).
+    """
+    wt = w.transpose(0, 2, 1)  # (P, m, 3)
+    m = wt.shape[1]
+    first, second = np.triu_indices(m, 1)
+    normals = np.cross(wt[:, first], wt[:, second])  # (P, pairs, 3)
+    largest = np.linalg.norm(wt, axis=2).max(axis=1)  # (P,)
+    lengths = np.linalg.norm(normals, axis=2)  # (P, pairs)
+    spanning = lengths > PLANE_TOLERANCE * largest[:, None] ** 2
+    unit = normals / np.where(spanning, lengths, 1.0)[..., None]
+    side = np.einsum("pqc,pmc->pqm", unit, wt)  # signed distance of each wrench from each pair's plane
+    tolerance = PLANE_TOLERANCE * largest[:, None, None]
+    above = (side >= -tolerance).all(axis=2) & spanning  # the plane's + side holds every wrench
+    below = (side <= tolerance).all(axis=2) & spanning
+    force_closure = ~(above | below).any(axis=1) & spanning.any(axis=1)
+    direction = (unit * above[..., None]).sum(axis=1) - (unit * below[..., None]).sum(axis=1)  # (P, 3)
+    clearance = np.einsum("pc,pmc->pm", direction, wt).min(axis=1)
+    separated = clearance > PLANE_TOLERANCE * largest * np.linalg.norm(direction, axis=1)
+    planar = (above & below).any(axis=1) | ~spanning.any(axis=1)
+    return force_closure, force_closure | ~separated, planar
+
+
+class SignTestFitness:
+    """The paper's fitness by :func:`sign_test`: per individual, or over the whole population at once.
+
+    ``vectorised=False`` calls the sign test once per individual (NumPy, no SciPy);
+    ``vectorised=True`` once per generation. Grasps whose wrenches are planar get their
+    equilibrium from the LP (counted in ``lps``).
+    """
+
+    def __init__(self, boundary: Boundary, mu: float, vectorised: bool) -> None:
+        self.boundary = boundary
+        self.mu = mu
+        self.vectorised = vectorised
+        self.hulls = 0  # sign tests (one per individual)
+        self.lps = 0
+        self.scipy_s = 0.0
+
+    def __call__(self, genes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Fitness (P,) and force-closure flags (P,) of genes (P, k)."""
+        w, t = self.boundary.wrench_matrices(genes, self.mu)
+        margin = np.abs(2.0 * t - 1.0).mean(axis=1)
+        if self.vectorised:
+            fc, eq, planar = sign_test(w)
+        else:
+            flags = [sign_test(w[i : i + 1]) for i in range(len(genes))]
+            fc, eq, planar = (np.concatenate(column) for column in zip(*flags))
+        self.hulls += len(genes)
+        for i in np.flatnonzero(planar & ~fc):
+            t0 = time.perf_counter()
+            eq[i] = scipy_equilibrium(w[i])
+            self.scipy_s += time.perf_counter() - t0
+            self.lps += 1
+        fitness = STATIC_PENALTY * ~eq + STATIC_PENALTY * ~fc + DYNAMIC_PENALTY * margin
+        return fitness, fc
+
+
+#: The NumPy GA's fitness evaluations: SciPy per individual, the sign test per
+#: individual, the sign test over the population.
+FITNESS_KINDS = ("scipy", "numpy", "vectorised")
+
+
+def make_fitness(kind: str, boundary: Boundary, mu: float) -> "PaperFitness | SignTestFitness":
+    if kind == "scipy":
+        return PaperFitness(boundary, mu)
+    return SignTestFitness(boundary, mu, vectorised=kind == "vectorised")
+
+
 def wrap(s: np.ndarray) -> np.ndarray:
     s = np.mod(s, 1.0)
     s[s >= 1.0] = 0.0  # np.mod(-1e-18, 1.0) == 1.0
@@ -205,10 +291,14 @@ def numpy_ga(
     mu: float = MU,
     population: int = POPULATION,
     generations: int = GENERATIONS,
+    fitness: str = "scipy",
 ) -> dict:
-    """The GA of fcgrasp (objective "paper") in NumPy + SciPy; returns the best grasp and history."""
+    """The GA of fcgrasp (objective "paper") in NumPy; returns the best grasp and history.
+
+    ``fitness`` is one of :data:`FITNESS_KINDS`.
+    """
     rng = np.random.default_rng(seed)
-    fitness_of = PaperFitness(Boundary(vertices), mu)
+    fitness_of = make_fitness(fitness, Boundary(vertices), mu)
     k = fingers
     pop = np.sort(rng.random((population, k)), axis=1)
     scores, fc = fitness_of(pop)
@@ -259,6 +349,29 @@ def numpy_ga(
         lps=fitness_of.lps,
         scipy_s=fitness_of.scipy_s,
     )
+
+
+def check_sign_test(seed: int, per_case: int) -> tuple[int, int]:
+    """Disagreements of :func:`sign_test` with ``ConvexHull`` + ``linprog``, and grasps compared.
+
+    Random sorted genes of 2 to 4 fingers at mu 0, 0.3 and 1 on the two decagons and
+    the square; a grasp agrees when both force closure and equilibrium do.
+    """
+    rng = np.random.default_rng(seed)
+    disagree = compared = 0
+    for vertices in (shape("decagon"), shape("decagon_0.7"), shape(4)):
+        boundary = Boundary(vertices)
+        for mu in (0.0, 0.3, 1.0):
+            for k in (2, 3, 4):
+                w, _ = boundary.wrench_matrices(np.sort(rng.random((per_case, k)), axis=1), mu)
+                fc, eq, planar = sign_test(w)
+                for i in range(per_case):
+                    hull_fc = scipy_force_closure(w[i])
+                    lp_eq = hull_fc or scipy_equilibrium(w[i])
+                    ours_eq = lp_eq if planar[i] and not fc[i] else eq[i]
+                    disagree += hull_fc != fc[i] or lp_eq != ours_eq
+                    compared += 1
+    return disagree, compared
 
 
 # ------------------------------------------------------------------------- inputs
@@ -449,51 +562,65 @@ def main() -> int:
     )
     print()
 
-    # 2. NumPy + SciPy GA ----------------------------------------------------------
-    print(f"### NumPy + SciPy GA, same GA and fitness ({args.numpy_runs} run(s) each)")
+    # 2. NumPy GAs ---------------------------------------------------------------------
+    disagree, compared = check_sign_test(args.seed, 20 if args.quick else 100)
+    print(f"### The same GA and fitness in NumPy ({args.numpy_runs} run(s) each)")
     print()
     print(
-        "| edges | NumPy+SciPy median s | of which SciPy tests | LPs / run | fcgrasp median ms | ratio (wall) | "
+        "Three fitness evaluations, the GA's operators vectorised over the population in all three: "
+        "**scipy** runs a `ConvexHull` per individual, and a `linprog` (HiGHS) when not force closure; "
+        "**numpy** runs the pair-normal sign test (`sign_test`, written from docs/conventions.md §3) per "
+        "individual; **vectorised** runs it once over the whole population. "
+        f"The sign test against `ConvexHull` + `linprog` on {compared:,} random grasps (2-4 fingers, "
+        f"mu 0 / 0.3 / 1, both decagons and the square): {disagree} disagreements."
+    )
+    print()
+    print(
+        "| edges | fitness | NumPy median s | of which SciPy | LPs / run | fcgrasp median ms | ratio (wall) | "
         "ratio (CPU) | best fitness NumPy (FC) | best fitness fcgrasp (FC) |"
     )
-    print("|---:|---:|---:|---:|---:|---:|---:|---|---|")
-    ratios = {}
+    print("|---:|---|---:|---:|---:|---:|---:|---:|---|---|")
+    ratios: dict[tuple[int, str], float] = {}
     for n in args.numpy_edges:
         vertices = polygons.get(n)
         if vertices is None:
             vertices = fcgrasp.shapes.regular_polygon(n)
-        runs, wall, cpu_s = [], [], []
-        for i in range(args.numpy_runs):
-            c0, t0 = time.process_time(), time.perf_counter()
-            runs.append(numpy_ga(vertices, seed=args.seed + i))
-            wall.append(time.perf_counter() - t0)
-            cpu_s.append(time.process_time() - c0)
         ours = by_edges.get(n) or time_solves([(n, FINGERS, POPULATION, GENERATIONS, None)], args.repeat, args.seed)[
             (n, FINGERS, POPULATION, GENERATIONS, None)
         ]
         # fcgrasp on the same seeds as the NumPy runs, for the quality column.
         same = [fcgrasp.solve(vertices, fingers=FINGERS, mu=MU, seed=args.seed + i) for i in range(args.numpy_runs)]
-        assert all(r["evaluations"] == s.evaluations for r, s in zip(runs, same)), "different amount of work"
-        t_np = statistics.median(wall)
-        ratios[n] = t_np / ours["median"]
-        cpu_ratio = statistics.median(cpu_s) / ours["cpu"]
-        q_np = ", ".join(f"{r['fitness']:.2g} ({'yes' if r['force_closure'] else 'no'})" for r in runs)
         q_fc = ", ".join(f"{s.fitness:.2g} ({'yes' if s.force_closure else 'no'})" for s in same)
-        print(
-            f"| {n} | {t_np:.3g} | {statistics.median(r['scipy_s'] for r in runs) / t_np:.0%} | "
-            f"{statistics.median(r['lps'] for r in runs):,.0f} | {ms(ours['median'])} | {ratios[n]:,.0f}x | {cpu_ratio:,.0f}x | "
-            f"{q_np} | {q_fc} |"
-        )
+        for kind in FITNESS_KINDS:
+            runs, wall, cpu_s = [], [], []
+            for i in range(args.numpy_runs):
+                c0, t0 = time.process_time(), time.perf_counter()
+                runs.append(numpy_ga(vertices, seed=args.seed + i, fitness=kind))
+                wall.append(time.perf_counter() - t0)
+                cpu_s.append(time.process_time() - c0)
+            assert all(r["evaluations"] == s.evaluations for r, s in zip(runs, same)), "different amount of work"
+            t_np = statistics.median(wall)
+            ratios[n, kind] = t_np / ours["median"]
+            cpu_ratio = statistics.median(cpu_s) / ours["cpu"]
+            q_np = ", ".join(f"{r['fitness']:.2g} ({'yes' if r['force_closure'] else 'no'})" for r in runs)
+            print(
+                f"| {n} | {kind} | {t_np:.3g} | {statistics.median(r['scipy_s'] for r in runs) / t_np:.0%} | "
+                f"{statistics.median(r['lps'] for r in runs):,.0f} | {ms(ours['median'])} | {ratios[n, kind]:,.0f}x | "
+                f"{cpu_ratio:,.0f}x | {q_np} | {q_fc} |"
+            )
     print()
     print(
-        f"Both: {POPULATION} + {GENERATIONS} x {POPULATION - ELITE} = "
+        f"All: {POPULATION} + {GENERATIONS} x {POPULATION - ELITE} = "
         f"{POPULATION + GENERATIONS * (POPULATION - ELITE):,} fitness evaluations per run (elites are not "
-        f"re-evaluated); every evaluation runs a `ConvexHull`, and a `linprog` (HiGHS) when not force closure. "
+        f"re-evaluated). The sign-test fitnesses ask the LP only for grasps whose wrenches lie in one plane. "
         f"Quality columns: best fitness of each run (seeds {args.seed}..), and whether it is force closure."
     )
-    if 10 in ratios:
+    if (10, "scipy") in ratios:
         print()
-        print(f"Target fcgrasp >= 100x faster on the 10-gon: {ratios[10]:,.0f}x, {met(ratios[10] >= 100)}.")
+        print(
+            f"Target fcgrasp >= 100x faster than the SciPy GA on the 10-gon: {ratios[10, 'scipy']:,.0f}x, "
+            f"{met(ratios[10, 'scipy'] >= 100)}."
+        )
     print()
 
     # 3. solve_many threads ---------------------------------------------------------
@@ -565,29 +692,41 @@ def main() -> int:
     if not args.no_decagons:
         names = list(DECAGONS)
         one = time_solves([(name, FINGERS, POPULATION, GENERATIONS, 1) for name in names], args.repeat, args.seed)
-        print(f"### The two decagons on one thread (`threads=1`, {args.repeat} seeds each; NumPy GA {args.numpy_runs} run(s))")
+        print(f"### The two decagons on one thread (`threads=1`, {args.repeat} seeds each; NumPy GAs {args.numpy_runs} run(s))")
         print()
-        print("| polygon | fcgrasp median ms | min ms | CPU ms | in Rust, ms | NumPy+SciPy median s | ratio (wall) | median fitness |")
-        print("|---|---:|---:|---:|---:|---:|---:|---:|")
-        worst_ms, worst_ratio = 0.0, math.inf
+        print(
+            "| polygon | fcgrasp median ms | min ms | CPU ms | in Rust, ms | "
+            + " | ".join(f"NumPy GA ({kind}) median s | ratio" for kind in FITNESS_KINDS)
+            + " | median fitness |"
+        )
+        print("|---|---:|---:|---:|---:|" + "---:|---:|" * len(FITNESS_KINDS) + "---:|")
+        worst_ms = 0.0
+        worst_ratio = dict.fromkeys(FITNESS_KINDS, math.inf)
         for name in names:
             r = one[(name, FINGERS, POPULATION, GENERATIONS, 1)]
-            wall = []
-            for i in range(args.numpy_runs):
-                t0 = time.perf_counter()
-                numpy_ga(shape(name), seed=args.seed + i)
-                wall.append(time.perf_counter() - t0)
-            t_np = statistics.median(wall)
-            ratio = t_np / r["median"]
-            worst_ms, worst_ratio = max(worst_ms, r["median"]), min(worst_ratio, ratio)
+            worst_ms = max(worst_ms, r["median"])
+            cells = []
+            for kind in FITNESS_KINDS:
+                wall = []
+                for i in range(args.numpy_runs):
+                    t0 = time.perf_counter()
+                    numpy_ga(shape(name), seed=args.seed + i, fitness=kind)
+                    wall.append(time.perf_counter() - t0)
+                t_np = statistics.median(wall)
+                ratio = t_np / r["median"]
+                worst_ratio[kind] = min(worst_ratio[kind], ratio)
+                cells.append(f"{t_np:.3g} | {ratio:,.0f}x")
             print(
-                f"| {name} | {ms(r['median'])} | {ms(r['min'])} | {ms(r['cpu'])} | {ms(r['inner'])} | {t_np:.3g} | "
-                f"{ratio:,.0f}x | {r['fitness']:.3g} |"
+                f"| {name} | {ms(r['median'])} | {ms(r['min'])} | {ms(r['cpu'])} | {ms(r['inner'])} | "
+                + " | ".join(cells)
+                + f" | {r['fitness']:.3g} |"
             )
         print()
         print(
             f"Targets <= 1.2 ms median on both: {ms(worst_ms)} ms, {met(worst_ms <= 1.2e-3)}; "
-            f">= 200x the NumPy GA: {worst_ratio:,.0f}x, {met(worst_ratio >= 200)}."
+            f">= 200x the vectorised NumPy GA: {worst_ratio['vectorised']:,.0f}x, "
+            f"{met(worst_ratio['vectorised'] >= 200)} (per-individual NumPy: {worst_ratio['numpy']:,.0f}x, "
+            f"SciPy: {worst_ratio['scipy']:,.0f}x)."
         )
         print()
         thirty_two = fcgrasp.Polygon(shape(32))
