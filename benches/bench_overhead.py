@@ -13,7 +13,7 @@ sized to about 20 ms):
   prebuilt polygon), given as points (projected onto the boundary), as perimeter
   coordinates ``s=`` and as ``edges=``, ``t=`` (per grasp).
 
-An fcgrasp without ``s=`` (an older build) gets a dash in those rows, so that the same
+An fcgrasp without ``s=`` or ``Polygon.project`` (an older build) gets a dash in those rows, so that the same
 script times a before and an after::
 
     python3 benches/bench_overhead.py
@@ -119,18 +119,18 @@ def main() -> None:
     decagon = fcgrasp.Polygon(regular(10))
     s = rng.random((args.grasps, 3))
     points = fcgrasp.contacts_at(decagon, s.ravel()).reshape(args.grasps, 3, 2)
-    projected = decagon.project(points.reshape(-1, 2))
-    edges = projected.edges.reshape(args.grasps, 3)
-    t = projected.t.reshape(args.grasps, 3)
     batches = [("points (B, 3, 2)", lambda: fcgrasp.is_force_closure(decagon, points, 0.3))]
     try:
         fcgrasp.is_force_closure(decagon, s=s[:10], mu=0.3)
+        projected = decagon.project(points.reshape(-1, 2))
+        edges = projected.edges.reshape(args.grasps, 3)
+        t = projected.t.reshape(args.grasps, 3)
         batches += [
             ("s= (B, 3)", lambda: fcgrasp.is_force_closure(decagon, s=s, mu=0.3)),
             ("edges=, t= (B, 3)", lambda: fcgrasp.is_force_closure(decagon, edges=edges, t=t, mu=0.3)),
         ]
         same = np.array_equal(fcgrasp.is_force_closure(decagon, s=s, mu=0.3), batches[0][1]())
-    except TypeError:
+    except (TypeError, AttributeError):  # no s= (nor Polygon.project) in this build
         same = None
     print(f"| force closure, {args.grasps:,} 3-finger grasps of a decagon | per call | per grasp |")
     print("|---|---|---|")

@@ -299,7 +299,7 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
     let mut next = vec![0.0; size * genes];
     let mut next_scores = vec![0.0; size];
     let mut order: Vec<usize> = (0..size).collect();
-    let (mut child_a, mut child_b) = (vec![0.0; genes], vec![0.0; genes]);
+    let mut spare = vec![0.0; genes];
     for generation in 1..=config.generations {
         if cancel.is_some_and(|flag| flag.load(Ordering::Relaxed)) {
             return Err(Error::Cancelled);
@@ -335,16 +335,23 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
                 &population[a * genes..(a + 1) * genes],
                 &population[b * genes..(b + 1) * genes],
             );
-            if rng.random::<f64>() < config.crossover_rate {
-                operators::blend(&mut rng, pa, pb, &mut child_a, &mut child_b);
+            // The children are bred in their slots of the next generation (the second
+            // in a spare when only one slot is left): copied there afterwards, each
+            // copy would read back genes just written, a wait of its own.
+            let pair = (size - filled).min(2);
+            let slots = &mut next[filled * genes..(filled + pair) * genes];
+            let (first_child, second_child) = if pair == 2 {
+                slots.split_at_mut(genes)
             } else {
-                child_a.copy_from_slice(pa);
-                child_b.copy_from_slice(pb);
+                (slots, &mut spare[..])
+            };
+            if rng.random::<f64>() < config.crossover_rate {
+                operators::blend(&mut rng, pa, pb, first_child, second_child);
+            } else {
+                first_child.copy_from_slice(pa);
+                second_child.copy_from_slice(pb);
             }
-            for child in [&mut child_a, &mut child_b] {
-                if filled == size {
-                    break;
-                }
+            for child in [first_child, second_child].into_iter().take(pair) {
                 operators::mutate(
                     &mut rng,
                     child,
@@ -354,9 +361,8 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
                     knots,
                 );
                 sort_genes(child);
-                next[filled * genes..(filled + 1) * genes].copy_from_slice(child);
-                filled += 1;
             }
+            filled += pair;
         }
         // The elites keep their fitness; the new individuals are evaluated together.
         let fresh = &mut next_scores[elite..];
