@@ -4,12 +4,7 @@ use nalgebra::{Matrix3, Vector3};
 
 /// The largest norm of the wrenches (0 for none).
 pub(super) fn max_norm(w: &[Vector3<f64>]) -> f64 {
-    // The root of the largest square: the same value (a rounded root is monotone),
-    // one root instead of one a wrench.
-    w.iter()
-        .map(|x| x.norm_squared())
-        .fold(0.0, f64::max)
-        .sqrt()
+    w.iter().map(|x| x.norm()).fold(0.0, f64::max)
 }
 
 /// The point of `conv(W)` nearest the origin, with convex weights that produce it.

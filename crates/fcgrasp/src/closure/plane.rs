@@ -190,18 +190,16 @@ pub(super) fn pair_plane(w: &[Vector3<f64>], norms: &[f64], i: usize, j: usize) 
 /// `y . w >= 0` for every wrench once `e` is small; then
 /// `min_l y . w_l / |y|` bounds the distance of every point of `conv(W)` from below.
 pub(super) fn separation_bound(w: &[Vector3<f64>], (i, j): (usize, usize), side: f64) -> f64 {
-    // Products by reciprocals rather than quotients: a bound, like the quotients
-    // it replaces, up to rounding (far below the certificate's margin).
     let d = w[i].cross(&w[j]) * side;
-    let normal = d * (1.0 / d.norm());
-    let mut bisector = w[i] * (1.0 / w[i].norm()) + w[j] * (1.0 / w[j].norm());
+    let normal = d / d.norm();
+    let mut bisector = w[i] / w[i].norm() + w[j] / w[j].norm();
     bisector -= normal * normal.dot(&bisector);
     let length = bisector.norm();
     if !(length > 1e-6) {
         // w_i, w_j (nearly) opposite: the origin may be on their segment.
         return 0.0;
     }
-    bisector *= 1.0 / length;
+    bisector /= length;
     let mut tilt = 1.0f64;
     for (l, x) in w.iter().enumerate() {
         let along = bisector.dot(x);
