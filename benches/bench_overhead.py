@@ -13,8 +13,8 @@ sized to about 20 ms):
   prebuilt polygon), given as points (projected onto the boundary), as perimeter
   coordinates ``s=`` and as ``edges=``, ``t=`` (per grasp).
 
-An fcgrasp without ``s=`` or ``Polygon.project`` (an older build) gets a dash in those rows, so that the same
-script times a before and an after::
+An fcgrasp without ``s=`` or ``Polygon.project`` (an older build) gets a dash in
+those rows, so that the same script times a before and an after::
 
     python3 benches/bench_overhead.py
     PYTHONPATH=/path/to/old/python python3 benches/bench_overhead.py

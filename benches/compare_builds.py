@@ -142,7 +142,7 @@ def main() -> int:
     left_out = set(MULTI_CORE) if args.cpu is not None else set()
     if args.cpu is not None:
         print(f"* both workers on CPU {args.cpu}; left out: {', '.join(sorted(MULTI_CORE))}")
-    if not all(w.has_s for w in workers.values()):  # type: ignore[attr-defined]
+    if not all(w.has_s for w in workers.values()) and "batch_s" not in left_out:  # type: ignore[attr-defined]
         left_out.add("batch_s")
         print("* one build has no batches by `s=`: left out: batch_s")
     print()

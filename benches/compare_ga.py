@@ -19,16 +19,16 @@ Measures, with the paper's objective (3 fingers, mu = 0.3, population 100,
    edges (4 to 10,000).
 5. The two decagons (regular, and squashed to aspect 0.7) on one thread
    (``threads=1``): ``solve`` against the three NumPy GAs on the same polygon
-   (targets: <= 1.2 ms median, >= 200x the vectorised one), and ``nguyen_grasps`` on the regular 32-gon (target:
-   <= 0.5 s).
+   (targets: <= 1.2 ms median, >= 200x the one vectorised in its fitness), and
+   ``nguyen_grasps`` on the regular 32-gon (target: <= 0.5 s).
 
 Output is markdown. The machine may be shared: the load average is printed before
 and after.
 
 Usage::
 
-    python3 benches/compare_ga.py            # full run (~30 s on an idle 2-core machine)
-    python3 benches/compare_ga.py --quick    # smoke run (~5 s)
+    python3 benches/compare_ga.py            # full run (~80 s on an idle 2-core machine)
+    python3 benches/compare_ga.py --quick    # smoke run (~20 s)
 """
 
 from __future__ import annotations
@@ -68,7 +68,9 @@ MUTATION_RATE = 0.3
 MUTATION_SCALE = 0.1
 STEP_LEVELS = 11  # sigma = scale * 0.5**k, k in 0..10; one level more (1/12) is a jump
 VERTEX_MARGIN = 1e-6  # t is clamped to [1e-6, 1 - 1e-6]
-PLANE_TOLERANCE = 1e-12  # force closure: every hull offset < -1e-12
+#: Force closure by SciPy: every hull offset < -1e-12. The sign test uses the same
+#: size, relative to the largest wrench norm, for its pair planes (see sign_test).
+PLANE_TOLERANCE = 1e-12
 
 
 def parse_args() -> argparse.Namespace:
@@ -173,7 +175,7 @@ class PaperFitness:
     def __init__(self, boundary: Boundary, mu: float) -> None:
         self.boundary = boundary
         self.mu = mu
-        self.hulls = 0
+        self.evaluated = 0  # individuals evaluated
         self.lps = 0
         self.scipy_s = 0.0  # time in the per-individual SciPy tests
 
@@ -188,7 +190,7 @@ class PaperFitness:
             fc[i] = scipy_force_closure(w[i])
             eq[i] = fc[i] or scipy_equilibrium(w[i])
             self.lps += not fc[i]
-        self.hulls += len(genes)
+        self.evaluated += len(genes)
         self.scipy_s += time.perf_counter() - t0
         fitness = STATIC_PENALTY * ~eq + STATIC_PENALTY * ~fc + DYNAMIC_PENALTY * margin
         return fitness, fc
@@ -203,10 +205,14 @@ def sign_test(w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     span R^3 that cone of ``c`` is pointed, so it has an extreme ray, and an extreme
     ray is orthogonal to two independent wrenches: it is ``± w_i x w_j`` for a pair.
     So the test tries the m (m - 1) / 2 pair normals. Equilibrium (Gordan): the origin
-    is in conv(W) iff no ``c`` has ``c . w > 0`` for every wrench; the sum of the
-    pair normals that hold every wrench is such a ``c`` whenever one exists (it is
-    inside the cone when the cone has an interior). Tolerances are relative to the
-    largest wrench norm, ``1e-12``, as in the conventions.
+    is in conv(W) iff no ``c`` has ``c . w > 0`` for every wrench; when the wrenches
+    span R^3, the sum of the pair normals that hold every wrench is such a ``c``
+    whenever one exists (it is inside the cone when the cone has an interior).
+    Tolerances: ``1e-12`` of the largest wrench norm, the size of the conventions'
+    tolerances, but on the distances of wrenches from the pair planes (and a pair
+    whose cross product is below ``1e-12`` of the largest norm squared is skipped),
+    not on the origin's distance from the hull: grasps within about that much of
+    the boundary may be decided the other way.
 
     Returns ``(force_closure, equilibrium, planar)``: ``planar`` marks grasps whose
     wrenches lie within the tolerance of one plane through the origin, where the
@@ -244,7 +250,7 @@ class SignTestFitness:
         self.boundary = boundary
         self.mu = mu
         self.vectorised = vectorised
-        self.hulls = 0  # sign tests (one per individual)
+        self.evaluated = 0  # individuals evaluated
         self.lps = 0
         self.scipy_s = 0.0
 
@@ -257,7 +263,7 @@ class SignTestFitness:
         else:
             flags = [sign_test(w[i : i + 1]) for i in range(len(genes))]
             fc, eq, planar = (np.concatenate(column) for column in zip(*flags))
-        self.hulls += len(genes)
+        self.evaluated += len(genes)
         for i in np.flatnonzero(planar & ~fc):
             t0 = time.perf_counter()
             eq[i] = scipy_equilibrium(w[i])
@@ -267,15 +273,16 @@ class SignTestFitness:
         return fitness, fc
 
 
-#: The NumPy GA's fitness evaluations: SciPy per individual, the sign test per
-#: individual, the sign test over the population.
-FITNESS_KINDS = ("scipy", "numpy", "vectorised")
+#: The NumPy GA's fitness evaluations: SciPy per individual (``scipy``), the sign
+#: test per individual (``sign_each``), the sign test over the population
+#: (``sign_vectorised``).
+FITNESS_KINDS = ("scipy", "sign_each", "sign_vectorised")
 
 
 def make_fitness(kind: str, boundary: Boundary, mu: float) -> "PaperFitness | SignTestFitness":
     if kind == "scipy":
         return PaperFitness(boundary, mu)
-    return SignTestFitness(boundary, mu, vectorised=kind == "vectorised")
+    return SignTestFitness(boundary, mu, vectorised=kind == "sign_vectorised")
 
 
 def wrap(s: np.ndarray) -> np.ndarray:
@@ -345,20 +352,23 @@ def numpy_ga(
         force_closure=bool(fc[best]),
         history=np.array(history),
         evaluations=evaluations,
-        hulls=fitness_of.hulls,
+        evaluated=fitness_of.evaluated,
         lps=fitness_of.lps,
         scipy_s=fitness_of.scipy_s,
     )
 
 
-def check_sign_test(seed: int, per_case: int) -> tuple[int, int]:
-    """Disagreements of :func:`sign_test` with ``ConvexHull`` + ``linprog``, and grasps compared.
+def check_sign_test(seed: int, per_case: int) -> tuple[int, int, int]:
+    """Disagreements of :func:`sign_test` with ``ConvexHull`` + ``linprog``, grasps compared, and planar ones.
 
     Random sorted genes of 2 to 4 fingers at mu 0, 0.3 and 1 on the two decagons and
-    the square; a grasp agrees when both force closure and equilibrium do.
+    the square; a grasp agrees when both force closure and equilibrium do. For the
+    planar ones (counted) the sign test leaves equilibrium to the LP, so only their
+    force closure is compared. Random grasps seldom come within the tolerances of
+    the boundary, where the two may differ (see :func:`sign_test`).
     """
     rng = np.random.default_rng(seed)
-    disagree = compared = 0
+    disagree = compared = planar_count = 0
     for vertices in (shape("decagon"), shape("decagon_0.7"), shape(4)):
         boundary = Boundary(vertices)
         for mu in (0.0, 0.3, 1.0):
@@ -371,7 +381,8 @@ def check_sign_test(seed: int, per_case: int) -> tuple[int, int]:
                     ours_eq = lp_eq if planar[i] and not fc[i] else eq[i]
                     disagree += hull_fc != fc[i] or lp_eq != ours_eq
                     compared += 1
-    return disagree, compared
+                    planar_count += bool(planar[i] and not fc[i])
+    return disagree, compared, planar_count
 
 
 # ------------------------------------------------------------------------- inputs
@@ -563,16 +574,17 @@ def main() -> int:
     print()
 
     # 2. NumPy GAs ---------------------------------------------------------------------
-    disagree, compared = check_sign_test(args.seed, 20 if args.quick else 100)
+    disagree, compared, planar = check_sign_test(args.seed, 20 if args.quick else 100)
     print(f"### The same GA and fitness in NumPy ({args.numpy_runs} run(s) each)")
     print()
     print(
         "Three fitness evaluations, the GA's operators vectorised over the population in all three: "
         "**scipy** runs a `ConvexHull` per individual, and a `linprog` (HiGHS) when not force closure; "
-        "**numpy** runs the pair-normal sign test (`sign_test`, written from docs/conventions.md §3) per "
-        "individual; **vectorised** runs it once over the whole population. "
+        "**sign_each** runs the pair-normal sign test (`sign_test`, written from docs/conventions.md §3) per "
+        "individual; **sign_vectorised** runs it once over the whole population. "
         f"The sign test against `ConvexHull` + `linprog` on {compared:,} random grasps (2-4 fingers, "
-        f"mu 0 / 0.3 / 1, both decagons and the square): {disagree} disagreements."
+        f"mu 0 / 0.3 / 1, both decagons and the square): {disagree} disagreements; {planar:,} of them had "
+        "planar wrenches (no force closure, equilibrium by the LP on both sides)."
     )
     print()
     print(
@@ -724,9 +736,9 @@ def main() -> int:
         print()
         print(
             f"Targets <= 1.2 ms median on both: {ms(worst_ms)} ms, {met(worst_ms <= 1.2e-3)}; "
-            f">= 200x the vectorised NumPy GA: {worst_ratio['vectorised']:,.0f}x, "
-            f"{met(worst_ratio['vectorised'] >= 200)} (per-individual NumPy: {worst_ratio['numpy']:,.0f}x, "
-            f"SciPy: {worst_ratio['scipy']:,.0f}x)."
+            f">= 200x the NumPy GA vectorised in its fitness: {worst_ratio['sign_vectorised']:,.0f}x, "
+            f"{met(worst_ratio['sign_vectorised'] >= 200)} (sign test per individual: "
+            f"{worst_ratio['sign_each']:,.0f}x, SciPy per individual: {worst_ratio['scipy']:,.0f}x)."
         )
         print()
         thirty_two = fcgrasp.Polygon(shape(32))

@@ -336,8 +336,8 @@ pub fn run<E: FnMut(&[f64], &mut [f64])>(
                 &population[b * genes..(b + 1) * genes],
             );
             // The children are bred in their slots of the next generation (the second
-            // in a spare when only one slot is left): copied there afterwards, each
-            // copy would read back genes just written, a wait of its own.
+            // in a spare when only one slot is left), not in buffers copied there
+            // afterwards: one copy (a `memcpy` call) a child less.
             let pair = (size - filled).min(2);
             let slots = &mut next[filled * genes..(filled + pair) * genes];
             let (first_child, second_child) = if pair == 2 {
