@@ -1,8 +1,9 @@
-"""The documentation site's generated reference: a page for every public name, and a build error for a public name without a docstring."""
+"""The documentation site's generated reference: a page for every public name, a build error for a public name without a docstring, and the guides' code that runs."""
 
 from __future__ import annotations
 
 import importlib.util
+import re
 from pathlib import Path
 
 import pytest
@@ -10,6 +11,7 @@ import pytest
 import fcgrasp
 
 HOOKS = Path(__file__).resolve().parent.parent / "docs" / "hooks.py"
+SPEED_GUIDE = HOOKS.parent / "speed.md"
 
 
 def _hooks():
@@ -49,3 +51,15 @@ def test_a_public_function_without_a_docstring_fails_the_build(monkeypatch):
     monkeypatch.setattr(fcgrasp, "__all__", [*fcgrasp.__all__, "new_function", "NewResult"])
     with pytest.raises(PluginError, match=r"fcgrasp\.new_function, fcgrasp\.NewResult\.field"):
         hooks.reference_pages()
+
+
+def test_the_speed_guides_code_runs_and_its_checks_hold():
+    # The guide's blocks run in order in one namespace, as a reader would paste them;
+    # each asserts what the text around it says (same verdicts by every path, the
+    # same result on one thread or two, a seed that repeats a run of solve_many).
+    blocks = re.findall(r"```python\n(.*?)```", SPEED_GUIDE.read_text(encoding="utf-8"), re.S)
+    assert len(blocks) >= 5
+    namespace: dict = {}
+    for block in blocks:
+        exec(compile(block, str(SPEED_GUIDE), "exec"), namespace)
+    assert namespace["closed"].shape == (10_000,) and 0 < namespace["closed"].mean() < 1
