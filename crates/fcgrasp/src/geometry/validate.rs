@@ -240,7 +240,10 @@ fn any_repeated(pts: &[Point2<f64>]) -> bool {
     let mut table = vec![u32::MAX; size];
     for (i, p) in pts.iter().enumerate() {
         let (x, y) = bits(p);
-        let hash = (x.rotate_left(29) ^ y).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        let mixed = (x.rotate_left(29) ^ y).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        // A second round: the first leaves the high bits blind to the low ones' carries
+        // when coordinates are small integers (their low mantissa bits all zero).
+        let hash = (mixed ^ (mixed >> 32)).wrapping_mul(0x9E37_79B9_7F4A_7C15);
         let mut at = (hash >> 40) as usize & mask;
         loop {
             let other = table[at];
