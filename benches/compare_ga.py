@@ -169,33 +169,6 @@ def scipy_equilibrium(w: np.ndarray) -> bool:
     return res.status == 0
 
 
-class PaperFitness:
-    """The paper's fitness (docs/conventions.md §4) of a population; counts its SciPy calls."""
-
-    def __init__(self, boundary: Boundary, mu: float) -> None:
-        self.boundary = boundary
-        self.mu = mu
-        self.evaluated = 0  # individuals evaluated
-        self.lps = 0
-        self.scipy_s = 0.0  # time in the per-individual SciPy tests
-
-    def __call__(self, genes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Fitness (P,) and force-closure flags (P,) of genes (P, k)."""
-        w, t = self.boundary.wrench_matrices(genes, self.mu)
-        margin = np.abs(2.0 * t - 1.0).mean(axis=1)
-        fc = np.empty(len(genes), dtype=bool)
-        eq = np.empty(len(genes), dtype=bool)
-        t0 = time.perf_counter()
-        for i in range(len(genes)):
-            fc[i] = scipy_force_closure(w[i])
-            eq[i] = fc[i] or scipy_equilibrium(w[i])
-            self.lps += not fc[i]
-        self.evaluated += len(genes)
-        self.scipy_s += time.perf_counter() - t0
-        fitness = STATIC_PENALTY * ~eq + STATIC_PENALTY * ~fc + DYNAMIC_PENALTY * margin
-        return fitness, fc
-
-
 def sign_test(w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Force closure and equilibrium of P grasps at once, from their (P, 3, m) wrench matrices.
 
@@ -238,51 +211,65 @@ def sign_test(w: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return force_closure, force_closure | ~separated, planar
 
 
-class SignTestFitness:
-    """The paper's fitness by :func:`sign_test`: per individual, or over the whole population at once.
-
-    ``vectorised=False`` calls the sign test once per individual (NumPy, no SciPy);
-    ``vectorised=True`` once per generation. Grasps whose wrenches are planar get their
-    equilibrium from the LP (counted in ``lps``).
-    """
-
-    def __init__(self, boundary: Boundary, mu: float, vectorised: bool) -> None:
-        self.boundary = boundary
-        self.mu = mu
-        self.vectorised = vectorised
-        self.evaluated = 0  # individuals evaluated
-        self.lps = 0
-        self.scipy_s = 0.0
-
-    def __call__(self, genes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Fitness (P,) and force-closure flags (P,) of genes (P, k)."""
-        w, t = self.boundary.wrench_matrices(genes, self.mu)
-        margin = np.abs(2.0 * t - 1.0).mean(axis=1)
-        if self.vectorised:
-            fc, eq, planar = sign_test(w)
-        else:
-            flags = [sign_test(w[i : i + 1]) for i in range(len(genes))]
-            fc, eq, planar = (np.concatenate(column) for column in zip(*flags))
-        self.evaluated += len(genes)
-        for i in np.flatnonzero(planar & ~fc):
-            t0 = time.perf_counter()
-            eq[i] = scipy_equilibrium(w[i])
-            self.scipy_s += time.perf_counter() - t0
-            self.lps += 1
-        fitness = STATIC_PENALTY * ~eq + STATIC_PENALTY * ~fc + DYNAMIC_PENALTY * margin
-        return fitness, fc
-
-
 #: The NumPy GA's fitness evaluations: SciPy per individual (``scipy``), the sign
 #: test per individual (``sign_each``), the sign test over the population
 #: (``sign_vectorised``).
 FITNESS_KINDS = ("scipy", "sign_each", "sign_vectorised")
 
 
-def make_fitness(kind: str, boundary: Boundary, mu: float) -> "PaperFitness | SignTestFitness":
-    if kind == "scipy":
-        return PaperFitness(boundary, mu)
-    return SignTestFitness(boundary, mu, vectorised=kind == "sign_vectorised")
+class PaperFitness:
+    """The paper's fitness (docs/conventions.md §4) of a population, its tests made the
+    ``kind`` way (one of :data:`FITNESS_KINDS`); counts its LPs and the time in SciPy.
+
+    ``scipy``: a ``ConvexHull`` per individual, and a ``linprog`` when not force
+    closure. ``sign_each`` / ``sign_vectorised``: :func:`sign_test` per individual /
+    once per generation, with the LP only for grasps whose wrenches are planar.
+    """
+
+    def __init__(self, boundary: Boundary, mu: float, kind: str) -> None:
+        if kind not in FITNESS_KINDS:
+            raise ValueError(f"fitness kind {kind!r}: expected one of {FITNESS_KINDS}")
+        self.boundary = boundary
+        self.mu = mu
+        self.kind = kind
+        self.evaluated = 0  # individuals evaluated
+        self.lps = 0
+        self.scipy_s = 0.0  # time in the SciPy calls
+
+    def _equilibrium_by_lp(self, w: np.ndarray) -> bool:
+        t0 = time.perf_counter()
+        eq = scipy_equilibrium(w)
+        self.scipy_s += time.perf_counter() - t0
+        self.lps += 1
+        return eq
+
+    def _tests(self, w: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Force closure and equilibrium flags of the (P, 3, m) wrench matrices ``w``."""
+        if self.kind == "scipy":
+            t0 = time.perf_counter()
+            fc = np.array([scipy_force_closure(x) for x in w], dtype=bool)
+            self.scipy_s += time.perf_counter() - t0
+            eq = fc.copy()
+            for i in np.flatnonzero(~fc):
+                eq[i] = self._equilibrium_by_lp(w[i])
+            return fc, eq
+        if self.kind == "sign_vectorised":
+            fc, eq, planar = sign_test(w)
+        else:
+            flags = [sign_test(w[i : i + 1]) for i in range(len(w))]
+            fc, eq, planar = (np.concatenate(column) for column in zip(*flags))
+        for i in np.flatnonzero(planar & ~fc):
+            eq[i] = self._equilibrium_by_lp(w[i])
+        return fc, eq
+
+    def __call__(self, genes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Fitness (P,) and force-closure flags (P,) of genes (P, k)."""
+        w, t = self.boundary.wrench_matrices(genes, self.mu)
+        margin = np.abs(2.0 * t - 1.0).mean(axis=1)
+        fc, eq = self._tests(w)
+        self.evaluated += len(genes)
+        fitness = STATIC_PENALTY * ~eq + STATIC_PENALTY * ~fc + DYNAMIC_PENALTY * margin
+        return fitness, fc
 
 
 def wrap(s: np.ndarray) -> np.ndarray:
@@ -305,7 +292,7 @@ def numpy_ga(
     ``fitness`` is one of :data:`FITNESS_KINDS`.
     """
     rng = np.random.default_rng(seed)
-    fitness_of = make_fitness(fitness, Boundary(vertices), mu)
+    fitness_of = PaperFitness(Boundary(vertices), mu, fitness)
     k = fingers
     pop = np.sort(rng.random((population, k)), axis=1)
     scores, fc = fitness_of(pop)
