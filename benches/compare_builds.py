@@ -102,7 +102,8 @@ TASKS = {
 MULTI_CORE = {"nguyen_32", "solve_many_2", "batch_s"}
 
 
-def start(path: str | None, cpu: int | None) -> subprocess.Popen:
+def start(path: str | None, cpu: int | None) -> tuple[subprocess.Popen, bool]:
+    """A worker on the build at ``path`` (None: this environment's), and whether it has batches by ``s=``."""
     env = dict(os.environ)
     if path is not None:
         env["PYTHONPATH"] = path + os.pathsep + env.get("PYTHONPATH", "")
@@ -118,8 +119,7 @@ def start(path: str | None, cpu: int | None) -> subprocess.Popen:
     assert worker.stdout is not None
     hello = json.loads(worker.stdout.readline())
     print(f"* {'before' if path else 'after'}: `{hello['file']}`")
-    worker.has_s = hello["has_s"]  # type: ignore[attr-defined]
-    return worker
+    return worker, hello["has_s"]
 
 
 def ask(worker: subprocess.Popen, task: str, seed: int) -> tuple[float, list]:
@@ -138,11 +138,12 @@ def main() -> int:
     args = p.parse_args()
     if args.cpu is not None and args.cpu not in os.sched_getaffinity(0):
         p.error(f"--cpu: CPU {args.cpu} is not one this process may use ({sorted(os.sched_getaffinity(0))})")
-    workers = {"before": start(args.before, args.cpu), "after": start(None, args.cpu)}
+    started = {"before": start(args.before, args.cpu), "after": start(None, args.cpu)}
+    workers = {name: worker for name, (worker, _) in started.items()}
     left_out = set(MULTI_CORE) if args.cpu is not None else set()
     if args.cpu is not None:
         print(f"* both workers on CPU {args.cpu}; left out: {', '.join(sorted(MULTI_CORE))}")
-    if not all(w.has_s for w in workers.values()) and "batch_s" not in left_out:  # type: ignore[attr-defined]
+    if not all(has_s for _, has_s in started.values()) and "batch_s" not in left_out:
         left_out.add("batch_s")
         print("* one build has no batches by `s=`: left out: batch_s")
     print()
