@@ -4,7 +4,8 @@ use crate::error::{Error, Result};
 use crate::geometry::Polygon;
 use crate::grasp::contact::{contacts_at_points_into, off_vertex, Contact};
 use crate::grasp::wrench::{
-    cones_per_contact, push_primitive_wrenches, push_wrenches_at_points, ConeRow, WrenchFrame,
+    cones_per_contact, push_primitive_wrenches, push_wrenches_at_points, ArcRow, ConeRow,
+    WrenchFrame,
 };
 use nalgebra::Vector3;
 use rayon::prelude::*;
@@ -127,20 +128,97 @@ impl Placements<'_> {
         self.len() == 0
     }
 
-    /// The primitive wrenches of grasp `index` (contacts `index * fingers ..`) into
-    /// `out` (its contents replaced), or the first contact that is not valid.
-    /// `rows`, when given, holds every edge's [`ConeRow`] (else each contact's is
-    /// built for it).
+    /// Writes the primitive wrenches of grasps `first..first + placed.len()` into
+    /// `buffers.wrenches` (`fingers` times [`cones_per_contact`] a grasp), and whether
+    /// each grasp's contacts are all valid into `placed` (a grasp that is not gets
+    /// wrenches of no meaning; [`Placements::write_grasp`] says what is wrong). With
+    /// `rows` (every edge's [`ArcRow`]), perimeter coordinates and `(edge, t)` pairs
+    /// are placed in loops of independent steps: every contact's edge first, then
+    /// every contact's wrenches.
     #[allow(clippy::too_many_arguments)]
-    fn wrenches_of(
+    #[inline(always)]
+    fn write_block(
         &self,
         polygon: &Polygon,
         frame: &WrenchFrame,
-        rows: Option<&[ConeRow]>,
+        rows: Option<&[ArcRow]>,
+        first: usize,
+        fingers: usize,
+        mu: f64,
+        placed: &mut [bool],
+        buffers: &mut Buffers,
+    ) {
+        let Buffers {
+            wrenches,
+            scratch,
+            located,
+        } = buffers;
+        let range = first * fingers..(first + placed.len()) * fingers;
+        located.clear();
+        match (*self, rows) {
+            (Placements::Perimeter(s), Some(rows)) => {
+                located.extend(s[range].iter().map(|&s| {
+                    let (edge, arc) = polygon.edge_at(s);
+                    (edge, arc, s.is_finite())
+                }));
+                write_located(
+                    frame,
+                    rows,
+                    located,
+                    fingers,
+                    wrenches,
+                    placed,
+                    |(edge, arc, finite)| {
+                        let t = rows[edge].parameter(arc);
+                        (edge, t, finite & off_vertex(t))
+                    },
+                );
+            }
+            (Placements::Edges { edges, t }, Some(rows)) => {
+                let n = rows.len();
+                located.extend(
+                    edges[range.clone()]
+                        .iter()
+                        .zip(&t[range])
+                        .map(|(&edge, &t)| {
+                            // An edge out of range is written as edge 0, and not measured.
+                            let exists = edge < n;
+                            (if exists { edge } else { 0 }, t, exists & off_vertex(t))
+                        }),
+                );
+                write_located(frame, rows, located, fingers, wrenches, placed, |contact| {
+                    contact
+                });
+            }
+            _ => {
+                let per_grasp = wrenches.len() / placed.len();
+                let grasps = wrenches.chunks_exact_mut(per_grasp);
+                for (j, (placed, grasp)) in placed.iter_mut().zip(grasps).enumerate() {
+                    *placed = self
+                        .write_grasp(polygon, frame, rows, first + j, fingers, mu, grasp, scratch)
+                        .is_ok();
+                }
+            }
+        }
+    }
+
+    /// Writes the primitive wrenches of grasp `index` (contacts `index * fingers ..`)
+    /// into `slots` (`fingers` times [`cones_per_contact`] of them), or returns the
+    /// first contact that is not valid. `rows`, when given, holds every edge's
+    /// [`ArcRow`] (else each contact's is built for it); `scratch` is a buffer for
+    /// the points' projection.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn write_grasp(
+        &self,
+        polygon: &Polygon,
+        frame: &WrenchFrame,
+        rows: Option<&[ArcRow]>,
         index: usize,
         fingers: usize,
         mu: f64,
-        out: &mut Vec<Vector3<f64>>,
+        slots: &mut [Vector3<f64>],
+        scratch: &mut Vec<Vector3<f64>>,
     ) -> Result<()> {
         let range = index * fingers..(index + 1) * fingers;
         let contact_error = |contact: usize, what: String, err: Error| match err {
@@ -155,22 +233,30 @@ impl Placements<'_> {
         let cones = cones_per_contact(mu);
         match *self {
             Placements::Points(points) => {
-                out.clear();
+                scratch.clear();
                 let grasp = &points[range];
-                if !push_wrenches_at_points(polygon, frame, grasp, mu, out) {
+                if !push_wrenches_at_points(polygon, frame, grasp, mu, scratch) {
                     // Some point is not a contact: the contacts say which and why.
                     let mut contacts = Vec::with_capacity(fingers);
                     grasp_contacts(polygon, index, grasp, &mut contacts)?;
-                    out.clear();
-                    push_primitive_wrenches(frame, &contacts, mu, out);
+                    scratch.clear();
+                    push_primitive_wrenches(frame, &contacts, mu, scratch);
                 }
+                slots.copy_from_slice(scratch);
             }
             Placements::Perimeter(s) => {
-                out.resize(fingers * cones, Vector3::zeros());
-                for (contact, (&s, slots)) in
-                    s[range].iter().zip(out.chunks_exact_mut(cones)).enumerate()
+                for (contact, (&s, slots)) in s[range]
+                    .iter()
+                    .zip(slots.chunks_exact_mut(cones))
+                    .enumerate()
                 {
-                    let (edge, t) = polygon.locate(s);
+                    let (edge, t) = match rows {
+                        Some(rows) => {
+                            let (edge, arc) = polygon.edge_at(s);
+                            (edge, rows[edge].parameter(arc))
+                        }
+                        None => polygon.locate(s),
+                    };
                     if !(s.is_finite() && off_vertex(t)) {
                         let err = Contact::at_perimeter(polygon, s).err().unwrap_or_else(|| {
                             Error::InvalidContact(format!("perimeter coordinate {s}"))
@@ -182,10 +268,9 @@ impl Placements<'_> {
             }
             Placements::Edges { edges, t } => {
                 let n = polygon.n_edges();
-                out.resize(fingers * cones, Vector3::zeros());
                 let placed = edges[range.clone()].iter().zip(&t[range]);
                 for (contact, ((&edge, &t), slots)) in
-                    placed.zip(out.chunks_exact_mut(cones)).enumerate()
+                    placed.zip(slots.chunks_exact_mut(cones)).enumerate()
                 {
                     if !(edge < n && off_vertex(t)) {
                         let err = Contact::on_edge(polygon, edge, t).err().unwrap_or_else(|| {
@@ -206,19 +291,19 @@ impl Placements<'_> {
 }
 
 /// The primitive wrenches of the contact at parameter `t` of `edge` (both valid)
-/// into `slots`, from `rows` (every edge's [`ConeRow`]) when given.
+/// into `slots`, from `rows` (every edge's [`ArcRow`]) when given.
 #[inline(always)]
 fn write_contact(
     polygon: &Polygon,
     frame: &WrenchFrame,
-    rows: Option<&[ConeRow]>,
+    rows: Option<&[ArcRow]>,
     mu: f64,
     edge: usize,
     t: f64,
     slots: &mut [Vector3<f64>],
 ) {
     match rows {
-        Some(rows) => rows[edge].write_wrenches(frame, t, slots),
+        Some(rows) => rows[edge].cone.write_wrenches(frame, t, slots),
         None => ConeRow::of(polygon, edge, mu).write_wrenches(frame, t, slots),
     }
 }
@@ -277,53 +362,139 @@ where
     check_split(placements.len(), fingers)?;
     let frame = WrenchFrame::of(polygon);
     let grasps = placements.len() / fingers;
-    // Every edge's cone, once, when the contacts placed by edge outnumber the edges.
+    // Every edge's row, once, when the contacts placed by edge outnumber the edges.
     let rows = match placements {
         Placements::Points(_) => None,
-        _ => (placements.len() >= polygon.n_edges()).then(|| ConeRow::table(polygon, mu)),
+        _ => (placements.len() >= polygon.n_edges()).then(|| ArcRow::table(polygon, mu)),
     };
-    let one = |wrenches: &mut Vec<Vector3<f64>>, index: usize| -> Result<T> {
-        let rows = rows.as_deref();
-        placements.wrenches_of(polygon, &frame, rows, index, fingers, mu, wrenches)?;
-        Ok(measure(wrenches))
-    };
-    if grasps < SEQUENTIAL_GRASPS {
-        let mut wrenches = Vec::with_capacity(2 * fingers);
-        return (0..grasps).map(|index| one(&mut wrenches, index)).collect();
-    }
-    // The values straight into their places, a chunk of grasps per task (rayon's
-    // per-item steps cost as much as a grasp's placement); a grasp that fails leaves
-    // `None` and its index, and the lowest such index is evaluated again for its
-    // error (so the error does not depend on which thread found one first).
-    let first_bad = AtomicUsize::new(usize::MAX);
-    let mut values: Vec<Option<T>> = std::iter::repeat_with(|| None).take(grasps).collect();
-    values
-        .par_chunks_mut(PARALLEL_CHUNK)
-        .enumerate()
-        .for_each_init(
-            || Vec::with_capacity(2 * fingers),
-            |wrenches, (chunk, slots)| {
-                for (offset, slot) in slots.iter_mut().enumerate() {
-                    let index = chunk * PARALLEL_CHUNK + offset;
-                    match one(wrenches, index) {
-                        Ok(value) => *slot = Some(value),
-                        Err(_) => {
-                            first_bad.fetch_min(index, Ordering::Relaxed);
-                        }
-                    }
+    let per_grasp = fingers * cones_per_contact(mu);
+    // The grasps `first..` into `slots`, [`PLACED_TOGETHER`] at a time: their wrenches
+    // are written first, then measured, so that the placements (short, independent
+    // chains of operations) overlap in the processor instead of each waiting for the
+    // measure before it. A grasp that fails leaves `None`; returns the lowest such
+    // index (`usize::MAX` for none).
+    let run = |buffers: &mut Buffers, first: usize, slots: &mut [Option<T>]| -> usize {
+        let mut bad = usize::MAX;
+        for (block, slots) in slots.chunks_mut(PLACED_TOGETHER).enumerate() {
+            let first = first + block * PLACED_TOGETHER;
+            let mut placed = [false; PLACED_TOGETHER];
+            let placed = &mut placed[..slots.len()];
+            buffers
+                .wrenches
+                .resize(slots.len() * per_grasp, Vector3::zeros());
+            placements.write_block(
+                polygon,
+                &frame,
+                rows.as_deref(),
+                first,
+                fingers,
+                mu,
+                placed,
+                buffers,
+            );
+            let grasps = buffers.wrenches.chunks_exact(per_grasp);
+            for (j, ((slot, grasp), &placed)) in
+                slots.iter_mut().zip(grasps).zip(&*placed).enumerate()
+            {
+                if placed {
+                    *slot = Some(measure(grasp));
+                } else {
+                    bad = bad.min(first + j);
                 }
-            },
-        );
-    match first_bad.into_inner() {
-        usize::MAX => Ok(values.into_iter().flatten().collect()),
-        index => match one(&mut Vec::with_capacity(2 * fingers), index) {
-            Err(err) => Err(err),
-            // The same grasp gives the same answer: never reached.
-            Ok(_) => Err(Error::argument(
-                "contacts",
-                format!("grasp {index} failed on the thread pool but not again"),
-            )),
-        },
+            }
+        }
+        bad
+    };
+    let new_buffers = || Buffers {
+        wrenches: Vec::with_capacity(PLACED_TOGETHER * per_grasp),
+        scratch: Vec::with_capacity(per_grasp),
+        located: Vec::with_capacity(PLACED_TOGETHER * fingers),
+    };
+    let mut values: Vec<Option<T>> = std::iter::repeat_with(|| None).take(grasps).collect();
+    let first_bad = if grasps < SEQUENTIAL_GRASPS {
+        run(&mut new_buffers(), 0, &mut values)
+    } else {
+        // The values straight into their places, a chunk of grasps per task (rayon's
+        // per-item steps cost as much as a grasp's placement).
+        let first_bad = AtomicUsize::new(usize::MAX);
+        values
+            .par_chunks_mut(PARALLEL_CHUNK)
+            .enumerate()
+            .for_each_init(new_buffers, |buffers, (chunk, slots)| {
+                let bad = run(buffers, chunk * PARALLEL_CHUNK, slots);
+                first_bad.fetch_min(bad, Ordering::Relaxed);
+            });
+        first_bad.into_inner()
+    };
+    if first_bad == usize::MAX {
+        return Ok(values.into_iter().flatten().collect());
+    }
+    // The lowest failing grasp is placed again for its error (so that the error does
+    // not depend on which thread found one first).
+    let mut wrenches = vec![Vector3::zeros(); per_grasp];
+    let rows = rows.as_deref();
+    let scratch = &mut Vec::with_capacity(per_grasp);
+    match placements.write_grasp(
+        polygon,
+        &frame,
+        rows,
+        first_bad,
+        fingers,
+        mu,
+        &mut wrenches,
+        scratch,
+    ) {
+        Err(err) => Err(err),
+        // The same grasp gives the same answer: never reached.
+        Ok(()) => Err(Error::argument(
+            "contacts",
+            format!("grasp {first_bad} failed on the thread pool but not again"),
+        )),
+    }
+}
+
+/// How many grasps [`evaluate_placed`] places before it measures them.
+const PLACED_TOGETHER: usize = 8;
+
+/// One task's buffers for [`evaluate_placed`].
+struct Buffers {
+    /// The wrenches of up to [`PLACED_TOGETHER`] grasps.
+    wrenches: Vec<Vector3<f64>>,
+    /// One grasp's wrenches, for the points' projection.
+    scratch: Vec<Vector3<f64>>,
+    /// Each contact's edge, its arc length or parameter, and whether it is valid so
+    /// far (see [`Placements::write_block`]).
+    located: Vec<(usize, f64, bool)>,
+}
+
+/// The wrenches of grasps of `fingers` contacts into `wrenches`, and whether each
+/// grasp's contacts are all valid into `placed`, from what `contact` makes of each
+/// entry of `located`: the contact's edge (of `rows`), parameter and validity. One
+/// loop of independent steps; a grasp with a contact that is not valid gets wrenches
+/// of no meaning.
+#[inline(always)]
+fn write_located(
+    frame: &WrenchFrame,
+    rows: &[ArcRow],
+    located: &[(usize, f64, bool)],
+    fingers: usize,
+    wrenches: &mut [Vector3<f64>],
+    placed: &mut [bool],
+    contact: impl Fn((usize, f64, bool)) -> (usize, f64, bool),
+) {
+    let cones = wrenches.len() / located.len();
+    for ((placed, located), wrenches) in placed
+        .iter_mut()
+        .zip(located.chunks_exact(fingers))
+        .zip(wrenches.chunks_exact_mut(fingers * cones))
+    {
+        let mut valid = true;
+        for (&located, slots) in located.iter().zip(wrenches.chunks_exact_mut(cones)) {
+            let (edge, t, ok) = contact(located);
+            valid &= ok;
+            rows[edge].cone.write_wrenches(frame, t, slots);
+        }
+        *placed = valid;
     }
 }
 
@@ -359,4 +530,136 @@ where
         })
         .collect();
     results.into_iter().collect()
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::closure::{is_force_closure, signed_epsilon};
+    use crate::grasp::primitive_wrenches;
+    use crate::test_support::{regular, u_shape, Lcg};
+
+    /// `measure` of each grasp's contacts built one by one ([`Contact::at_perimeter`]
+    /// or [`Contact::on_edge`]): the values the batch must give, or the first error.
+    fn one_by_one<T>(
+        polygon: &Polygon,
+        contacts: impl Iterator<Item = Result<Contact>>,
+        fingers: usize,
+        mu: f64,
+        measure: impl Fn(&[Vector3<f64>]) -> T,
+    ) -> Result<Vec<T>> {
+        let contacts: Vec<Contact> = contacts.collect::<Result<_>>()?;
+        Ok(contacts
+            .chunks(fingers)
+            .map(|grasp| measure(&primitive_wrenches(polygon, grasp, mu)))
+            .collect())
+    }
+
+    #[test]
+    fn placed_blocks_give_the_values_of_contacts_placed_one_by_one() {
+        let mut rng = Lcg::new(17);
+        // From 1 grasp to 300: within a block and across blocks, below and above the
+        // sequential limit; the one grasp has fewer contacts than either polygon has
+        // edges, so it is placed without the rows.
+        for polygon in [regular(8), u_shape()] {
+            for (grasps, fingers, mu) in [
+                (1, 3, 0.3),
+                (7, 2, 0.0),
+                (31, 3, 0.3),
+                (70, 4, 1.0),
+                (300, 3, 0.3),
+            ] {
+                let n = polygon.n_edges();
+                let s: Vec<f64> = (0..grasps * fingers).map(|_| rng.signed() * 1.5).collect();
+                let edges: Vec<usize> = (0..grasps * fingers)
+                    .map(|_| rng.next_u64() as usize % n)
+                    .collect();
+                let t: Vec<f64> = (0..grasps * fingers)
+                    .map(|_| 0.5 + 0.49 * rng.signed())
+                    .collect();
+                let at_s = s.iter().map(|&s| Contact::at_perimeter(&polygon, s));
+                let on_edges = edges
+                    .iter()
+                    .zip(&t)
+                    .map(|(&e, &t)| Contact::on_edge(&polygon, e, t));
+                let expected_s = one_by_one(&polygon, at_s, fingers, mu, signed_epsilon).unwrap();
+                let expected_e =
+                    one_by_one(&polygon, on_edges, fingers, mu, is_force_closure).unwrap();
+                let by_s = evaluate_placed(
+                    &polygon,
+                    Placements::Perimeter(&s),
+                    fingers,
+                    mu,
+                    signed_epsilon,
+                );
+                let on_e = Placements::Edges {
+                    edges: &edges,
+                    t: &t,
+                };
+                let by_e = evaluate_placed(&polygon, on_e, fingers, mu, is_force_closure);
+                // Bit for bit: the same wrenches.
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                assert_eq!(
+                    bits(&by_s.unwrap()),
+                    bits(&expected_s),
+                    "{grasps} x {fingers}"
+                );
+                assert_eq!(by_e.unwrap(), expected_e, "{grasps} x {fingers}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_block_with_bad_contacts_names_the_lowest_bad_grasp() {
+        let polygon = regular(6);
+        let mut rng = Lcg::new(3);
+        let fingers = 3;
+        let grasps = 100;
+        let mut s: Vec<f64> = (0..grasps * fingers)
+            .map(|_| 0.5 + 0.49 * rng.signed())
+            .collect();
+        let mut edges: Vec<usize> = (0..grasps * fingers)
+            .map(|_| rng.next_u64() as usize % 6)
+            .collect();
+        let mut t: Vec<f64> = (0..grasps * fingers)
+            .map(|_| 0.5 + 0.49 * rng.signed())
+            .collect();
+        // Grasp 41 has a contact on a vertex (s = 1/6) and grasp 40 one that is not a
+        // number; grasp 40 has an edge that does not exist and grasp 13 one on a vertex.
+        s[41 * fingers + 2] = 1.0 / 6.0;
+        s[40 * fingers + 1] = f64::NAN;
+        edges[40 * fingers] = 6;
+        t[13 * fingers + 1] = 1.0;
+        let err = evaluate_placed(
+            &polygon,
+            Placements::Perimeter(&s),
+            fingers,
+            0.3,
+            is_force_closure,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(err.contains("grasp 40: contact 1 (s = NaN)"), "{err}");
+        let on_e = Placements::Edges {
+            edges: &edges,
+            t: &t,
+        };
+        let err = evaluate_placed(&polygon, on_e, fingers, 0.3, is_force_closure)
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("grasp 13: contact 1 (edges = "), "{err}");
+        t[13 * fingers + 1] = 0.5;
+        let on_e = Placements::Edges {
+            edges: &edges,
+            t: &t,
+        };
+        let err = evaluate_placed(&polygon, on_e, fingers, 0.3, is_force_closure)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("grasp 40: contact 0 (edges = 6, t = "),
+            "{err}"
+        );
+    }
 }

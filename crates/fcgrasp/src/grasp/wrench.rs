@@ -1,7 +1,7 @@
 //! Planar wrenches of contact forces, the edges of Coulomb friction cones and the primitive wrenches of a grasp.
 
 use super::contact::{snap, Contact};
-use crate::geometry::Polygon;
+use crate::geometry::{parameter_on_arc, Polygon};
 use nalgebra::{Point2, Vector2, Vector3};
 use std::ops::{Add, Mul, Sub};
 
@@ -227,13 +227,6 @@ impl ConeRow {
         }
     }
 
-    /// The rows of every edge of `polygon` at friction `mu`.
-    pub(crate) fn table(polygon: &Polygon, mu: f64) -> Vec<ConeRow> {
-        (0..polygon.n_edges())
-            .map(|edge| ConeRow::of(polygon, edge, mu))
-            .collect()
-    }
-
     /// Writes the primitive wrenches of the contact at parameter `t` into `slots`
     /// (one per cone edge: 2 with friction, 1 without).
     #[inline(always)]
@@ -247,6 +240,46 @@ impl ConeRow {
                 *slot = frame.wrench(point, force);
             }
         }
+    }
+}
+
+/// What placing contacts on one edge by their perimeter coordinates needs, gathered
+/// once for many contacts: the edge's [`ConeRow`], and where its arc starts along the
+/// boundary with its length and inverse ([`Polygon::edge_arc`],
+/// [`Polygon::inverse_arc_length`]), so that [`ArcRow::parameter`] is the parameter
+/// [`Polygon::locate`] computes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct ArcRow {
+    /// The edge's frame and friction cone.
+    pub(crate) cone: ConeRow,
+    /// Where the edge starts along the boundary and its length.
+    pub(crate) arc: (f64, f64),
+    /// `1 / length`, for [`parameter_on_arc`].
+    pub(crate) inverse_length: f64,
+}
+
+impl ArcRow {
+    /// The row of edge `edge` of `polygon` at friction `mu`.
+    pub(crate) fn of(polygon: &Polygon, edge: usize, mu: f64) -> ArcRow {
+        ArcRow {
+            cone: ConeRow::of(polygon, edge, mu),
+            arc: polygon.edge_arc(edge),
+            inverse_length: polygon.inverse_arc_length(edge),
+        }
+    }
+
+    /// The rows of every edge of `polygon` at friction `mu`.
+    pub(crate) fn table(polygon: &Polygon, mu: f64) -> Vec<ArcRow> {
+        (0..polygon.n_edges())
+            .map(|edge| ArcRow::of(polygon, edge, mu))
+            .collect()
+    }
+
+    /// The parameter along the edge of the point at arc length `arc` (of
+    /// [`Polygon::edge_at`] on this edge): that of [`Polygon::locate`].
+    #[inline(always)]
+    pub(crate) fn parameter(&self, arc: f64) -> f64 {
+        parameter_on_arc(arc, self.arc.0, self.inverse_length)
     }
 }
 
@@ -340,12 +373,28 @@ mod tests {
     use crate::test_support::rectangle;
 
     #[test]
+    fn arc_rows_give_the_parameters_of_locate_bit_for_bit() {
+        let polygon = crate::test_support::u_shape();
+        let rows = ArcRow::table(&polygon, 0.3);
+        for i in 0..=1000 {
+            let s = i as f64 / 1000.0 + [0.0, 1e-9, -3e-7][i % 3];
+            let (edge, arc) = polygon.edge_at(s);
+            assert_eq!(
+                (edge, rows[edge].parameter(arc)),
+                polygon.locate(s),
+                "s {s}"
+            );
+        }
+    }
+
+    #[test]
     fn cone_rows_write_the_wrenches_of_the_contacts_bit_for_bit() {
         let polygon = crate::test_support::u_shape();
         let frame = WrenchFrame::of(&polygon);
         for mu in [0.0, 1e-9, 0.3, 2.0] {
-            let rows = ConeRow::table(&polygon, mu);
+            let rows = ArcRow::table(&polygon, mu);
             for (edge, row) in rows.iter().enumerate() {
+                let row = &row.cone;
                 for t in [1e-6, 0.25, 0.5, 0.999] {
                     let mut expected = Vec::new();
                     push_contact_wrenches(
