@@ -5,9 +5,9 @@ use super::objective::{approach_penalty, objective_value};
 use super::options::{Approach, Objective, SolveSettings};
 use super::robust::robust_value;
 use crate::approach::{blocked_count, blocked_from_above_count};
-use crate::geometry::{parameter_on_arc, Polygon};
+use crate::geometry::Polygon;
 use crate::grasp::contact::{Contact, VERTEX_TOLERANCE};
-use crate::grasp::wrench::{cones_per_contact, ConeRow, WrenchFrame};
+use crate::grasp::wrench::{cones_per_contact, ArcRow, WrenchFrame};
 use nalgebra::Vector3;
 use std::time::{Duration, Instant};
 
@@ -79,14 +79,10 @@ fn lowest_parameter(polygon: &Polygon, edge: usize, edge_margin: f64) -> f64 {
 /// one row.
 #[derive(Debug, Clone, Copy)]
 struct EdgeRow {
-    /// The edge's frame and friction cone.
-    cone: ConeRow,
+    /// The edge's arc and friction cone.
+    placed: ArcRow,
     /// The least parameter of a gene's contact ([`lowest_parameter`]).
     lowest: f64,
-    /// Where the edge starts along the boundary and its length ([`Polygon::edge_arc`]).
-    arc: (f64, f64),
-    /// `1 / length` ([`Polygon::inverse_arc_length`]), for [`parameter_on_arc`].
-    inverse_length: f64,
     /// Whether every contact of a gene on this edge clears the edge margin
     /// ([`Limits::clears_margin`]), so the run need not check it.
     clears_margin: bool,
@@ -144,10 +140,8 @@ impl<'a> Evaluator<'a> {
             .map(|edge| {
                 let lowest = lowest_parameter(polygon, edge, limits.edge_margin);
                 EdgeRow {
-                    inverse_length: polygon.inverse_arc_length(edge),
-                    cone: ConeRow::of(polygon, edge, options.mu),
+                    placed: ArcRow::of(polygon, edge, options.mu),
                     lowest,
-                    arc: polygon.edge_arc(edge),
                     clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
                 }
             })
@@ -211,14 +205,13 @@ impl<'a> Evaluator<'a> {
         let polygon = self.polygon;
         let (edge, arc) = polygon.edge_at(s);
         let row = &self.edges[edge];
-        let (start, length) = row.arc;
-        let t =
-            parameter_on_arc(arc, start, row.inverse_length).clamp(row.lowest, 1.0 - row.lowest);
+        let t = row.placed.parameter(arc).clamp(row.lowest, 1.0 - row.lowest);
         if let Some(slot) = located {
             // As the result reports the contact (`contact_for_gene_within`).
+            let (start, length) = row.placed.arc;
             *slot = (edge, t, polygon.coordinate_on_arc(start, length, t));
         }
-        row.cone.write_wrenches(&self.frame, t, slots);
+        row.placed.cone.write_wrenches(&self.frame, t, slots);
         (2.0 * t - 1.0).abs()
     }
 
