@@ -72,6 +72,9 @@ fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
 /// when they are clear, else by the tolerant pair loop.
 #[inline(never)]
 fn plane_test_tolerant(w: &[Vector3<f64>]) -> PlaneTest {
+    if let Some(test) = signs::plane_test_by_three_signs(w) {
+        return test;
+    }
     with_norms(w, |norms| {
         let by_pivots = (w.len() > signs::SMALL_SET)
             .then(|| pivot::plane_test_by_pivots(w, norms))
@@ -427,6 +430,66 @@ mod tests {
         }
         assert!(
             closed > 800 && separated > 2000,
+            "{closed} closed, {separated} separated"
+        );
+    }
+
+    #[test]
+    fn three_way_signs_decide_parallel_forces_as_the_pair_planes_do() {
+        // Two fingers on one edge and a third on the parallel edge of a decagon, two
+        // to four fingers on the sides of a rectangle (antipodal pairs among them),
+        // the same edge twice: triple products that are exactly or nearly 0, where
+        // the sign test gives up.
+        use crate::grasp::{primitive_wrenches, Contact};
+        use crate::test_support::{rectangle, regular, Lcg};
+        let mut rng = Lcg::new(29);
+        let mut unit = move || 0.5 + 0.49 * rng.signed();
+        let (decagon, oblong) = (regular(10), rectangle(2.0, 0.7));
+        let (mut closed, mut separated, mut by_three, mut gave_up) = (0, 0, 0, 0);
+        for case in 0..6000 {
+            let mu = [0.0, 0.3, 1.0, 0.05][case % 4];
+            let (polygon, edges): (_, Vec<usize>) = match case % 5 {
+                0 => (&decagon, vec![case % 10, case % 10, (case + 5) % 10]),
+                1 => (
+                    &decagon,
+                    vec![case % 10, (case + 5) % 10, (case + 5) % 10, case % 3],
+                ),
+                2 => (&oblong, vec![case % 4, (case + 2) % 4]),
+                3 => (&oblong, vec![0, 2, 1 + 2 * (case % 2)]),
+                _ => (
+                    &oblong,
+                    vec![case % 4, case % 4, (case + 2) % 4, (case + 1) % 4],
+                ),
+            };
+            // Every other antipodal pair exactly opposite (t and 1 - t on edges of
+            // the same length).
+            let mut t: Vec<f64> = edges.iter().map(|_| unit()).collect();
+            if case % 10 == 2 {
+                t[1] = 1.0 - t[0];
+            }
+            let contacts: Vec<Contact> = edges
+                .iter()
+                .zip(&t)
+                .map(|(&edge, &t)| Contact::on_edge(polygon, edge, t).unwrap())
+                .collect();
+            let w = primitive_wrenches(polygon, &contacts, mu);
+            if w.len() < 4 {
+                continue;
+            }
+            if signs::plane_test_by_signs(&w).is_none() {
+                match signs::plane_test_by_three_signs(&w) {
+                    Some(_) => by_three += 1,
+                    None => gave_up += 1,
+                }
+            }
+            assert_agrees_with_pairs(&w, case, &mut closed, &mut separated);
+        }
+        assert!(
+            by_three > 2000 && gave_up < by_three / 10,
+            "{by_three} by three-way signs, {gave_up} given up"
+        );
+        assert!(
+            closed > 300 && separated > 1000,
             "{closed} closed, {separated} separated"
         );
     }

@@ -205,7 +205,10 @@ impl<'a> Evaluator<'a> {
         let polygon = self.polygon;
         let (edge, arc) = polygon.edge_at(s);
         let row = &self.edges[edge];
-        let t = row.placed.parameter(arc).clamp(row.lowest, 1.0 - row.lowest);
+        let t = row
+            .placed
+            .parameter(arc)
+            .clamp(row.lowest, 1.0 - row.lowest);
         if let Some(slot) = located {
             // As the result reports the contact (`contact_for_gene_within`).
             let (start, length) = row.placed.arc;
