@@ -202,8 +202,18 @@ impl<'a> Evaluator<'a> {
         slots: &mut [Vector3<f64>],
         located: Option<&mut (usize, f64, f64)>,
     ) -> f64 {
-        let polygon = self.polygon;
-        let (edge, arc) = polygon.edge_at(s);
+        self.place_on_edge(self.polygon.edge_at(s), slots, located)
+    }
+
+    /// [`Evaluator::place_gene`] given the gene's edge and the arc length it stands for
+    /// ([`Polygon::edge_at`]).
+    #[inline(always)]
+    fn place_on_edge(
+        &self,
+        (edge, arc): (usize, f64),
+        slots: &mut [Vector3<f64>],
+        located: Option<&mut (usize, f64, f64)>,
+    ) -> f64 {
         let row = &self.edges[edge];
         let t = row
             .placed
@@ -212,7 +222,7 @@ impl<'a> Evaluator<'a> {
         if let Some(slot) = located {
             // As the result reports the contact (`contact_for_gene_within`).
             let (start, length) = row.placed.arc;
-            *slot = (edge, t, polygon.coordinate_on_arc(start, length, t));
+            *slot = (edge, t, self.polygon.coordinate_on_arc(start, length, t));
         }
         row.placed.cone.write_wrenches(&self.frame, t, slots);
         (2.0 * t - 1.0).abs()
@@ -291,7 +301,7 @@ impl<'a> Evaluator<'a> {
     #[inline(always)]
     fn place_fixed<const K: usize, const C: usize>(
         &self,
-        genes: &[f64; K],
+        edges: &[(usize, f64); K],
         wrenches: &mut [Vector3<f64>; SMALL_GRASP],
         located: &mut [(usize, f64, f64); K],
         keep: bool,
@@ -299,7 +309,7 @@ impl<'a> Evaluator<'a> {
         let mut margin = 0.0;
         for i in 0..K {
             let slot = if keep { Some(&mut located[i]) } else { None };
-            margin += self.place_gene(genes[i], &mut wrenches[i * C..(i + 1) * C], slot);
+            margin += self.place_on_edge(edges[i], &mut wrenches[i * C..(i + 1) * C], slot);
         }
         margin
     }
@@ -322,6 +332,7 @@ impl<'a> Evaluator<'a> {
         let mut wrenches = [[Vector3::zeros(); SMALL_GRASP]; PLACED_TOGETHER];
         let mut located = [[(0, 0.0, 0.0); K]; PLACED_TOGETHER];
         let mut margins = [0.0; PLACED_TOGETHER];
+        let mut edges = [[(0, 0.0); K]; PLACED_TOGETHER];
         // The contacts' `(edge, t, s)` are kept only when the run checks a limit.
         let keep = self.limited();
         let kept = if keep { K } else { 0 };
@@ -329,13 +340,21 @@ impl<'a> Evaluator<'a> {
             .chunks_mut(PLACED_TOGETHER)
             .zip(individuals.chunks(PLACED_TOGETHER))
         {
-            for (((genes, wrenches), located), margin) in block
+            // Every gene's edge first, then every contact: two loops of independent
+            // steps.
+            for (genes, edges) in block.iter().zip(&mut edges) {
+                for (&s, edge) in genes.iter().zip(edges) {
+                    *edge = self.polygon.edge_at(s);
+                }
+            }
+            for (((edges, wrenches), located), margin) in edges
                 .iter()
                 .zip(&mut wrenches)
                 .zip(&mut located)
                 .zip(&mut margins)
+                .take(block.len())
             {
-                *margin = self.place_fixed::<K, C>(genes, wrenches, located, keep);
+                *margin = self.place_fixed::<K, C>(edges, wrenches, located, keep);
             }
             for ((((value, genes), wrenches), located), &margin) in values
                 .iter_mut()
