@@ -89,7 +89,7 @@ where
             }
             let fingers = t.shape()[1];
             let t = owned(&t);
-            let edges = edge_indices(py, polygon, &owned(&edges), &t, fingers)?;
+            let edges = edge_indices(py, polygon, &edges, &t, fingers)?;
             run(
                 Placements::Edges {
                     edges: &edges,
@@ -116,33 +116,33 @@ fn owned<T: numpy::Element + Copy>(array: &PyReadonlyArray2<'_, T>) -> Vec<T> {
     }
 }
 
-/// The edge indices as `usize`; a negative one is named like the core names an edge
-/// out of range.
+/// The edge indices as `usize`, read once from the array; a negative one is named
+/// like the core names an edge out of range.
 fn edge_indices(
     py: Python<'_>,
     polygon: &Polygon,
-    edges: &[i64],
+    edges: &PyReadonlyArray2<'_, i64>,
     t: &[f64],
     fingers: usize,
 ) -> PyResult<Vec<usize>> {
-    edges
-        .iter()
-        .enumerate()
-        .map(|(i, &edge)| {
-            usize::try_from(edge).map_err(|_| {
-                crate::error::to_py_err(
-                    py,
-                    fcgrasp::Error::InvalidContact(format!(
-                        "grasp {}: contact {} (edges = {edge}, t = {}): edge {edge} does not exist; the polygon has {} edges",
-                        i / fingers,
-                        i % fingers,
-                        t[i],
-                        polygon.n_edges()
-                    )),
-                )
-            })
+    let index = |(i, &edge): (usize, &i64)| {
+        usize::try_from(edge).map_err(|_| {
+            crate::error::to_py_err(
+                py,
+                fcgrasp::Error::InvalidContact(format!(
+                    "grasp {}: contact {} (edges = {edge}, t = {}): edge {edge} does not exist; the polygon has {} edges",
+                    i / fingers,
+                    i % fingers,
+                    t[i],
+                    polygon.n_edges()
+                )),
+            )
         })
-        .collect()
+    };
+    match edges.as_slice() {
+        Ok(flat) => flat.iter().enumerate().map(index).collect(),
+        Err(_) => edges.as_array().iter().enumerate().map(index).collect(),
+    }
 }
 
 /// One value per grasp of a `(B, k, 2)` batch, computed by `evaluate(points,
