@@ -130,39 +130,18 @@ pub(super) enum PairPlane {
 /// wrenches lie on (`norms` holds every wrench's norm).
 #[inline(always)]
 pub(super) fn pair_plane(w: &[Vector3<f64>], norms: &[f64], i: usize, j: usize) -> PairPlane {
-    // `w_i x (w_j -+ w_i)` is `w_i x w_j`, but for a nearly parallel or nearly
-    // opposite pair (the two edges of one friction cone at tiny mu, or of two
-    // opposed contacts) the difference or sum is exact or nearly so, and the
-    // products carry rounding of the size of `d` itself rather than of
-    // `|w_i| |w_j|`.
-    let delta = if w[i].dot(&w[j]) >= 0.0 {
-        w[j] - w[i]
-    } else {
-        w[j] + w[i]
-    };
-    let d = w[i].cross(&delta);
-    let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
-    if d.norm_squared() <= scale_ij * scale_ij {
+    let Some(sides) = PairSides::of(w, norms, i, j) else {
         return PairPlane::Dependent;
-    }
-    // A wrench is on the plane when it is within PLANE_TOLERANCE of its norm
-    // of it, or when the side's rounding (bounded by the products' magnitudes,
-    // `abs_cross`) could hide its sign. Relative to `|d|`, not `|w_i| |w_j|`:
-    // otherwise the whole cone of a contact at mu = 1e-7 (|d| ~ mu) counted
-    // as flat and a grasp with epsilon ~ mu as not force closure.
-    let plane = PLANE_TOLERANCE * d.norm();
-    let rounding = ROUNDING * abs_cross(&w[i], &delta);
+    };
     let (mut above, mut below) = (false, false);
     for (l, (x, &xn)) in w.iter().zip(norms).enumerate() {
         if l == i || l == j {
             continue;
         }
-        let side = d.dot(x);
-        let tol = plane * xn + rounding.dot(&x.abs());
-        if side > tol {
-            above = true;
-        } else if side < -tol {
-            below = true;
+        match sides.side(x, xn) {
+            1 => above = true,
+            -1 => below = true,
+            _ => {}
         }
         if above && below {
             return PairPlane::BothSides;
@@ -179,6 +158,65 @@ pub(super) fn pair_plane(w: &[Vector3<f64>], norms: &[f64], i: usize, j: usize) 
         },
         _ => PlaneTest::Flat,
     })
+}
+
+/// The plane of an independent pair of wrenches `i < j` with its tolerances: which
+/// side of it a wrench lies on.
+pub(super) struct PairSides {
+    /// `w_i x w_j`, computed as `w_i x (w_j -+ w_i)`.
+    normal: Vector3<f64>,
+    /// `PLANE_TOLERANCE |normal|`.
+    plane: f64,
+    /// What bounds the rounding of a side, by component of the wrench.
+    rounding: Vector3<f64>,
+}
+
+impl PairSides {
+    /// The plane of `w_i, w_j` (`norms` holds every wrench's norm), or `None` when
+    /// the pair is (within tolerance) dependent and spans no plane.
+    #[inline(always)]
+    pub(super) fn of(w: &[Vector3<f64>], norms: &[f64], i: usize, j: usize) -> Option<PairSides> {
+        // `w_i x (w_j -+ w_i)` is `w_i x w_j`, but for a nearly parallel or nearly
+        // opposite pair (the two edges of one friction cone at tiny mu, or of two
+        // opposed contacts) the difference or sum is exact or nearly so, and the
+        // products carry rounding of the size of `d` itself rather than of
+        // `|w_i| |w_j|`.
+        let delta = if w[i].dot(&w[j]) >= 0.0 {
+            w[j] - w[i]
+        } else {
+            w[j] + w[i]
+        };
+        let normal = w[i].cross(&delta);
+        let scale_ij = PLANE_TOLERANCE * norms[i] * norms[j];
+        if normal.norm_squared() <= scale_ij * scale_ij {
+            return None;
+        }
+        // A wrench is on the plane when it is within PLANE_TOLERANCE of its norm
+        // of it, or when the side's rounding (bounded by the products' magnitudes,
+        // `abs_cross`) could hide its sign. Relative to `|d|`, not `|w_i| |w_j|`:
+        // otherwise the whole cone of a contact at mu = 1e-7 (|d| ~ mu) counted
+        // as flat and a grasp with epsilon ~ mu as not force closure.
+        Some(PairSides {
+            normal,
+            plane: PLANE_TOLERANCE * normal.norm(),
+            rounding: ROUNDING * abs_cross(&w[i], &delta),
+        })
+    }
+
+    /// The side of wrench `x` (of norm `xn`): `1` above the plane (along `w_i x
+    /// w_j`), `-1` below, `0` on it within the tolerances.
+    #[inline(always)]
+    pub(super) fn side(&self, x: &Vector3<f64>, xn: f64) -> i8 {
+        let side = self.normal.dot(x);
+        let tol = self.plane * xn + self.rounding.dot(&x.abs());
+        if side > tol {
+            1
+        } else if side < -tol {
+            -1
+        } else {
+            0
+        }
+    }
 }
 
 /// A lower bound on the distance from the origin to `conv(W)`, from the witness of

@@ -5,11 +5,13 @@
 //! triple product `D(a, b, c) = (w_a x w_b) . w_c` or of an orientation
 //! `det(w_b - w_a, w_c - w_a, w_d - w_a)`, a signed sum of four of them. Here they
 //! are all computed at once, without branches, in loops unrolled for each size, and
-//! the answers are read off bit masks. Where a sign is too close to 0 to be sure of,
-//! or the wrenches' largest norm is outside 1e-20..1e20 (where products of three
-//! norms lose their precision), the caller's tolerant search decides; otherwise a
-//! sign is far enough from 0 that the tolerant search decides by it too, so the
-//! answers are those of the tolerant searches.
+//! the answers are read off bit masks. A sign far enough from 0 is one the tolerant
+//! search decides by too. Where some sign is too close to 0 to be sure of, force
+//! closure is read off three-way signs (a product certainly 0 for the tolerant pair
+//! loop counts as 0: [`plane_test_by_three_signs`]); where a product is neither, or
+//! the wrenches' largest norm is outside 1e-20..1e20 (where products of three norms
+//! lose their precision), the caller's tolerant search decides. So the answers are
+//! those of the tolerant searches.
 
 // The unrolled loops shift by their index, 0 included.
 #![allow(clippy::identity_op)]
@@ -43,7 +45,7 @@ pub(super) struct SubsetTables {
     /// `{a, b, l}`, sorted, has minus the triple product of `(a, b, l)`: `a < l < b`.
     pub(super) pair_flips: [u64; PAIRS],
     /// The triples `a < b < c`, by rank.
-    triples: [[usize; 3]; TRIPLES],
+    pub(super) triples: [[usize; 3]; TRIPLES],
     /// For each triple `a < b < c`, the rank of the pair `a < b`.
     triple_pair: [usize; TRIPLES],
     /// For each triple, one bit per quadruple containing it (bit `q` for rank `q`).
@@ -282,10 +284,10 @@ pub(super) fn plane_test_by_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
 /// * `2e-15 m`, with `m = |z_a| (|x_b y_c| + |y_b x_c|) + ...` the magnitude of the
 ///   terms [`products_by_torques`] sums, bounds its rounding (about `5e-16 m`), so
 ///   the exact product is below the rest;
-/// * the least product, lowered by the rounding of the cross products (`1e-26
-///   max|w|^3` covers it), is what the tolerant test's tolerance for a wrench on the
-///   plane of the other two is at least, beside the allowance it makes for its own
-///   rounding.
+/// * the least product, lowered by the rounding of the cross products and of the
+///   pair loop's `w_j -+ w_i` (`1e-26 max|w|^3` covers both), is what the tolerant
+///   test's tolerance for a wrench on the plane of the other two is at least, beside
+///   the allowance it makes for its own rounding.
 ///
 /// Each of the three wrenches is then on the plane of the other two for the tolerant
 /// test too, and it skips none of the pairs as dependent (a pair with a clear
@@ -307,6 +309,43 @@ pub(super) fn plane_test_by_three_signs(w: &[Vector3<f64>]) -> Option<PlaneTest>
 
 /// [`plane_test_by_three_signs`] of exactly `M` wrenches.
 fn three_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<PlaneTest> {
+    let tables = &SUBSETS;
+    let (positive, zero) = three_way_signs::<M>(w)?;
+    let within = (1u64 << choose(M, 3)) - 1;
+    let mut flat = false;
+    for p in 0..choose(M, 2) {
+        let sides = tables.pair_triples[p] & within & !zero;
+        let above = (positive ^ tables.pair_flips[p]) & sides;
+        let below = !(positive ^ tables.pair_flips[p]) & sides;
+        let [a, b] = tables.pairs[p];
+        match (above != 0, below != 0) {
+            (true, true) => {}
+            (false, false) => flat = true,
+            (true, false) => {
+                return Some(PlaneTest::Separated {
+                    pair: (a, b),
+                    side: 1.0,
+                })
+            }
+            (false, true) => {
+                return Some(PlaneTest::Separated {
+                    pair: (a, b),
+                    side: -1.0,
+                })
+            }
+        }
+    }
+    if flat {
+        return Some(PlaneTest::Flat);
+    }
+    Some(PlaneTest::ForceClosure)
+}
+
+/// The three-way signs of the triple products of exactly `M` wrenches, by triple
+/// rank, as [`plane_test_by_three_signs`] reads them: the bits of the products clear
+/// of 0 and positive, and of those certainly 0; `None` where a product is neither, or
+/// the largest norm is outside 1e-20..1e20.
+fn three_way_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<(u64, u64)> {
     let tables = &SUBSETS;
     let mut norms = [0.0f64; SMALL_SET];
     for (norm, x) in norms.iter_mut().zip(&w[..M]) {
@@ -349,34 +388,20 @@ fn three_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<PlaneTest> {
             return None;
         }
     }
-    let within = (1u64 << choose(M, 3)) - 1;
-    let mut flat = false;
-    for p in 0..choose(M, 2) {
-        let sides = tables.pair_triples[p] & within & !zero;
-        let above = (positive ^ tables.pair_flips[p]) & sides;
-        let below = !(positive ^ tables.pair_flips[p]) & sides;
-        let [a, b] = tables.pairs[p];
-        match (above != 0, below != 0) {
-            (true, true) => {}
-            (false, false) => flat = true,
-            (true, false) => {
-                return Some(PlaneTest::Separated {
-                    pair: (a, b),
-                    side: 1.0,
-                })
-            }
-            (false, true) => {
-                return Some(PlaneTest::Separated {
-                    pair: (a, b),
-                    side: -1.0,
-                })
-            }
-        }
+    Some((positive, zero))
+}
+
+/// [`three_way_signs`] of 4 to [`SMALL_SET`] wrenches, for the tests.
+#[cfg(test)]
+pub(super) fn three_way_signs_of(w: &[Vector3<f64>]) -> Option<(u64, u64)> {
+    match w.len() {
+        4 => three_way_signs::<4>(w),
+        5 => three_way_signs::<5>(w),
+        6 => three_way_signs::<6>(w),
+        7 => three_way_signs::<7>(w),
+        8 => three_way_signs::<8>(w),
+        _ => None,
     }
-    if flat {
-        return Some(PlaneTest::Flat);
-    }
-    Some(PlaneTest::ForceClosure)
 }
 
 /// Epsilon (see [`super::epsilon`]) of 4 to [`SMALL_SET`] wrenches from one set of
