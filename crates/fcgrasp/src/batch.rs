@@ -631,32 +631,23 @@ mod tests {
         s[40 * fingers + 1] = f64::NAN;
         edges[40 * fingers] = 6;
         t[13 * fingers + 1] = 1.0;
-        let err = evaluate_placed(
-            &polygon,
-            Placements::Perimeter(&s),
-            fingers,
-            0.3,
-            is_force_closure,
-        )
-        .unwrap_err()
-        .to_string();
+        let error_of = |placements: Placements<'_>| {
+            evaluate_placed(&polygon, placements, fingers, 0.3, is_force_closure)
+                .unwrap_err()
+                .to_string()
+        };
+        let err = error_of(Placements::Perimeter(&s));
         assert!(err.contains("grasp 40: contact 1 (s = NaN)"), "{err}");
-        let on_e = Placements::Edges {
+        let err = error_of(Placements::Edges {
             edges: &edges,
             t: &t,
-        };
-        let err = evaluate_placed(&polygon, on_e, fingers, 0.3, is_force_closure)
-            .unwrap_err()
-            .to_string();
+        });
         assert!(err.contains("grasp 13: contact 1 (edges = "), "{err}");
         t[13 * fingers + 1] = 0.5;
-        let on_e = Placements::Edges {
+        let err = error_of(Placements::Edges {
             edges: &edges,
             t: &t,
-        };
-        let err = evaluate_placed(&polygon, on_e, fingers, 0.3, is_force_closure)
-            .unwrap_err()
-            .to_string();
+        });
         assert!(
             err.contains("grasp 40: contact 0 (edges = 6, t = "),
             "{err}"
