@@ -18,6 +18,7 @@ mod min_norm;
 mod pivot;
 mod plane;
 mod signs;
+mod three_signs;
 
 use inradius::{inradius_by_hull, inradius_by_triples, is_facet_within_tolerance};
 use min_norm::max_norm;
@@ -73,7 +74,7 @@ fn plane_test(w: &[Vector3<f64>]) -> PlaneTest {
 /// they are clear, else by the tolerant pair loop.
 #[inline(never)]
 fn plane_test_tolerant(w: &[Vector3<f64>]) -> PlaneTest {
-    if let Some(test) = signs::plane_test_by_three_signs(w) {
+    if let Some(test) = three_signs::plane_test_by_three_signs(w) {
         return test;
     }
     with_norms(w, |norms| {
@@ -397,7 +398,7 @@ mod tests {
     /// `plane_test` decides force closure as the tolerant pair loop does, its witness
     /// plane is valid, and it says flat only where the pair loop does; counts the
     /// force-closure and the separated sets.
-    fn assert_agrees_with_pairs(
+    pub(super) fn assert_agrees_with_pairs(
         pts: &[Vector3<f64>],
         case: usize,
         closed: &mut usize,
@@ -431,173 +432,6 @@ mod tests {
         }
         assert!(
             closed > 800 && separated > 2000,
-            "{closed} closed, {separated} separated"
-        );
-    }
-
-    /// Where the three-way signs are read, each triple's is the side the pair loop
-    /// finds for each of its wrenches on the plane of the other two (`D(a, b, c)` is
-    /// `D(b, c, a)` and `-D(a, c, b)`), and that loop finds each such pair
-    /// independent. Returns whether they were read with a product counted as 0.
-    fn assert_three_way_signs_are_the_pair_loops(w: &[Vector3<f64>], case: usize) -> bool {
-        let Some((positive, zero)) = signs::three_way_signs_of(w) else {
-            return false;
-        };
-        let norms: Vec<f64> = w.iter().map(|x| x.norm()).collect();
-        let triples = signs::choose(w.len(), 3);
-        for (rank, &[a, b, c]) in signs::SUBSETS.triples[..triples].iter().enumerate() {
-            let sign = if zero >> rank & 1 == 1 {
-                0
-            } else if positive >> rank & 1 == 1 {
-                1
-            } else {
-                -1
-            };
-            for (i, j, x, side) in [(a, b, c, sign), (a, c, b, -sign), (b, c, a, sign)] {
-                let plane = plane::PairSides::of(w, &norms, i, j);
-                let plane =
-                    plane.unwrap_or_else(|| panic!("case {case}: pair ({i}, {j}) dependent"));
-                assert_eq!(
-                    plane.side(&w[x], norms[x]),
-                    side,
-                    "case {case}: wrench {x} on the plane of ({i}, {j}); {w:?}"
-                );
-            }
-        }
-        zero != 0
-    }
-
-    #[test]
-    fn three_way_signs_hold_at_the_margins_of_their_tolerances() {
-        // A third wrench at 0 to 3 times the pair loop's tolerance off the plane of two
-        // others, pairs nearly dependent, scales by powers of two and ten: where a
-        // product counts as 0 the pair loop must find it on the plane, and where it
-        // is clear, on its side. Then three sets (found by review) that looser
-        // margins misread.
-        let mut next = signed_uniform(41u64);
-        let (mut zeros, mut read) = (0, 0);
-        for case in 0..40_000 {
-            let scale = [1.0, 0.5, 3.0e-7, 2.0e9][case % 4];
-            let a = v(next(), next(), next());
-            let mut b = v(next(), next(), next());
-            if case % 5 == 1 {
-                // Nearly dependent: b a hair from a.
-                let hair = [1e-13, 1e-12, 3e-12, 1e-9, 1e-3][case / 5 % 5];
-                b = a + v(next(), next(), next()) * hair;
-            }
-            let normal = a.cross(&b);
-            let (alpha, beta) = (next(), next());
-            let in_plane = a * alpha + b * beta;
-            let offset = [0.0, 0.25, 0.5, 0.9, 0.99, 1.0, 1.01, 1.1, 2.0, 3.0][case % 10];
-            let c = in_plane
-                + normal / normal.norm()
-                    * (offset * PLANE_TOLERANCE * normal.norm() * in_plane.norm());
-            let mut w = vec![
-                a * scale,
-                b * scale,
-                c * scale,
-                v(next(), next(), next()) * scale,
-            ];
-            for _ in 0..case % 3 {
-                w.push(v(next(), next(), next()) * scale);
-            }
-            if assert_three_way_signs_are_the_pair_loops(&w, case) {
-                zeros += 1;
-            }
-            read += usize::from(signs::three_way_signs_of(&w).is_some());
-            let (mut closed, mut separated) = (0, 0);
-            assert_agrees_with_pairs(&w, case, &mut closed, &mut separated);
-        }
-        assert!(
-            zeros > 5000 && read > 8000,
-            "{zeros} read with a 0, {read} read"
-        );
-        let found_by_review = [
-            vec![
-                v(-1.0, -2.0, -4.0),
-                v(-4.0, 4.0, -3.0),
-                v(-19.0, 10.0, -8.0),
-                v(-1.528836288819462, 3.3887554889769933, 0.8682852502137471),
-            ],
-            vec![
-                v(-1.0, 1e-10, 5.919462372600793e-10),
-                v(-1.0, -1e-10, 3.919462372600793e-10),
-                v(-1e-10, -1.0, 0.4919462100725259),
-                v(1e-10, -1.0, 0.4919462100725259),
-            ],
-            vec![
-                v(-1.0, 1e-13, -0.02942576563761589),
-                v(-1.0, -1e-13, -0.029425765637814343),
-                v(1.0, -1e-13, 0.02942576563781431),
-                v(1.0, 1e-13, 0.02942576563761586),
-            ],
-        ];
-        for (case, w) in found_by_review.iter().enumerate() {
-            assert_three_way_signs_are_the_pair_loops(w, case);
-            let (mut closed, mut separated) = (0, 0);
-            assert_agrees_with_pairs(w, case, &mut closed, &mut separated);
-        }
-    }
-
-    #[test]
-    fn three_way_signs_decide_parallel_forces_as_the_pair_planes_do() {
-        // Two fingers on one edge and a third on the parallel edge of a decagon, two
-        // to four fingers on the sides of a rectangle (antipodal pairs among them),
-        // the same edge twice: triple products that are exactly or nearly 0, where
-        // the sign test gives up.
-        use crate::grasp::{primitive_wrenches, Contact};
-        use crate::test_support::{rectangle, regular, Lcg};
-        let mut rng = Lcg::new(29);
-        let mut unit = move || 0.5 + 0.49 * rng.signed();
-        let (decagon, oblong) = (regular(10), rectangle(2.0, 0.7));
-        let (mut closed, mut separated, mut by_three, mut gave_up) = (0, 0, 0, 0);
-        for case in 0..6000 {
-            // The exactly antipodal cases below (case % 10 == 2) run at every friction
-            // but 0, where two fingers give too few wrenches.
-            let mu = [0.0, 0.3, 1.0, 0.05][(case / 10 + case) % 4];
-            let (polygon, edges): (_, Vec<usize>) = match case % 5 {
-                0 => (&decagon, vec![case % 10, case % 10, (case + 5) % 10]),
-                1 => (
-                    &decagon,
-                    vec![case % 10, (case + 5) % 10, (case + 5) % 10, case % 3],
-                ),
-                2 => (&oblong, vec![case % 4, (case + 2) % 4]),
-                3 => (&oblong, vec![0, 2, 1 + 2 * (case % 2)]),
-                _ => (
-                    &oblong,
-                    vec![case % 4, case % 4, (case + 2) % 4, (case + 1) % 4],
-                ),
-            };
-            // Every other antipodal pair exactly opposite (t and 1 - t on edges of
-            // the same length).
-            let mut t: Vec<f64> = edges.iter().map(|_| unit()).collect();
-            if case % 10 == 2 {
-                t[1] = 1.0 - t[0];
-            }
-            let contacts: Vec<Contact> = edges
-                .iter()
-                .zip(&t)
-                .map(|(&edge, &t)| Contact::on_edge(polygon, edge, t).unwrap())
-                .collect();
-            let w = primitive_wrenches(polygon, &contacts, mu);
-            if w.len() < 4 {
-                continue;
-            }
-            assert_three_way_signs_are_the_pair_loops(&w, case);
-            if signs::plane_test_by_signs(&w).is_none() {
-                match signs::plane_test_by_three_signs(&w) {
-                    Some(_) => by_three += 1,
-                    None => gave_up += 1,
-                }
-            }
-            assert_agrees_with_pairs(&w, case, &mut closed, &mut separated);
-        }
-        assert!(
-            by_three > 2000 && gave_up < by_three / 10,
-            "{by_three} by three-way signs, {gave_up} given up"
-        );
-        assert!(
-            closed > 300 && separated > 1000,
             "{closed} closed, {separated} separated"
         );
     }

@@ -8,7 +8,7 @@
 //! the answers are read off bit masks. A sign far enough from 0 is one the tolerant
 //! search decides by too. Where some sign is too close to 0 to be sure of, force
 //! closure is read off three-way signs (a product certainly 0 for the tolerant pair
-//! loop counts as 0: [`plane_test_by_three_signs`]); where a product is neither, or
+//! loop counts as 0: [`plane_test_by_three_signs`](super::three_signs::plane_test_by_three_signs)); where a product is neither, or
 //! the wrenches' largest norm is outside 1e-20..1e20 (where products of three norms
 //! lose their precision), the caller's tolerant search decides. So the answers are
 //! those of the tolerant searches.
@@ -17,7 +17,7 @@
 #![allow(clippy::identity_op)]
 
 use super::fields::{decision_from_fields, FIELDS, FIELD_SET};
-use super::plane::{facet_plane, PlaneTest, PLANE_TOLERANCE};
+use super::plane::{facet_plane, PlaneTest};
 use nalgebra::Vector3;
 use seq_macro::seq;
 
@@ -216,7 +216,7 @@ fn triple_products<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
 /// `i < j`), and for each `b < c` the products of the triples `a < b < c`, which
 /// are consecutive in rank, computed together over `a`.
 #[inline(always)]
-fn products_by_torques<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
+pub(super) fn products_by_torques<const M: usize>(w: &[Vector3<f64>]) -> [f64; TRIPLES] {
     let (mut x, mut y, mut z) = (
         [0.0f64; SMALL_SET],
         [0.0f64; SMALL_SET],
@@ -264,142 +264,6 @@ pub(super) fn plane_test_by_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
         6 => signs_of_pairs::<6, true>(w).map(|signs| signs.test),
         7 => signs_of_pairs::<7, true>(w).map(|signs| signs.test),
         8 => signs_of_pairs::<8, true>(w).map(|signs| signs.test),
-        _ => None,
-    }
-}
-
-/// The pair-plane test of 4 to [`SMALL_SET`] wrenches from three-way signs of their
-/// triple products, for where [`plane_test_by_signs`] gives up because some products
-/// are near 0: wrenches with parallel forces (two fingers on one edge and a third on
-/// a parallel edge, or an antipodal pair) make exact zeros. `None` when a product is
-/// neither clear of 0 (as in [`plane_test_by_signs`]) nor certainly 0 for the
-/// tolerant test (the pair loop, [`plane_test_by_pairs_with`](super::plane::plane_test_by_pairs_with)),
-/// or the largest norm is outside 1e-20..1e20.
-///
-/// A product `D(a, b, c)` counts as 0 when no two of its wrenches are nearly
-/// dependent (`|w_a x w_b| > 2 PLANE_TOLERANCE |w_a| |w_b|`, and so on) and
-/// `|D| + 2e-15 m + 1e-26 max|w|^3` is at most 0.99 `PLANE_TOLERANCE` times the
-/// least of `|w_a x w_b| |w_c|`, `|w_a x w_c| |w_b|` and `|w_b x w_c| |w_a|`:
-///
-/// * `2e-15 m`, with `m = |z_a| (|x_b y_c| + |y_b x_c|) + ...` the magnitude of the
-///   terms [`products_by_torques`] sums, bounds its rounding (about `5e-16 m`), so
-///   the exact product is below the rest;
-/// * the least product, lowered by the rounding of the cross products and of the
-///   pair loop's `w_j -+ w_i` (`1e-26 max|w|^3` covers both), is what the tolerant
-///   test's tolerance for a wrench on the plane of the other two is at least, beside
-///   the allowance it makes for its own rounding.
-///
-/// Each of the three wrenches is then on the plane of the other two for the tolerant
-/// test too, and it skips none of the pairs as dependent (a pair with a clear
-/// product is far from dependent, as in [`plane_test_by_signs`]). So every pair's
-/// sides are those the tolerant test finds, and the decision is its decision; the
-/// witness is the first separating pair in colexicographic order, or
-/// [`PlaneTest::Flat`] when every one-sided pair has every wrench on its plane.
-#[inline(never)]
-pub(super) fn plane_test_by_three_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
-    match w.len() {
-        4 => three_signs::<4>(w),
-        5 => three_signs::<5>(w),
-        6 => three_signs::<6>(w),
-        7 => three_signs::<7>(w),
-        8 => three_signs::<8>(w),
-        _ => None,
-    }
-}
-
-/// [`plane_test_by_three_signs`] of exactly `M` wrenches.
-fn three_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<PlaneTest> {
-    let tables = &SUBSETS;
-    let (positive, zero) = three_way_signs::<M>(w)?;
-    let within = (1u64 << choose(M, 3)) - 1;
-    let mut flat = false;
-    for p in 0..choose(M, 2) {
-        let sides = tables.pair_triples[p] & within & !zero;
-        let above = (positive ^ tables.pair_flips[p]) & sides;
-        let below = !(positive ^ tables.pair_flips[p]) & sides;
-        let [a, b] = tables.pairs[p];
-        match (above != 0, below != 0) {
-            (true, true) => {}
-            (false, false) => flat = true,
-            (true, false) => {
-                return Some(PlaneTest::Separated {
-                    pair: (a, b),
-                    side: 1.0,
-                })
-            }
-            (false, true) => {
-                return Some(PlaneTest::Separated {
-                    pair: (a, b),
-                    side: -1.0,
-                })
-            }
-        }
-    }
-    if flat {
-        return Some(PlaneTest::Flat);
-    }
-    Some(PlaneTest::ForceClosure)
-}
-
-/// The three-way signs of the triple products of exactly `M` wrenches, by triple
-/// rank, as [`plane_test_by_three_signs`] reads them: the bits of the products clear
-/// of 0 and positive, and of those certainly 0; `None` where a product is neither, or
-/// the largest norm is outside 1e-20..1e20.
-fn three_way_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<(u64, u64)> {
-    let tables = &SUBSETS;
-    let mut norms = [0.0f64; SMALL_SET];
-    for (norm, x) in norms.iter_mut().zip(&w[..M]) {
-        *norm = x.norm();
-    }
-    let largest = norms[..M].iter().copied().fold(0.0, f64::max);
-    if !(largest > 1e-20 && largest < 1e20) {
-        return None;
-    }
-    let cube = largest * largest * largest;
-    let clear = 2e-12 * cube;
-    let products = products_by_torques::<M>(w);
-    let (mut positive, mut zero) = (0u64, 0u64);
-    for (rank, &product) in products[..choose(M, 3)].iter().enumerate() {
-        if product.abs() > clear {
-            positive |= u64::from(product > 0.0) << rank;
-            continue;
-        }
-        let [a, b, c] = tables.triples[rank];
-        let (ab, ac, bc) = (
-            w[a].cross(&w[b]).norm(),
-            w[a].cross(&w[c]).norm(),
-            w[b].cross(&w[c]).norm(),
-        );
-        // No pair of the three is (nearly) dependent, which the tolerant test would skip.
-        let independent = ab > 2.0 * PLANE_TOLERANCE * norms[a] * norms[b]
-            && ac > 2.0 * PLANE_TOLERANCE * norms[a] * norms[c]
-            && bc > 2.0 * PLANE_TOLERANCE * norms[b] * norms[c];
-        let least = (ab * norms[c]).min(ac * norms[b]).min(bc * norms[a]);
-        // What the product's rounding may be, as `products_by_torques` computes it.
-        let terms = |i: usize, j: usize| (w[i].x * w[j].y).abs() + (w[i].y * w[j].x).abs();
-        let magnitude =
-            w[a].z.abs() * terms(b, c) + w[b].z.abs() * terms(a, c) + w[c].z.abs() * terms(a, b);
-        // False for a NaN product or norm.
-        if independent
-            && product.abs() + 2e-15 * magnitude + 1e-26 * cube <= 0.99 * PLANE_TOLERANCE * least
-        {
-            zero |= 1 << rank;
-        } else {
-            return None;
-        }
-    }
-    Some((positive, zero))
-}
-
-/// [`three_way_signs`] of 4 to [`SMALL_SET`] wrenches, for the tests.
-#[cfg(test)]
-pub(super) fn three_way_signs_of(w: &[Vector3<f64>]) -> Option<(u64, u64)> {
-    match w.len() {
-        4 => three_way_signs::<4>(w),
-        5 => three_way_signs::<5>(w),
-        6 => three_way_signs::<6>(w),
-        7 => three_way_signs::<7>(w),
-        8 => three_way_signs::<8>(w),
         _ => None,
     }
 }
