@@ -5,12 +5,14 @@ use super::signs::{choose, products_by_torques, SMALL_SET, SUBSETS};
 use nalgebra::Vector3;
 
 /// The pair-plane test of 4 to [`SMALL_SET`] wrenches from three-way signs of their
-/// triple products, for where [`plane_test_by_signs`](super::signs::plane_test_by_signs) gives up because some products
-/// are near 0: wrenches with parallel forces (two fingers on one edge and a third on
-/// a parallel edge, or an antipodal pair) make exact zeros. `None` when a product is
-/// neither clear of 0 (as in [`plane_test_by_signs`](super::signs::plane_test_by_signs)) nor certainly 0 for the
-/// tolerant test (the pair loop, [`plane_test_by_pairs_with`](super::plane::plane_test_by_pairs_with)),
-/// or the largest norm is outside 1e-20..1e20.
+/// triple products, for where the sign test
+/// ([`plane_test_by_signs`](super::signs::plane_test_by_signs)) gives up because some
+/// products are near 0: wrenches with parallel forces (two fingers on one edge and a
+/// third on a parallel edge, or an antipodal pair) make exact zeros. `None` when a
+/// product is neither clear of 0 (as in the sign test) nor certainly 0 for the
+/// tolerant test (the pair loop,
+/// [`plane_test_by_pairs_with`](super::plane::plane_test_by_pairs_with)), or the
+/// largest norm is outside 1e-20..1e20.
 ///
 /// A product `D(a, b, c)` counts as 0 when no two of its wrenches are nearly
 /// dependent (`|w_a x w_b| > 2 PLANE_TOLERANCE |w_a| |w_b|`, and so on) and
@@ -27,29 +29,18 @@ use nalgebra::Vector3;
 ///
 /// Each of the three wrenches is then on the plane of the other two for the tolerant
 /// test too, and it skips none of the pairs as dependent (a pair with a clear
-/// product is far from dependent, as in [`plane_test_by_signs`](super::signs::plane_test_by_signs)). So every pair's
-/// sides are those the tolerant test finds, and the decision is its decision; the
+/// product is far from dependent, as in the sign test). So every pair's sides are
+/// those the tolerant test finds, and the decision is its decision; the
 /// witness is the first separating pair in colexicographic order, or
 /// [`PlaneTest::Flat`] when every one-sided pair has every wrench on its plane.
 #[inline(never)]
 pub(super) fn plane_test_by_three_signs(w: &[Vector3<f64>]) -> Option<PlaneTest> {
-    match w.len() {
-        4 => three_signs::<4>(w),
-        5 => three_signs::<5>(w),
-        6 => three_signs::<6>(w),
-        7 => three_signs::<7>(w),
-        8 => three_signs::<8>(w),
-        _ => None,
-    }
-}
-
-/// [`plane_test_by_three_signs`] of exactly `M` wrenches.
-fn three_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<PlaneTest> {
+    let (positive, zero) = three_way_signs_of(w)?;
     let tables = &SUBSETS;
-    let (positive, zero) = three_way_signs::<M>(w)?;
-    let within = (1u64 << choose(M, 3)) - 1;
+    let m = w.len();
+    let within = (1u64 << choose(m, 3)) - 1;
     let mut flat = false;
-    for p in 0..choose(M, 2) {
+    for p in 0..choose(m, 2) {
         let sides = tables.pair_triples[p] & within & !zero;
         let above = (positive ^ tables.pair_flips[p]) & sides;
         let below = !(positive ^ tables.pair_flips[p]) & sides;
@@ -75,6 +66,19 @@ fn three_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<PlaneTest> {
         return Some(PlaneTest::Flat);
     }
     Some(PlaneTest::ForceClosure)
+}
+
+/// The three-way signs of the triple products of 4 to [`SMALL_SET`] wrenches (see
+/// [`three_way_signs`]); `None` for other numbers of wrenches.
+fn three_way_signs_of(w: &[Vector3<f64>]) -> Option<(u64, u64)> {
+    match w.len() {
+        4 => three_way_signs::<4>(w),
+        5 => three_way_signs::<5>(w),
+        6 => three_way_signs::<6>(w),
+        7 => three_way_signs::<7>(w),
+        8 => three_way_signs::<8>(w),
+        _ => None,
+    }
 }
 
 /// The three-way signs of the triple products of exactly `M` wrenches, by triple
@@ -125,19 +129,6 @@ fn three_way_signs<const M: usize>(w: &[Vector3<f64>]) -> Option<(u64, u64)> {
         }
     }
     Some((positive, zero))
-}
-
-/// [`three_way_signs`] of 4 to [`SMALL_SET`] wrenches, for the tests.
-#[cfg(test)]
-fn three_way_signs_of(w: &[Vector3<f64>]) -> Option<(u64, u64)> {
-    match w.len() {
-        4 => three_way_signs::<4>(w),
-        5 => three_way_signs::<5>(w),
-        6 => three_way_signs::<6>(w),
-        7 => three_way_signs::<7>(w),
-        8 => three_way_signs::<8>(w),
-        _ => None,
-    }
 }
 
 #[cfg(test)]
