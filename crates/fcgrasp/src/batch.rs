@@ -250,13 +250,8 @@ impl Placements<'_> {
                     .zip(slots.chunks_exact_mut(cones))
                     .enumerate()
                 {
-                    let (edge, t) = match rows {
-                        Some(rows) => {
-                            let (edge, arc) = polygon.edge_at(s);
-                            (edge, rows[edge].parameter(arc))
-                        }
-                        None => polygon.locate(s),
-                    };
+                    // The same parameter as a block's `ArcRow::parameter`, bit for bit.
+                    let (edge, t) = polygon.locate(s);
                     if !(s.is_finite() && off_vertex(t)) {
                         let err = Contact::at_perimeter(polygon, s).err().unwrap_or_else(|| {
                             Error::InvalidContact(format!("perimeter coordinate {s}"))
