@@ -80,7 +80,7 @@ fn lowest_parameter(polygon: &Polygon, edge: usize, edge_margin: f64) -> f64 {
 #[derive(Debug, Clone, Copy)]
 struct EdgeRow {
     /// The edge's arc and friction cone.
-    placed: ArcRow,
+    arc_row: ArcRow,
     /// The least parameter of a gene's contact ([`lowest_parameter`]).
     lowest: f64,
     /// Whether every contact of a gene on this edge clears the edge margin
@@ -140,7 +140,7 @@ impl<'a> Evaluator<'a> {
             .map(|edge| {
                 let lowest = lowest_parameter(polygon, edge, limits.edge_margin);
                 EdgeRow {
-                    placed: ArcRow::of(polygon, edge, options.mu),
+                    arc_row: ArcRow::of(polygon, edge, options.mu),
                     lowest,
                     clears_margin: limits.clears_margin(polygon.edge_length(edge), lowest),
                 }
@@ -216,15 +216,15 @@ impl<'a> Evaluator<'a> {
     ) -> f64 {
         let row = &self.edges[edge];
         let t = row
-            .placed
+            .arc_row
             .parameter(arc)
             .clamp(row.lowest, 1.0 - row.lowest);
         if let Some(slot) = located {
             // As the result reports the contact (`contact_for_gene_within`).
-            let (start, length) = row.placed.arc;
+            let (start, length) = row.arc_row.arc;
             *slot = (edge, t, self.polygon.coordinate_on_arc(start, length, t));
         }
-        row.placed.cone.write_wrenches(&self.frame, t, slots);
+        row.arc_row.cone.write_wrenches(&self.frame, t, slots);
         (2.0 * t - 1.0).abs()
     }
 
